@@ -1,0 +1,52 @@
+# divepilot_add_cpputest(<target>
+#     SOURCES <file>...            test sources (CppUTest TEST_GROUP/TEST)
+#     [LIBRARIES <lib>...]         what the tests link against
+#     LABELS <label>...            unit | integration | vcan (CTest -L/-LE selects on these)
+#     [WRAPPER <cmd>...]           command placed before the test binary, e.g. tools/with-vcan --
+#     [PER_GROUP]                  one CTest entry per TEST_GROUP instead of per TEST
+#     [TIMEOUT <s>])
+#
+# Builds a CppUTest executable and, after each build, asks it for its tests (-ln) and writes one
+# CTest entry per test with the given labels. This is the gtest_discover_tests pattern: CppUTest's
+# own cpputest_buildtime_discover_tests rewrites CTestTestfile.cmake, which drops labels and does
+# not know about CMAKE_CROSSCOMPILING_EMULATOR (needed to list and run aarch64 tests under qemu).
+set(_DIVEPILOT_DISCOVER_SCRIPT "${CMAKE_CURRENT_LIST_DIR}/CppUTestDiscoverScript.cmake")
+
+function(divepilot_add_cpputest target)
+  cmake_parse_arguments(ARG "PER_GROUP" "TIMEOUT" "SOURCES;LIBRARIES;LABELS;WRAPPER" ${ARGN})
+  if(NOT ARG_SOURCES)
+    message(FATAL_ERROR "divepilot_add_cpputest(${target}): SOURCES is required")
+  endif()
+  if(NOT ARG_LABELS)
+    message(FATAL_ERROR "divepilot_add_cpputest(${target}): LABELS is required (unit, integration or vcan)")
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+
+  add_executable(${target} ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE divepilot_test_main ${ARG_LIBRARIES})
+  divepilot_warnings(${target})
+
+  set(_include "${CMAKE_CURRENT_BINARY_DIR}/${target}_tests.cmake")
+  # Lists travel to the script '|'-separated: a ';' inside one COMMAND argument is not portable.
+  string(REPLACE ";" "|" _labels "${ARG_LABELS}")
+  string(REPLACE ";" "|" _emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+  string(REPLACE ";" "|" _wrapper "${ARG_WRAPPER}")
+  add_custom_command(TARGET ${target} POST_BUILD
+    COMMAND "${CMAKE_COMMAND}"
+      "-DEXECUTABLE=$<TARGET_FILE:${target}>"
+      "-DOUTPUT=${_include}"
+      "-DPREFIX=${target}"
+      "-DLABELS=${_labels}"
+      "-DEMULATOR=${_emulator}"
+      "-DWRAPPER=${_wrapper}"
+      "-DPER_GROUP=${ARG_PER_GROUP}"
+      "-DTIMEOUT=${ARG_TIMEOUT}"
+      "-DWORKDIR=${CMAKE_SOURCE_DIR}"
+      -P "${_DIVEPILOT_DISCOVER_SCRIPT}"
+    BYPRODUCTS "${_include}"
+    COMMENT "Listing CppUTest tests of ${target}"
+    VERBATIM)
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_include}")
+endfunction()

@@ -1,0 +1,7 @@
+# Hardware-abstraction layer: interfaces (CAN port, clock), the CAN message set and its codecs,
+# and the back ends (socketcan for Linux, memory bus and lockstep clock for SIL).
+foreach(part can socketcan memory)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
+    add_subdirectory(${part})
+  endif()
+endforeach()

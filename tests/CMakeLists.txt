@@ -1,0 +1,17 @@
+# CppUTest suites, registered one CTest entry per test with labels:
+#   unit         pure computation, fast, also run under qemu for the aarch64 build
+#   integration  several components or processes on the host
+#   vcan         needs virtual CAN: run through tools/with-vcan (never under ASan, see README)
+add_library(divepilot_test_main STATIC support/cpputest_main.cpp)
+target_link_libraries(divepilot_test_main PUBLIC CppUTest CppUTestExt)
+target_include_directories(divepilot_test_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
+divepilot_warnings(divepilot_test_main)
+
+# Shared data (seeds, reference vehicles) lives beside the repository; tests may read it.
+set(DIVEPILOT_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The read-only shared/ folder")
+set(DIVEPILOT_WITH_VCAN "${CMAKE_SOURCE_DIR}/tools/with-vcan")
+
+add_subdirectory(unit)
+if(DIVEPILOT_HOST_TOOLS)
+  add_subdirectory(integration)
+endif()

@@ -1,0 +1,8 @@
+foreach(part core model control guidance safety autopilot hal sil)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
+    if(part STREQUAL "sil" AND NOT DIVEPILOT_HOST_TOOLS)
+      continue()
+    endif()
+    add_subdirectory(${part})
+  endif()
+endforeach()
