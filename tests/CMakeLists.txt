@@ -2,7 +2,7 @@
 #   unit         pure computation, fast, also run under qemu for the aarch64 build
 #   integration  several components or processes on the host
 #   vcan         needs virtual CAN: run through tools/with-vcan (never under ASan, see README)
-add_library(divepilot_test_main STATIC support/cpputest_main.cpp)
+add_library(divepilot_test_main STATIC support/cpputest_main.cpp support/run_command.cpp)
 target_link_libraries(divepilot_test_main PUBLIC CppUTest CppUTestExt)
 target_include_directories(divepilot_test_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
 divepilot_warnings(divepilot_test_main)
