@@ -48,5 +48,15 @@ function(divepilot_add_cpputest target)
     BYPRODUCTS "${_include}"
     COMMENT "Listing CppUTest tests of ${target}"
     VERBATIM)
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_include}")
+  # A binary that was not built (a partial build) shows up as one failing test, not as an error
+  # that stops ctest from running anything.
+  set(_guard "${CMAKE_CURRENT_BINARY_DIR}/${target}_include.cmake")
+  file(WRITE "${_guard}"
+    "if(EXISTS \"${_include}\")\n"
+    "  include(\"${_include}\")\n"
+    "else()\n"
+    "  add_test(${target}_NOT_BUILT ${target}_NOT_BUILT)\n"
+    "  set_tests_properties(${target}_NOT_BUILT PROPERTIES LABELS \"${ARG_LABELS}\")\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_guard}")
 endfunction()
