@@ -1,0 +1,151 @@
+"""The numbers every run ends with (metrics.json and the printed table), per depth leg and overall.
+
+Depth, pitch and plane angle come from the simulator's truth when there is one (what the vehicle
+did, not what the noisy sensors said); set points, commands, modes, faults and cycle counts come
+from the autopilot's log. Leg i spans a constant depth set point; its step is measured from the
+depth at the leg's start to the set point.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .run_directory import Run
+from .step_metrics import legs, saturated_fraction, step_figures, total_variation_per_second
+
+# Keys of each leg and of "overall", in the order the table prints them.
+LEG_KEYS = ("settling_time_s", "settling_time_0p1m_s", "overshoot_pct", "rise_time_s",
+            "rms_depth_error_m", "max_depth_m", "max_abs_pitch_rad", "max_abs_plane_rad",
+            "plane_total_variation_rad_per_s", "plane_saturated_fraction")
+
+
+def _clean(x):
+    """JSON has no NaN: a figure that does not exist is null."""
+    if x is None:
+        return None
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    return float(x)
+
+
+def _truth_on(run: Run, name: str, fw_time: np.ndarray, fallback: str) -> np.ndarray:
+    if run.truth is not None and run.truth.has(name):
+        return np.interp(fw_time, run.truth.column("time_s"), run.truth.column(name))
+    return run.firmware.column(fallback)
+
+
+def _mode_changes(times: np.ndarray, modes: list[str]) -> list[dict]:
+    out, previous = [], None
+    for t, mode in zip(times, modes):
+        if mode != previous:
+            out.append({"mode": mode, "time_s": float(t)})
+            previous = mode
+    return out
+
+
+def _fault_onsets(times: np.ndarray, labels: list[str]) -> list[dict]:
+    out, active = [], set()
+    for t, label in zip(times, labels):
+        now = {n for n in label.split("|") if n}
+        for name in sorted(now - active):
+            out.append({"name": name, "time_s": float(t)})
+        active = now
+    return out
+
+
+def compute(run: Run, plane_limit_rad: float | None = None) -> dict:
+    fw = run.firmware
+    t = fw.column("time_s")
+    setpoint = fw.column("depth_setpoint_m")
+    depth = _truth_on(run, "depth_m", t, "depth_m")
+    pitch = _truth_on(run, "pitch_rad", t, "pitch_rad")
+    plane_cmd = fw.column("plane_cmd_rad")
+    limit = plane_limit_rad if plane_limit_rad is not None else run.info.get("plane_limit_rad")
+    if limit is None:
+        limit = float(np.max(np.abs(plane_cmd))) if len(plane_cmd) else 0.0
+
+    def block(i0: int, i1: int, start: float, target: float) -> dict:
+        tt, yy = t[i0:i1], depth[i0:i1]
+        f = step_figures(tt, yy, start, target, band_fraction=0.02, band_abs=0.1)
+        return {
+            "start_time_s": float(tt[0]), "end_time_s": float(tt[-1]),
+            "depth_from_m": float(start), "depth_setpoint_m": float(target),
+            "settling_time_s": _clean(f.settling_time_s),
+            "settling_time_0p1m_s": _clean(f.settling_time_abs_s),
+            "overshoot_pct": _clean(f.overshoot_pct),
+            "rise_time_s": _clean(f.rise_time_s),
+            "rms_depth_error_m": _clean(f.rms_error_after_settling),
+            "max_depth_m": float(np.max(yy)),
+            "max_abs_pitch_rad": float(np.max(np.abs(pitch[i0:i1]))),
+            "max_abs_plane_rad": float(np.max(np.abs(plane_cmd[i0:i1]))),
+            "plane_total_variation_rad_per_s": total_variation_per_second(tt, plane_cmd[i0:i1]),
+            "plane_saturated_fraction": saturated_fraction(plane_cmd[i0:i1], limit) if limit > 0 else 0.0,
+        }
+
+    leg_list = []
+    for i0, i1 in legs(t, setpoint):
+        leg_list.append(block(i0, i1, depth[i0], setpoint[i0]))
+    overall = {
+        "max_depth_m": float(np.max(depth)),
+        "max_abs_pitch_rad": float(np.max(np.abs(pitch))),
+        "max_abs_plane_rad": float(np.max(np.abs(plane_cmd))),
+        "plane_total_variation_rad_per_s": total_variation_per_second(t, plane_cmd),
+        "plane_saturated_fraction": saturated_fraction(plane_cmd, limit) if limit > 0 else 0.0,
+        # Worst leg: the figure a reader compares against a requirement.
+        "settling_time_s": _worst([leg["settling_time_s"] for leg in leg_list]),
+        "settling_time_0p1m_s": _worst([leg["settling_time_0p1m_s"] for leg in leg_list]),
+        "overshoot_pct": max((leg["overshoot_pct"] or 0.0 for leg in leg_list), default=None),
+        "rise_time_s": _worst([leg["rise_time_s"] for leg in leg_list if leg["depth_from_m"] != leg["depth_setpoint_m"]]),
+        "rms_depth_error_m": _rms_of_legs(leg_list),
+    }
+    wall = run.info.get("wall_time_s")
+    duration = float(t[-1] - t[0]) if len(t) > 1 else 0.0
+    counts = {
+        "cycles": int(len(t)),
+        "overruns": int(np.sum(fw.column("overrun"))) if fw.has("overrun") else 0,
+        "missed_sensor_frames": int(np.sum(fw.column("missed_frames"))) if fw.has("missed_frames") else 0,
+        "sim_speed_x": _clean(duration / wall) if wall else None,
+        "faults": _fault_onsets(t, fw.text.get("faults", [""] * len(t))),
+        "mode_changes": _mode_changes(t, fw.text["mode"]) if "mode" in fw.text else [],
+    }
+    return {"run": run.name, "legs": leg_list, "overall": overall, **counts}
+
+
+def _worst(values: list) -> float | None:
+    """None (never settled) anywhere makes the overall figure None."""
+    if not values or any(v is None for v in values):
+        return None
+    return max(values)
+
+
+def _rms_of_legs(leg_list: list[dict]) -> float | None:
+    vals = [leg["rms_depth_error_m"] for leg in leg_list if leg["rms_depth_error_m"] is not None]
+    return float(math.sqrt(np.mean(np.square(vals)))) if vals else None
+
+
+def format_table(metrics: dict) -> str:
+    """The table printed at the end of a run: one row per leg and one overall."""
+    def cell(v, unit_scale=1.0, fmt="{:.2f}"):
+        return "-" if v is None else fmt.format(v * unit_scale)
+
+    head = (f"{'leg':<10}{'setpoint m':>11}{'settle 2% s':>12}{'settle .1m s':>13}{'overshoot %':>12}"
+            f"{'rise s':>8}{'rms err m':>10}{'max depth m':>12}{'max|pitch| deg':>15}"
+            f"{'max|plane| deg':>15}{'TV rad/s':>9}{'sat %':>7}")
+    lines = [head, "-" * len(head)]
+    rows = [(f"{i + 1}", leg) for i, leg in enumerate(metrics["legs"])] + [("overall", metrics["overall"])]
+    for label, m in rows:
+        sp = m.get("depth_setpoint_m")
+        lines.append(
+            f"{label:<10}{cell(sp):>11}{cell(m['settling_time_s'], fmt='{:.1f}'):>12}"
+            f"{cell(m['settling_time_0p1m_s'], fmt='{:.1f}'):>13}{cell(m['overshoot_pct']):>12}"
+            f"{cell(m['rise_time_s'], fmt='{:.1f}'):>8}{cell(m['rms_depth_error_m'], fmt='{:.3f}'):>10}"
+            f"{cell(m['max_depth_m']):>12}{cell(m['max_abs_pitch_rad'], 180 / math.pi, '{:.1f}'):>15}"
+            f"{cell(m['max_abs_plane_rad'], 180 / math.pi, '{:.1f}'):>15}"
+            f"{cell(m['plane_total_variation_rad_per_s'], fmt='{:.3f}'):>9}"
+            f"{cell(m['plane_saturated_fraction'], 100, '{:.1f}'):>7}")
+    speed = metrics.get("sim_speed_x")
+    lines.append(f"cycles {metrics['cycles']}, overruns {metrics['overruns']}, missed sensor frames "
+                 f"{metrics['missed_sensor_frames']}, speed {cell(speed, fmt='{:.0f}')}x real time, "
+                 f"faults {len(metrics['faults'])}, mode changes {len(metrics['mode_changes'])}")
+    return "\n".join(lines)
