@@ -1,0 +1,3 @@
+target_sources(divepilot_firmware PRIVATE
+  command_generator.cpp
+)

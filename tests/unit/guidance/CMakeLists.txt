@@ -1,0 +1,5 @@
+divepilot_add_cpputest(test_guidance
+  SOURCES
+    command_generator_test.cpp
+  LIBRARIES divepilot_firmware
+  LABELS unit)
