@@ -1,6 +1,7 @@
 # Run at build time by divepilot_add_cpputest: lists the tests of one CppUTest binary and writes
 # the CTest include file. Inputs: EXECUTABLE OUTPUT PREFIX LABELS EMULATOR WRAPPER PER_GROUP
 # TIMEOUT WORKDIR (lists are |-separated).
+cmake_policy(SET CMP0057 NEW)  # IN_LIST in script mode
 foreach(_v LABELS EMULATOR WRAPPER)
   string(REPLACE "|" ";" ${_v} "${${_v}}")
 endforeach()

@@ -1,0 +1,236 @@
+#pragma once
+
+// THE divepilot CAN message set: the single source of truth from which the codecs, the drivers'
+// range checks, the DBC export (tools/can/divepilot.dbc) and the bus-load budget are all derived.
+// Classic CAN 2.0A, 11-bit COB-IDs from the CANopen predefined connection set, little-endian signals.
+// Editing this file changes the DBC: run `divepilot-dbc --out tools/can/divepilot.dbc`.
+
+#include <array>
+#include <cstdint>
+
+#include "divepilot/hal/can/message_definition.hpp"
+#include "divepilot/hal/can/nodes.hpp"
+
+namespace divepilot::hal::can {
+
+namespace detail {
+inline constexpr std::uint32_t kAllDevices =
+    node_bit(Node::kPressureSensor) | node_bit(Node::kAttitudeSensor) | node_bit(Node::kSternServo) |
+    node_bit(Node::kThruster) | node_bit(Node::kEchoSounderForward) | node_bit(Node::kEchoSounderAft) |
+    node_bit(Node::kMissionComputer);
+inline constexpr std::uint32_t kSyncConsumers = kAllDevices & ~node_bit(Node::kMissionComputer);
+// Bit 0 of every device status byte: the device itself says this measurement is not valid.
+}  // namespace detail
+
+// Device status byte, common to every sensor and actuator feedback frame.
+inline constexpr std::uint8_t kStatusInvalid = 0x01;   // the measurement must not be used
+inline constexpr std::uint8_t kStatusDegraded = 0x02;  // usable, but the device reports a problem
+
+// AUTOPILOT_STATUS.mode and MISSION_MODE.mode_request use hal::AutopilotMode's numbering.
+
+// ---- network management ----------------------------------------------------------------------
+inline constexpr std::array<SignalDefinition, 2> kNmtSignals{{
+    {"command", 0, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "CiA 301: 1 start, 2 stop, 128 pre-op, 129 reset node, 130 reset comm"},
+    {"target_node", 8, 8, false, 1, 0, 0, 127, "", SignalRole::kData, "0 = all nodes"},
+}};
+inline constexpr std::array<ValueName, 5> kNmtValues{{
+    {"command", 1, "start"}, {"command", 2, "stop"}, {"command", 128, "pre_operational"},
+    {"command", 129, "reset_node"}, {"command", 130, "reset_communication"},
+}};
+inline constexpr MessageDefinition kNmt{
+    "NMT", FunctionCode::kNmt, 0, node_index(Node::kAutopilot), detail::kAllDevices, 2, kOnEvent,
+    kNmtSignals, "Network management from the autopilot (NMT master)", kNmtValues};
+
+// SYNC carries the CiA 301 counter (1..240, then back to 1) so devices and logs can tell which cycle a
+// frame answers; the SIL answers each SYNC with that cycle's sensor frames.
+inline constexpr std::array<SignalDefinition, 1> kSyncSignals{{
+    {"counter", 0, 8, false, 1, 0, 1, 240, "", SignalRole::kData, "CiA 301 SYNC counter, 1..240 wrapping to 1"},
+}};
+inline constexpr MessageDefinition kSync{
+    "SYNC", FunctionCode::kSync, 0, node_index(Node::kAutopilot), detail::kSyncConsumers, 1, kEveryCycle,
+    kSyncSignals, "Cycle start, produced by the autopilot"};
+
+// ---- autopilot -------------------------------------------------------------------------------
+inline constexpr std::array<SignalDefinition, 6> kAutopilotStatusSignals{{
+    {"mode", 0, 4, false, 1, 0, 0, 5, "", SignalRole::kData, "Active mode"},
+    {"faults", 4, 12, false, 1, 0, 0, 4095, "", SignalRole::kData, "Active fault bits (firmware/safety numbering)"},
+    {"cycle_counter", 16, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "Low byte of the cycle counter"},
+    {"depth", 24, 16, false, 0.01, 0, 0, 655.35, "m", SignalRole::kData, "Estimated depth, positive down"},
+    {"pitch", 40, 16, true, 0.0001, 0, -3.1416, 3.1416, "rad", SignalRole::kData, "Estimated pitch, nose up positive"},
+    {"altitude", 56, 8, false, 0.5, 0, 0, 127.5, "m", SignalRole::kData, "Estimated altitude over the seabed"},
+}};
+inline constexpr std::array<ValueName, 6> kModeValues{{
+    {"mode", 0, "idle"}, {"mode", 1, "depth"}, {"mode", 2, "altitude"},
+    {"mode", 3, "pitch"}, {"mode", 4, "surface"}, {"mode", 5, "failsafe"},
+}};
+inline constexpr MessageDefinition kAutopilotStatus{
+    "AUTOPILOT_STATUS", FunctionCode::kTpdo1, node_id(Node::kAutopilot), node_index(Node::kAutopilot),
+    node_bit(Node::kMissionComputer), 8, kEveryCycle, kAutopilotStatusSignals,
+    "Autopilot status, sent after the commands every cycle", kModeValues};
+
+// ---- sensors (TPDO1, answer every SYNC) --------------------------------------------------------
+inline constexpr std::array<SignalDefinition, 3> kPressureSignals{{
+    {"pressure", 0, 32, false, 1, 0, 0, 20'000'000, "Pa", SignalRole::kData, "Absolute pressure (about 2000 m of sea water)"},
+    {"temperature", 32, 16, true, 0.01, 0, -5, 45, "degC", SignalRole::kData, "Water temperature at the sensor"},
+    {"status", 48, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "bit0 invalid, bit1 degraded"},
+}};
+inline constexpr MessageDefinition kPressure{
+    "PRESSURE", FunctionCode::kTpdo1, node_id(Node::kPressureSensor), node_index(Node::kPressureSensor),
+    node_bit(Node::kAutopilot), 7, kEveryCycle, kPressureSignals, "Pressure (depth) sensor"};
+
+inline constexpr std::array<SignalDefinition, 4> kAttitudeSignals{{
+    {"pitch_rate", 0, 16, true, 0.0001, 0, -3, 3, "rad/s", SignalRole::kData, "q, nose up positive"},
+    {"pitch", 16, 16, true, 0.0001, 0, -3.1416, 3.1416, "rad", SignalRole::kData, "theta, nose up positive"},
+    {"roll_rate", 32, 16, true, 0.0001, 0, -3, 3, "rad/s", SignalRole::kData, "p, starboard down positive"},
+    {"status", 48, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "bit0 invalid, bit1 degraded"},
+}};
+inline constexpr MessageDefinition kAttitude{
+    "ATTITUDE", FunctionCode::kTpdo1, node_id(Node::kAttitudeSensor), node_index(Node::kAttitudeSensor),
+    node_bit(Node::kAutopilot), 7, kEveryCycle, kAttitudeSignals, "Pitch gyro / attitude sensor"};
+
+inline constexpr std::array<SignalDefinition, 3> kEchoSounderSignals{{
+    {"range", 0, 16, false, 0.01, 0, 0, 200, "m", SignalRole::kData, "Slant range to the seabed"},
+    {"quality", 16, 8, false, 1, 0, 0, 100, "%", SignalRole::kData, "Return quality; 0 = no bottom lock"},
+    {"status", 24, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "bit0 invalid, bit1 degraded"},
+}};
+inline constexpr MessageDefinition kEchoSounderForward{
+    "ECHO_SOUNDER_FWD", FunctionCode::kTpdo1, node_id(Node::kEchoSounderForward),
+    node_index(Node::kEchoSounderForward), node_bit(Node::kAutopilot), 4, kEveryCycle, kEchoSounderSignals,
+    "Forward-looking echo sounder (seabed ahead)"};
+inline constexpr MessageDefinition kEchoSounderAft{
+    "ECHO_SOUNDER_AFT", FunctionCode::kTpdo1, node_id(Node::kEchoSounderAft),
+    node_index(Node::kEchoSounderAft), node_bit(Node::kAutopilot), 4, kEveryCycle, kEchoSounderSignals,
+    "Downward echo sounder (seabed below)"};
+
+// ---- actuators: feedback (TPDO1 of the device) and commands (RPDO1 of the device) -------------
+inline constexpr std::array<SignalDefinition, 3> kSternServoStatusSignals{{
+    {"angle", 0, 16, true, 0.0001, 0, -0.6, 0.6, "rad", SignalRole::kData, "Measured stern-plane angle, trailing edge down positive"},
+    {"current", 16, 16, false, 0.001, 0, 0, 20, "A", SignalRole::kData, "Motor current"},
+    {"status", 32, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "bit0 invalid, bit1 degraded"},
+}};
+inline constexpr MessageDefinition kSternServoStatus{
+    "STERN_SERVO_STATUS", FunctionCode::kTpdo1, node_id(Node::kSternServo), node_index(Node::kSternServo),
+    node_bit(Node::kAutopilot), 5, kEveryCycle, kSternServoStatusSignals, "Stern-plane servo feedback"};
+
+inline constexpr std::array<SignalDefinition, 3> kSternServoCommandSignals{{
+    {"angle_command", 0, 16, true, 0.0001, 0, -0.6, 0.6, "rad", SignalRole::kData, "Commanded stern-plane angle"},
+    {"alive_counter", 16, 4, false, 1, 0, 0, 15, "", SignalRole::kAliveCounter, "+1 per frame, mod 16"},
+    {"crc", 24, 8, false, 1, 0, 0, 255, "", SignalRole::kCrc, "CRC-8 SAE J1850 over COB-ID (LE, 2 bytes) + bytes 0..dlc-2"},
+}};
+inline constexpr MessageDefinition kSternServoCommand{
+    "STERN_SERVO_COMMAND", FunctionCode::kRpdo1, node_id(Node::kSternServo), node_index(Node::kAutopilot),
+    node_bit(Node::kSternServo), 4, kEveryCycle, kSternServoCommandSignals, "Stern-plane angle command"};
+
+inline constexpr std::array<SignalDefinition, 3> kThrusterStatusSignals{{
+    {"speed", 0, 16, true, 1, 0, -3000, 3000, "rpm", SignalRole::kData, "Measured shaft speed"},
+    {"current", 16, 16, false, 0.01, 0, 0, 100, "A", SignalRole::kData, "Motor current"},
+    {"status", 32, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "bit0 invalid, bit1 degraded"},
+}};
+inline constexpr MessageDefinition kThrusterStatus{
+    "THRUSTER_STATUS", FunctionCode::kTpdo1, node_id(Node::kThruster), node_index(Node::kThruster),
+    node_bit(Node::kAutopilot), 5, kEveryCycle, kThrusterStatusSignals, "Thruster feedback"};
+
+inline constexpr std::array<SignalDefinition, 3> kThrusterCommandSignals{{
+    {"speed_command", 0, 16, true, 1, 0, -3000, 3000, "rpm", SignalRole::kData, "Commanded shaft speed"},
+    {"alive_counter", 16, 4, false, 1, 0, 0, 15, "", SignalRole::kAliveCounter, "+1 per frame, mod 16"},
+    {"crc", 24, 8, false, 1, 0, 0, 255, "", SignalRole::kCrc, "CRC-8 SAE J1850 over COB-ID (LE, 2 bytes) + bytes 0..dlc-2"},
+}};
+inline constexpr MessageDefinition kThrusterCommand{
+    "THRUSTER_COMMAND", FunctionCode::kRpdo1, node_id(Node::kThruster), node_index(Node::kAutopilot),
+    node_bit(Node::kThruster), 4, kEveryCycle, kThrusterCommandSignals, "Thruster speed command"};
+
+// ---- mission computer -> autopilot (RPDO1/RPDO2 of the autopilot) -------------------------------
+inline constexpr std::array<SignalDefinition, 5> kMissionSetpointSignals{{
+    {"depth_setpoint", 0, 16, false, 0.01, 0, 0, 655.35, "m", SignalRole::kData, "Depth set point, positive down"},
+    {"altitude_setpoint", 16, 16, false, 0.01, 0, 0, 200, "m", SignalRole::kData, "Altitude set point over the seabed"},
+    {"speed_setpoint", 32, 8, false, 0.02, 0, 0, 5, "m/s", SignalRole::kData, "Forward speed set point"},
+    {"alive_counter", 40, 4, false, 1, 0, 0, 15, "", SignalRole::kAliveCounter, "+1 per frame, mod 16"},
+    {"crc", 48, 8, false, 1, 0, 0, 255, "", SignalRole::kCrc, "CRC-8 SAE J1850 over COB-ID (LE, 2 bytes) + bytes 0..dlc-2"},
+}};
+inline constexpr MessageDefinition kMissionSetpoint{
+    "MISSION_SETPOINT", FunctionCode::kRpdo1, node_id(Node::kAutopilot), node_index(Node::kMissionComputer),
+    node_bit(Node::kAutopilot), 7, fixed_hz(10), kMissionSetpointSignals, "Set points from the mission computer"};
+
+inline constexpr std::array<SignalDefinition, 4> kMissionModeSignals{{
+    {"mode_request", 0, 4, false, 1, 0, 0, 5, "", SignalRole::kData, "Requested mode (same numbering as AUTOPILOT_STATUS.mode)"},
+    {"pitch_setpoint", 8, 16, true, 0.0001, 0, -0.7, 0.7, "rad", SignalRole::kData, "Pitch set point for pitch mode"},
+    {"alive_counter", 24, 4, false, 1, 0, 0, 15, "", SignalRole::kAliveCounter, "+1 per frame, mod 16"},
+    {"crc", 32, 8, false, 1, 0, 0, 255, "", SignalRole::kCrc, "CRC-8 SAE J1850 over COB-ID (LE, 2 bytes) + bytes 0..dlc-2"},
+}};
+inline constexpr std::array<ValueName, 6> kModeRequestValues{{
+    {"mode_request", 0, "idle"}, {"mode_request", 1, "depth"}, {"mode_request", 2, "altitude"},
+    {"mode_request", 3, "pitch"}, {"mode_request", 4, "surface"}, {"mode_request", 5, "failsafe"},
+}};
+inline constexpr MessageDefinition kMissionMode{
+    "MISSION_MODE", FunctionCode::kRpdo2, node_id(Node::kAutopilot), node_index(Node::kMissionComputer),
+    node_bit(Node::kAutopilot), 5, fixed_hz(10), kMissionModeSignals, "Mode request from the mission computer",
+    kModeRequestValues};
+
+// ---- every node: heartbeat (1 Hz) and emergency (on event) ---------------------------------------
+inline constexpr std::array<SignalDefinition, 1> kHeartbeatSignals{{
+    {"nmt_state", 0, 8, false, 1, 0, 0, 127, "", SignalRole::kData, "CiA 301 NMT state"},
+}};
+inline constexpr std::array<ValueName, 4> kHeartbeatValues{{
+    {"nmt_state", 0, "boot_up"}, {"nmt_state", 4, "stopped"}, {"nmt_state", 5, "operational"},
+    {"nmt_state", 127, "pre_operational"},
+}};
+inline constexpr std::array<SignalDefinition, 3> kEmcySignals{{
+    {"error_code", 0, 16, false, 1, 0, 0, 65535, "", SignalRole::kData, "CiA 301 emergency error code (0 = reset)"},
+    {"error_register", 16, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "CiA 301 object 0x1001"},
+    {"vendor_data", 24, 40, false, 1, 0, 0, 1099511627775.0, "", SignalRole::kData, "Device specific"},
+}};
+
+namespace detail {
+constexpr std::uint32_t heartbeat_receivers(Node n) {
+  return n == Node::kAutopilot ? node_bit(Node::kMissionComputer) : node_bit(Node::kAutopilot);
+}
+constexpr MessageDefinition heartbeat(std::string_view name, Node n) {
+  return {name, FunctionCode::kHeartbeat, node_id(n), node_index(n), heartbeat_receivers(n), 1, fixed_hz(1),
+          kHeartbeatSignals, "NMT heartbeat", kHeartbeatValues};
+}
+constexpr MessageDefinition emcy(std::string_view name, Node n) {
+  return {name, FunctionCode::kEmcy, node_id(n), node_index(n), heartbeat_receivers(n), 8, kOnEvent,
+          kEmcySignals, "Emergency"};
+}
+}  // namespace detail
+
+inline constexpr std::array<MessageDefinition, kNodes.size()> kHeartbeats{{
+    detail::heartbeat("HEARTBEAT_AUTOPILOT", Node::kAutopilot),
+    detail::heartbeat("HEARTBEAT_PRESSURE_SENSOR", Node::kPressureSensor),
+    detail::heartbeat("HEARTBEAT_ATTITUDE_SENSOR", Node::kAttitudeSensor),
+    detail::heartbeat("HEARTBEAT_STERN_SERVO", Node::kSternServo),
+    detail::heartbeat("HEARTBEAT_THRUSTER", Node::kThruster),
+    detail::heartbeat("HEARTBEAT_ECHO_SOUNDER_FWD", Node::kEchoSounderForward),
+    detail::heartbeat("HEARTBEAT_ECHO_SOUNDER_AFT", Node::kEchoSounderAft),
+    detail::heartbeat("HEARTBEAT_MISSION_COMPUTER", Node::kMissionComputer),
+}};
+inline constexpr std::array<MessageDefinition, kNodes.size()> kEmergencies{{
+    detail::emcy("EMCY_AUTOPILOT", Node::kAutopilot),
+    detail::emcy("EMCY_PRESSURE_SENSOR", Node::kPressureSensor),
+    detail::emcy("EMCY_ATTITUDE_SENSOR", Node::kAttitudeSensor),
+    detail::emcy("EMCY_STERN_SERVO", Node::kSternServo),
+    detail::emcy("EMCY_THRUSTER", Node::kThruster),
+    detail::emcy("EMCY_ECHO_SOUNDER_FWD", Node::kEchoSounderForward),
+    detail::emcy("EMCY_ECHO_SOUNDER_AFT", Node::kEchoSounderAft),
+    detail::emcy("EMCY_MISSION_COMPUTER", Node::kMissionComputer),
+}};
+
+// Every frame on the bus, in COB-ID order within each group; the DBC and the bus load iterate this.
+inline constexpr std::array<const MessageDefinition*, 13 + 2 * kNodes.size()> kMessageSet{{
+    &kNmt, &kSync, &kAutopilotStatus, &kPressure, &kAttitude, &kSternServoStatus, &kThrusterStatus,
+    &kEchoSounderForward, &kEchoSounderAft, &kMissionSetpoint, &kSternServoCommand, &kThrusterCommand,
+    &kMissionMode,
+    &kHeartbeats[0], &kHeartbeats[1], &kHeartbeats[2], &kHeartbeats[3],
+    &kHeartbeats[4], &kHeartbeats[5], &kHeartbeats[6], &kHeartbeats[7],
+    &kEmergencies[0], &kEmergencies[1], &kEmergencies[2], &kEmergencies[3],
+    &kEmergencies[4], &kEmergencies[5], &kEmergencies[6], &kEmergencies[7],
+}};
+
+[[nodiscard]] constexpr const MessageDefinition* find_message(std::uint32_t cob_id) noexcept {
+  for (const auto* m : kMessageSet) {
+    if (m->cob_id() == cob_id) return m;
+  }
+  return nullptr;
+}
+
+}  // namespace divepilot::hal::can

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "divepilot/hal/can_frame.hpp"
+#include "divepilot/hal/drivers/attitude_sensor.hpp"
+#include "divepilot/hal/drivers/echo_sounder.hpp"
+#include "divepilot/hal/drivers/mission_link.hpp"
+#include "divepilot/hal/drivers/pressure_sensor.hpp"
+#include "divepilot/hal/drivers/stern_plane_servo.hpp"
+#include "divepilot/hal/drivers/sync_producer.hpp"
+#include "divepilot/hal/drivers/thruster.hpp"
+
+namespace divepilot::hal::drivers {
+
+// Every driver the autopilot node owns, with what the cycle needs around them:
+//   filters()            the ids to open the CAN port with (kernel filters on SocketCAN);
+//   begin_cycle()        after sending SYNC;
+//   handle(frame)        for each received frame until cycle_complete() or the deadline;
+//   missing_this_cycle() which per-cycle frames did not come (a bit per Device), for the fault log.
+class AutopilotDevices {
+ public:
+  enum class Device : std::uint8_t { kPressure, kAttitude, kSternServo, kThruster, kEchoForward, kEchoAft, kCount };
+  static constexpr std::uint32_t kAllDevices = (1U << static_cast<unsigned>(Device::kCount)) - 1U;
+  static constexpr std::size_t kFilterCount = 8;
+
+  [[nodiscard]] static constexpr std::array<CanFilter, kFilterCount> filters() noexcept {
+    return {PressureSensorDriver::filter(),
+            AttitudeSensorDriver::filter(),
+            SternPlaneServoDriver::filter(),
+            ThrusterDriver::filter(),
+            ForwardEchoSounderDriver::filter(),
+            AftEchoSounderDriver::filter(),
+            FrameReceiver<MissionSetpoints, can::kMissionSetpoint>::filter(),
+            FrameReceiver<MissionModeRequest, can::kMissionMode>::filter()};
+  }
+
+  void begin_cycle() noexcept { arrived_ = 0; }
+
+  // A rejected frame still counts as arrived (the device answered; the reading stays old and the
+  // driver's counters say why), so a bad frame does not make the cycle wait for the deadline.
+  FrameStatus handle(const CanFrame& frame) noexcept;
+
+  [[nodiscard]] bool cycle_complete() const noexcept { return arrived_ == kAllDevices; }
+  [[nodiscard]] std::uint32_t missing_this_cycle() const noexcept { return kAllDevices & ~arrived_; }
+  [[nodiscard]] std::uint32_t unknown_frames() const noexcept { return unknown_frames_; }
+
+  PressureSensorDriver pressure{};
+  AttitudeSensorDriver attitude{};
+  SternPlaneServoDriver stern_servo{};
+  ThrusterDriver thruster{};
+  ForwardEchoSounderDriver echo_forward{};
+  AftEchoSounderDriver echo_aft{};
+  MissionLinkDriver mission{};
+  SyncProducer sync{};
+
+ private:
+  void mark(Device d) noexcept { arrived_ |= 1U << static_cast<unsigned>(d); }
+
+  std::uint32_t arrived_{0};
+  std::uint32_t unknown_frames_{0};
+};
+
+}  // namespace divepilot::hal::drivers

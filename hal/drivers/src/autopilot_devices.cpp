@@ -1,0 +1,36 @@
+#include "divepilot/hal/drivers/autopilot_devices.hpp"
+
+namespace divepilot::hal::drivers {
+
+FrameStatus AutopilotDevices::handle(const CanFrame& frame) noexcept {
+  FrameStatus s = pressure.handle(frame);
+  if (s != FrameStatus::kNotMine) {
+    mark(Device::kPressure);
+    return s;
+  }
+  if ((s = attitude.handle(frame)) != FrameStatus::kNotMine) {
+    mark(Device::kAttitude);
+    return s;
+  }
+  if ((s = stern_servo.handle(frame)) != FrameStatus::kNotMine) {
+    mark(Device::kSternServo);
+    return s;
+  }
+  if ((s = thruster.handle(frame)) != FrameStatus::kNotMine) {
+    mark(Device::kThruster);
+    return s;
+  }
+  if ((s = echo_forward.handle(frame)) != FrameStatus::kNotMine) {
+    mark(Device::kEchoForward);
+    return s;
+  }
+  if ((s = echo_aft.handle(frame)) != FrameStatus::kNotMine) {
+    mark(Device::kEchoAft);
+    return s;
+  }
+  if ((s = mission.handle(frame)) != FrameStatus::kNotMine) return s;
+  ++unknown_frames_;
+  return FrameStatus::kNotMine;
+}
+
+}  // namespace divepilot::hal::drivers

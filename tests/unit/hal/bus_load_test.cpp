@@ -1,0 +1,36 @@
+#include "divepilot/hal/can/bus_load.hpp"
+#include "divepilot/hal/can/message_set.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace divepilot::hal::can;
+
+TEST_GROUP(BusLoad){};
+
+// Davis et al. (2007): 11-bit frame, worst case stuffing: 8 bytes -> 135 bits, 0 bytes -> 55 bits.
+TEST(BusLoad, WorstCaseFrameLengths) {
+  UNSIGNED_LONGS_EQUAL(55, worst_case_frame_bits(0));
+  UNSIGNED_LONGS_EQUAL(65, worst_case_frame_bits(1));
+  UNSIGNED_LONGS_EQUAL(75, worst_case_frame_bits(2));
+  UNSIGNED_LONGS_EQUAL(135, worst_case_frame_bits(8));
+}
+
+// The total is the sum of what each periodic frame contributes, recomputed here by hand from the
+// table's layout: 9 frames every cycle (SYNC 1 B, status 8, pressure 7, attitude 7, servo 5+4,
+// thruster 5+4, two sounders 4+4 ... ) and the 10 Hz and 1 Hz frames.
+TEST(BusLoad, TotalAt500kbitAnd50HzMatchesAHandCount) {
+  const double per_cycle_bits = 65 + 135 + 125 + 125 + 105 + 95 + 105 + 95 + 95 + 95;  // 10 frames
+  const double fixed_bits = 10 * 125 /*setpoint 7 B*/ + 10 * 105 /*mode 5 B*/ + 8 * 65 /*heartbeats*/;
+  const BusLoad load = message_set_bus_load(500'000, 50);
+  DOUBLES_EQUAL(50 * per_cycle_bits + fixed_bits, load.bits_per_second, 1e-9);
+  DOUBLES_EQUAL(load.bits_per_second / 500'000, load.utilisation, 1e-12);
+  DOUBLES_EQUAL(50 * 10 + 10 + 10 + 8, load.frames_per_second, 1e-9);
+  CHECK(load.utilisation < 0.15);  // the budget: well under a third of the bus, room for retries
+}
+
+TEST(BusLoad, ScalesWithTheCycleRate) {
+  const BusLoad a = message_set_bus_load(500'000, 50);
+  const BusLoad b = message_set_bus_load(500'000, 100);
+  CHECK(b.bits_per_second > a.bits_per_second);
+  DOUBLES_EQUAL(a.utilisation * 2, message_set_bus_load(250'000, 50).utilisation, 1e-12);
+}
