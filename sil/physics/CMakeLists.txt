@@ -1,0 +1,26 @@
+# divepilot_sim_physics: the simulated world (vehicle models, actuators, environment, sensors,
+# integrator, scenario loading). Host only; includes are "physics/<file>.hpp".
+add_library(divepilot_sim_physics STATIC
+  linear_vehicle.cpp
+  current.cpp
+  linearise.cpp
+  open_loop.cpp
+  scenario_loader.cpp
+  simulation.cpp
+  stern_plane_servo.cpp
+  thruster.cpp
+  remus100_vehicle.cpp
+  seabed.cpp
+  sensor_channel.cpp
+  toml_reader.cpp
+  vehicle_file.cpp
+  vehicle_model.cpp
+  waves.cpp
+)
+target_include_directories(divepilot_sim_physics PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(divepilot_sim_physics PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus)
+divepilot_warnings(divepilot_sim_physics)
+# The wave strip integral is complex arithmetic in the inner loop; without this GCC calls
+# __muldc3 for every complex product (to rescue inf·0 cases that cannot occur with finite wave
+# data), which was half the cost of a 30-component wave step.
+set_source_files_properties(waves.cpp PROPERTIES COMPILE_OPTIONS "-fcx-limited-range")

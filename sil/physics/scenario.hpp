@@ -1,0 +1,66 @@
+#pragma once
+// A scenario: which vehicle (and how the truth is perturbed), actuators, environment, sensors,
+// initial state, duration, seed and the mission the autopilot will fly. Loaded from TOML with
+// every key and range checked (scenario_loader.cpp).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "physics/current.hpp"
+#include "physics/seabed.hpp"
+#include "physics/sensor_suite.hpp"
+#include "physics/stern_plane_servo.hpp"
+#include "physics/thruster.hpp"
+#include "physics/vehicle_file.hpp"
+#include "physics/vehicle_state.hpp"
+#include "physics/waves.hpp"
+
+namespace divepilot::sil {
+
+// A set point change at t_s; absent fields keep their previous value.
+struct MissionSetpoint {
+  double t_s = 0.0;
+  std::optional<double> depth_m;
+  std::optional<double> altitude_m;
+  std::optional<double> pitch_rad;
+  std::optional<double> speed_m_s;
+  std::optional<double> rpm;
+};
+
+struct Scenario {
+  std::string file;
+  std::string name;
+  double duration_s = 60.0;
+  double control_rate_hz = 50.0;
+  int substeps = 4;
+  std::uint64_t seed = 1;
+
+  VehicleDescription nominal_vehicle;  // as in the vehicle file (what a designer linearises)
+  Perturbation perturbation;
+  VehicleDescription vehicle;          // the perturbed truth the simulator flies
+
+  SternPlaneServoConfig servo;
+  ThrusterConfig thruster;
+
+  StateVector initial_state = StateVector::Zero();
+  double initial_plane_rad = 0.0;
+  double initial_rpm = 0.0;
+
+  WaveConfig waves;
+  CurrentConfig current;
+  Seabed seabed;
+  SensorSuiteConfig sensors;
+
+  std::vector<MissionSetpoint> mission;
+};
+
+// Throws ConfigError with file:line, key, value and the allowed range on any problem. Relative
+// paths inside (vehicle file, seabed CSV) are taken relative to the scenario file's folder.
+[[nodiscard]] Scenario load_scenario(const std::string& path);
+
+// Independent, reproducible seeds for each random consumer (splitmix64 of seed and stream id).
+[[nodiscard]] std::uint64_t derived_seed(std::uint64_t seed, std::uint64_t stream) noexcept;
+
+}  // namespace divepilot::sil

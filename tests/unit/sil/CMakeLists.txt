@@ -1,0 +1,22 @@
+# Unit tests of the simulated world (sil/physics): physics figures a reader can check by hand.
+divepilot_add_cpputest(test_sil_physics
+  SOURCES
+    remus100_trim_test.cpp
+    remus100_hydrostatics_test.cpp
+    remus100_energy_test.cpp
+    linearise_test.cpp
+    actuators_test.cpp
+    scenario_loader_test.cpp
+    linear_vehicle_test.cpp
+    sensors_test.cpp
+    seabed_test.cpp
+    current_test.cpp
+    waves_test.cpp
+    open_loop_test.cpp
+    open_loop_mode_test.cpp
+    simulation_allocation_test.cpp
+  LIBRARIES divepilot_sim_physics divepilot_sim_app
+  LABELS unit)
+target_compile_definitions(test_sil_physics PRIVATE
+  DIVEPILOT_SIL_DIR="${CMAKE_SOURCE_DIR}/sil"
+  DIVEPILOT_SHARED_DIR="${DIVEPILOT_SHARED_DIR}")
