@@ -1,4 +1,4 @@
-foreach(part core model control guidance safety autopilot app hal sil)
+foreach(part core model control config alloc guidance safety autopilot app hal sil)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
     if(part STREQUAL "sil" AND NOT DIVEPILOT_HOST_TOOLS)
       continue()

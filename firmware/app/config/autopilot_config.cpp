@@ -1,0 +1,249 @@
+#include "app/config/autopilot_config.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <fstream>
+#include <sstream>
+#include <string_view>
+
+#include <toml++/toml.h>
+
+#include "model/arx_model.hpp"
+
+namespace divepilot::app::config {
+
+namespace {
+
+struct Reader {
+  const toml::table& root;
+  std::string source;
+  std::string error;
+
+  [[nodiscard]] bool failed() const { return !error.empty(); }
+
+  void fail(std::string_view key, const std::string& what, std::string_view accepted) {
+    if (failed()) return;
+    error = source + ":" + std::string(key) + ": " + what + " (accepted: " + std::string(accepted) + ")";
+  }
+
+  // A number (integer or float) at a dotted path; absent keeps `value`.
+  void number(std::string_view key, double& value, double lo, double hi, std::string_view accepted) {
+    const toml::node_view<const toml::node> node = root.at_path(key);
+    if (!node) return;
+    const std::optional<double> v = node.value<double>();
+    if (!v) {
+      fail(key, "not a number", accepted);
+      return;
+    }
+    if (!std::isfinite(*v) || *v < lo || *v > hi) {
+      std::ostringstream os;
+      os << "value " << *v << " out of range";
+      fail(key, os.str(), accepted);
+      return;
+    }
+    value = *v;
+  }
+
+  // An array of exactly N numbers, each in [lo, hi].
+  template <int N, class Vec>
+  void numbers(std::string_view key, Vec& value, double lo, double hi, std::string_view accepted) {
+    const toml::node_view<const toml::node> node = root.at_path(key);
+    if (!node) return;
+    const toml::array* arr = node.as_array();
+    if (arr == nullptr || arr->size() != static_cast<std::size_t>(N)) {
+      fail(key, "not an array of " + std::to_string(N) + " numbers", accepted);
+      return;
+    }
+    Vec v = value;
+    for (int i = 0; i < N; ++i) {
+      const auto x = arr->get(static_cast<std::size_t>(i))->value<double>();
+      if (!x || !std::isfinite(*x) || *x < lo || *x > hi) {
+        fail(key, "entry " + std::to_string(i) + " not a number in range", accepted);
+        return;
+      }
+      v(i) = *x;
+    }
+    value = v;
+  }
+
+  void integer(std::string_view key, int& value, int lo, int hi, std::string_view accepted) {
+    const toml::node_view<const toml::node> node = root.at_path(key);
+    if (!node) return;
+    const std::optional<std::int64_t> v = node.value<std::int64_t>();
+    if (!v || *v < lo || *v > hi) {
+      fail(key, v ? "value " + std::to_string(*v) + " out of range" : std::string("not an integer"), accepted);
+      return;
+    }
+    value = static_cast<int>(*v);
+  }
+
+  // Poles: an array of 3 entries, each a number or a [re, im] pair.
+  void poles(std::string_view key, core::Poles<3>& value) {
+    const toml::node_view<const toml::node> node = root.at_path(key);
+    if (!node) return;
+    constexpr std::string_view accepted = "array of 3 poles in 1/s, each a number or [re, im]";
+    const toml::array* arr = node.as_array();
+    if (arr == nullptr || arr->size() != 3) {
+      fail(key, "not an array of 3", accepted);
+      return;
+    }
+    core::Poles<3> p{};
+    for (std::size_t i = 0; i < 3; ++i) {
+      const toml::node& e = *arr->get(i);
+      if (const auto x = e.value<double>()) {
+        p[i] = *x;
+      } else if (const toml::array* pair = e.as_array(); pair != nullptr && pair->size() == 2 &&
+                                                        pair->get(0)->value<double>() &&
+                                                        pair->get(1)->value<double>()) {
+        p[i] = {*pair->get(0)->value<double>(), *pair->get(1)->value<double>()};
+      } else {
+        fail(key, "entry " + std::to_string(i) + " is neither a number nor [re, im]", accepted);
+        return;
+      }
+      if (!std::isfinite(p[i].real()) || !std::isfinite(p[i].imag())) {
+        fail(key, "entry " + std::to_string(i) + " is not finite", accepted);
+        return;
+      }
+    }
+    value = p;
+  }
+};
+
+}  // namespace
+
+LoadResult parse_autopilot_config(const std::string& toml_text, const std::string& source_name,
+                                  AutopilotConfig& out) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, source_name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << source_name << ":" << e.source().begin.line << ": TOML syntax error: " << e.description();
+    return {false, os.str()};
+  }
+  AutopilotConfig c = out;
+  Reader r{root, source_name, {}};
+  constexpr double kBig = 1e6;
+  r.number("cycle.period_s", c.cycle_period_s, 1e-4, 1.0, "0.0001 .. 1 s");
+  r.number("vehicle.linear_model.a1_per_s", c.model.a1, -kBig, kBig, "finite, 1/s");
+  r.number("vehicle.linear_model.a2_per_s2", c.model.a2, -kBig, kBig, "finite, 1/s^2");
+  r.number("vehicle.linear_model.b_per_s2_rad", c.model.b, -kBig, kBig, "finite, non-zero, 1/(s^2 rad)");
+  if (!r.failed() && c.model.b == 0.0) {
+    r.fail("vehicle.linear_model.b_per_s2_rad", "value 0: the plane has no effect",
+           "finite, non-zero, 1/(s^2 rad)");
+  }
+  r.number("vehicle.linear_model.u0_length_per_s", c.model.u0, 1e-3, 1e3, "0.001 .. 1000 length unit/s");
+  r.poles("smc.poles_per_s", c.smc_poles);
+  r.number("smc.kn_rad", c.smc.kn, 0.0, 100.0, "0 .. 100 rad");
+  r.number("smc.phi", c.smc.phi, 0.0, kBig, ">= 0 (0: pure sign)");
+  r.number("smc.plane_limit_rad", c.smc.plane_limit_rad, 0.0, 1.6, "0 .. 1.6 rad");
+  if (const auto src = root.at_path("smc.state_source"); src) {
+    const auto v = src.value<std::string>();
+    if (v && *v == "measured") {
+      c.state_source = StateSource::measured;
+    } else if (v && *v == "observed") {
+      c.state_source = StateSource::observed;
+    } else {
+      r.fail("smc.state_source", "value " + (v ? ("\"" + *v + "\"") : std::string("non-string")),
+             "\"measured\" or \"observed\"");
+    }
+  }
+  r.poles("observer.poles_per_s", c.observer_poles);
+  if (const auto m = root.at_path("observer.measured"); m) {
+    const toml::array* arr = m.as_array();
+    control::MeasuredChannels ch = c.measured;
+    ch.pitch_rate = ch.pitch = ch.depth = false;
+    constexpr std::string_view accepted = "array of \"q\", \"theta\", \"z\"";
+    if (arr == nullptr || arr->empty()) {
+      r.fail("observer.measured", "not a non-empty array", accepted);
+    } else {
+      for (const toml::node& e : *arr) {
+        const auto name = e.value<std::string>();
+        if (name && *name == "q") {
+          ch.pitch_rate = true;
+        } else if (name && *name == "theta") {
+          ch.pitch = true;
+        } else if (name && *name == "z") {
+          ch.depth = true;
+        } else {
+          r.fail("observer.measured", "entry " + (name ? ("\"" + *name + "\"") : std::string("non-string")),
+                 accepted);
+        }
+      }
+    }
+    c.measured = ch;
+  }
+  r.number("observer.weight_q", c.measured.weights(0), 0.0, kBig, ">= 0");
+  r.number("observer.weight_theta", c.measured.weights(1), 0.0, kBig, ">= 0");
+  r.number("observer.weight_z", c.measured.weights(2), 0.0, kBig, ">= 0");
+  r.poles("adaptive_smc.poles_per_s", c.adaptive_poles);
+  r.number("adaptive_smc.kn_rad", c.adaptive.kn, 0.0, 100.0, "0 .. 100 rad");
+  r.number("adaptive_smc.phi", c.adaptive.phi, 0.0, kBig, ">= 0");
+  r.number("adaptive_smc.mu", c.adaptive.mu, 0.0, kBig, ">= 0");
+  r.number("adaptive_smc.alpha_per_s", c.adaptive.alpha, 0.0, kBig, ">= 0, 1/s");
+  r.numbers<3>("adaptive_smc.k_lower", c.adaptive.k_lower, -kBig, kBig, "array of 3 numbers [q, theta, z]");
+  r.numbers<3>("adaptive_smc.k_upper", c.adaptive.k_upper, -kBig, kBig, "array of 3 numbers, >= k_lower");
+  if (!r.failed() && (c.adaptive.k_upper.array() < c.adaptive.k_lower.array()).any()) {
+    r.fail("adaptive_smc.k_upper", "below k_lower", "k_upper >= k_lower per entry");
+  }
+  c.adaptive.plane_limit_rad = c.smc.plane_limit_rad;
+  auto& id = c.identification;
+  r.integer("identification.decimation", id.decimation, 1, 10000, "1 .. 10000 cycles");
+  r.number("identification.forgetting", id.rls.forgetting, 0.5, 1.0, "0.5 .. 1");
+  r.number("identification.initial_covariance", id.rls.initial_covariance, 1e-12, 1e15, "1e-12 .. 1e15");
+  r.number("identification.trace_ceiling", id.rls.trace_ceiling, 1e-12, 1e16, "1e-12 .. 1e16");
+  r.number("identification.excitation_forgetting", id.rls.excitation_forgetting, 0.0, 0.999999, "0 .. 0.999999");
+  r.number("identification.excitation_threshold", id.rls.excitation_threshold, 0.0, kBig, ">= 0");
+  r.numbers<4>("identification.arx_lower", id.rls.lower, -kBig, kBig, "array of 4 numbers [a1, a2, b1, b2]");
+  r.numbers<4>("identification.arx_upper", id.rls.upper, -kBig, kBig, "array of 4 numbers, >= arx_lower");
+  r.integer("identification.min_samples", id.min_samples, 0, 100000000, "0 .. 1e8");
+  double residual_rms = std::sqrt(id.residual_ms_max);
+  r.number("identification.residual_rms_max_rad_per_s", residual_rms, 0.0, 10.0, "0 .. 10 rad/s");
+  id.residual_ms_max = residual_rms * residual_rms;
+  Eigen::Vector2d range_a1(id.continuous_lower.a1, id.continuous_upper.a1);
+  Eigen::Vector2d range_a2(id.continuous_lower.a2, id.continuous_upper.a2);
+  Eigen::Vector2d range_b(id.continuous_lower.b, id.continuous_upper.b);
+  r.numbers<2>("identification.a1_range_per_s", range_a1, -kBig, kBig, "[lo, hi], 1/s");
+  r.numbers<2>("identification.a2_range_per_s2", range_a2, -kBig, kBig, "[lo, hi], 1/s^2");
+  r.numbers<2>("identification.b_range_per_s2_rad", range_b, -kBig, kBig, "[lo, hi], 1/(s^2 rad)");
+  id.continuous_lower.a1 = range_a1(0);
+  id.continuous_upper.a1 = range_a1(1);
+  id.continuous_lower.a2 = range_a2(0);
+  id.continuous_upper.a2 = range_a2(1);
+  id.continuous_lower.b = range_b(0);
+  id.continuous_upper.b = range_b(1);
+  id.period_s = c.cycle_period_s;
+  id.u0 = c.model.u0;
+  id.poles = c.smc_poles;
+  // RLS starts from the design model's ZOH equivalent at the identification period.
+  if (!r.failed() && !model::continuous_to_arx(c.model, id.period_s * id.decimation, id.initial).ok()) {
+    r.fail("vehicle.linear_model", "has no ARX equivalent at the identification period", "finite model");
+  }
+  r.number("actuators.stern_plane.limit_rad", c.stern_plane.limit_rad, 0.0, 1.6, "0 .. 1.6 rad");
+  r.number("actuators.stern_plane.rate_limit_rad_per_s", c.stern_plane.rate_limit_rad_per_s, 0.0, 100.0,
+           "0 .. 100 rad/s (0: no rate limit)");
+  r.number("actuators.stern_plane.time_constant_s", c.stern_plane.time_constant_s, 0.0, 10.0, "0 .. 10 s");
+  r.number("actuators.stern_plane.gain", c.stern_plane.gain, 0.0, 10.0, "0 .. 10");
+  r.number("actuators.stern_plane.deadband_rad", c.stern_plane.deadband_rad, 0.0, 0.2, "0 .. 0.2 rad");
+  r.number("actuators.thruster.time_constant_s", c.thruster.time_constant_s, 0.0, 60.0, "0 .. 60 s");
+  r.number("actuators.thruster.gain", c.thruster.gain, 0.0, 10.0, "0 .. 10");
+  r.number("actuators.thruster.rpm_min", c.thruster.rpm_min, -1e5, 1e5, "-1e5 .. 1e5 rpm");
+  r.number("actuators.thruster.rpm_max", c.thruster.rpm_max, -1e5, 1e5, "-1e5 .. 1e5 rpm, > rpm_min");
+  if (!r.failed() && !(c.thruster.rpm_max > c.thruster.rpm_min)) {
+    r.fail("actuators.thruster.rpm_max", "not above rpm_min", "> actuators.thruster.rpm_min");
+  }
+  if (r.failed()) return {false, r.error};
+  out = c;
+  return {};
+}
+
+LoadResult load_autopilot_config(const std::string& path, AutopilotConfig& out) {
+  std::ifstream in(path);
+  if (!in) return {false, path + ": cannot open file"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_autopilot_config(text.str(), path, out);
+}
+
+}  // namespace divepilot::app::config

@@ -1,0 +1,41 @@
+#pragma once
+// Sliding-mode dive-plane law of seed 1, eq. 11 with the boundary layer of eq. 42:
+//   delta = -(s^T b)^-1 (s^T A x + eta^2 satsgn(sigma / phi)),  sigma = s^T x,
+// written with kn = eta^2 / |s^T b| as  delta = -k x - sign(s^T b) kn satsgn(sigma / phi),
+// which for s^T b < 0 is seed 1's eq. 40 (+kn satsgn). The plane angle is then limited.
+
+#include "control/smc/sliding_mode_design.hpp"
+
+namespace divepilot::control {
+
+struct SlidingModeGains {
+  double kn{4.0};                // switching gain, rad (seed 1 eq. 41)
+  double phi{0.4};               // boundary-layer width, units of sigma
+  double plane_limit_rad{0.4};   // |delta| limit
+};
+
+class SlidingModeController {
+ public:
+  SlidingModeController(const SlidingModeDesign& design, const SlidingModeGains& gains) noexcept;
+
+  /// Swap in a new surface and gain (on-line re-design); takes effect at the next step.
+  void set_design(const SlidingModeDesign& design) noexcept { design_ = design; }
+  [[nodiscard]] const SlidingModeDesign& design() const noexcept { return design_; }
+  [[nodiscard]] const SlidingModeGains& gains() const noexcept { return gains_; }
+
+  /// x = state error [q, theta - theta_d, z - z_d]. Non-finite x gives delta = 0 (plane neutral).
+  double step(const model::StateVector& x) noexcept;
+
+  [[nodiscard]] double sigma() const noexcept { return sigma_; }
+  [[nodiscard]] double unlimited_command() const noexcept { return raw_; }
+  [[nodiscard]] bool limited() const noexcept { return limited_; }
+
+ private:
+  SlidingModeDesign design_;
+  SlidingModeGains gains_;
+  double sigma_{0.0};
+  double raw_{0.0};
+  bool limited_{false};
+};
+
+}  // namespace divepilot::control

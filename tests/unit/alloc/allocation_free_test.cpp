@@ -1,0 +1,205 @@
+// Proof that the per-cycle code allocates nothing: 1e5 steps of each law, the observer, RLS,
+// the self-tuning SMC with its on-line re-design, the actuator models and the default pipeline,
+// with every malloc counted (allocation_counter) and Eigen's run-time malloc check armed.
+#include <cstdint>
+#include <cstdio>
+
+#include <Eigen/Core>
+
+#include "allocation_counter.hpp"
+#include "control/actuator_model/stern_plane_servo.hpp"
+#include "control/actuator_model/thruster_shaft.hpp"
+#include "control/adaptive_smc/adaptive_sliding_mode.hpp"
+#include "control/observer/luenberger_observer.hpp"
+#include "control/self_tuning/self_tuning_smc.hpp"
+#include "control/smc/sliding_mode_controller.hpp"
+#include "core/low_pass.hpp"
+#include "core/rate_limiter.hpp"
+#include "core/rls.hpp"
+#include "model/arx_model.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace divepilot;
+using namespace divepilot::control;
+namespace counter = divepilot::test::allocation_counter;
+
+namespace {
+constexpr int kSteps = 100000;
+const model::DivePlaneModel kNominal{0.7, 0.03, -0.035, 6.0};
+constexpr double kPeriod = 0.02;
+
+// Exact discrete plant (ZOH), so the plant itself costs nothing and allocates nothing.
+struct Plant {
+  model::StateMatrix ad;
+  model::StateVector bd;
+  model::StateVector x = model::StateVector::Zero();
+  void step(double delta) { x = ad * x + bd * delta; }
+};
+Plant make_plant() {
+  ObserverDesign od;
+  CHECK(design_observer(kNominal, MeasuredChannels{}, {-4.5, -4.75, -4.95}, kPeriod, od).ok());
+  return {od.ad, od.bd};
+}
+double prbs(std::uint32_t& state, int k) {
+  if (k % 250 == 0) state = state * 1664525u + 1013904223u;
+  return (state >> 31) ? 0.1 : -0.1;
+}
+
+void arm() {
+#ifdef EIGEN_RUNTIME_NO_MALLOC
+  Eigen::internal::set_is_malloc_allowed(false);
+#endif
+  counter::start();
+}
+long disarm() {
+  const long n = counter::stop();
+#ifdef EIGEN_RUNTIME_NO_MALLOC
+  Eigen::internal::set_is_malloc_allowed(true);
+#endif
+  return n;
+}
+const model::StateVector kRef(0.0, 0.0, 100.0);
+}  // namespace
+
+TEST_GROUP(AllocationFree){};
+
+TEST(AllocationFree, CounterSeesAHeapAllocation) {
+  // The counter must be able to fail: one deliberate allocation is seen.
+  counter::start();
+  void* volatile p = std::malloc(64);
+  const long n = counter::stop();
+  std::free(p);
+  CHECK(n >= 1);
+  std::printf("\n  counting mechanism: %s", counter::mechanism());
+}
+
+TEST(AllocationFree, SlidingModeController) {
+  SlidingModeDesign d;
+  CHECK(design_sliding_mode(kNominal, {0.0, -0.25, -0.27}, d).ok());
+  SlidingModeController smc(d, {4.0, 0.4, 0.4});
+  Plant p = make_plant();
+  arm();
+  for (int k = 0; k < kSteps; ++k) p.step(smc.step(p.x - kRef));
+  LONGS_EQUAL(0, disarm());
+}
+
+TEST(AllocationFree, ObserverBasedSmc) {
+  SlidingModeDesign d;
+  CHECK(design_sliding_mode(kNominal, {0.0, -0.65, -0.69}, d).ok());
+  SlidingModeController smc(d, {5.0, 0.2, 0.4});
+  ObserverDesign od;
+  CHECK(design_observer(kNominal, MeasuredChannels{}, {-6.57, -6.85, -7.13}, kPeriod, od).ok());
+  LuenbergerObserver obs(od);
+  Plant p = make_plant();
+  double delta = 0.0;
+  arm();
+  for (int k = 0; k < kSteps; ++k) {
+    delta = smc.step(obs.update(model::StateVector(0.0, 0.0, p.x(2)), delta) - kRef);
+    p.step(delta);
+  }
+  LONGS_EQUAL(0, disarm());
+}
+
+TEST(AllocationFree, AdaptiveSmc) {
+  AdaptiveSmcDesign d;
+  CHECK(design_adaptive_smc(kNominal, {-0.5, -0.25, -0.27}, d).ok());
+  AdaptiveSmcGains g;
+  g.k_lower = d.k_nominal.array() - 10.0;
+  g.k_upper = d.k_nominal.array() + 10.0;
+  AdaptiveSlidingModeController asmc(d, g, kPeriod);
+  Plant p = make_plant();
+  arm();
+  for (int k = 0; k < kSteps; ++k) p.step(asmc.step(p.x - kRef));
+  LONGS_EQUAL(0, disarm());
+}
+
+TEST(AllocationFree, RlsLeastSquaresAndInstrumentalVariables) {
+  core::RlsConfig<4> cfg;
+  core::Rls<4> rls(cfg);
+  std::uint32_t s = 1;
+  arm();
+  for (int k = 0; k < kSteps; ++k) {
+    const core::Rls<4>::Vec phi(prbs(s, k), prbs(s, k + 3), 0.5, -0.2);
+    if (k % 2 == 0) {
+      rls.update(phi, 0.3);
+    } else {
+      rls.update_instrumental(phi, phi, 0.3);
+    }
+  }
+  LONGS_EQUAL(0, disarm());
+}
+
+TEST(AllocationFree, SelfTuningSmcWithOnlineRedesign) {
+  SlidingModeDesign d;
+  CHECK(design_sliding_mode(kNominal, {0.0, -0.25, -0.27}, d).ok());
+  SelfTuningConfig c;
+  c.rls.initial_covariance = 1e8;
+  c.rls.trace_ceiling = 1e9;
+  c.rls.forgetting = 0.999;
+  c.rls.excitation_forgetting = 0.99;
+  c.rls.excitation_threshold = 1e-9;
+  c.rls.lower = core::Rls<4>::Vec(0.0, -1.0, -1.0, -1.0);
+  c.rls.upper = core::Rls<4>::Vec(2.0, 0.0, 1.0, 1.0);
+  CHECK(model::continuous_to_arx(kNominal, kPeriod * c.decimation, c.initial).ok());
+  c.min_samples = 40;
+  c.residual_ms_max = 1e-6;
+  SelfTuningSmc st(d, {4.0, 0.4, 0.4}, c);
+  Plant p = make_plant();
+  std::uint32_t s = 7;
+  double delta = 0.0;
+  arm();
+  for (int k = 0; k < kSteps; ++k) {
+    // Control output replaced by a PRBS so the estimate is excited and trusted: the re-design
+    // path (conversion, pole placement, null vector) runs inside the counted window.
+    (void)st.step(p.x - kRef, p.x(0), delta);
+    delta = prbs(s, k);
+    p.step(delta);
+  }
+  const long n = disarm();
+  std::printf("\n  self-tuning re-designs inside the counted window: %d", st.redesigns());
+  CHECK(st.redesigns() > 100);
+  LONGS_EQUAL(0, n);
+}
+
+TEST(AllocationFree, ActuatorModelsAndFilters) {
+  SternPlaneServo servo({0.4, 0.35, 0.1, 1.0, 0.001}, kPeriod);
+  ThrusterShaft shaft({0.5, 1.0, 0.0, 1500.0}, kPeriod);
+  core::LowPass lp(0.3, kPeriod);
+  core::RateLimiter rl(0.5, kPeriod);
+  std::uint32_t s = 3;
+  double sink = 0.0;
+  arm();
+  for (int k = 0; k < kSteps; ++k) {
+    const double u = prbs(s, k);
+    sink += servo.step(u) + shaft.step(1000.0 * u) + lp.step(u) + rl.step(u);
+  }
+  LONGS_EQUAL(0, disarm());
+  CHECK(sink == sink);
+}
+
+TEST(AllocationFree, DefaultPipelineObserverRlsSmcActuator) {
+  // The default cycle: observer (depth + pitch channels) -> self-tuning SMC (RLS every cycle,
+  // SMC) -> stern-plane servo model whose predicted angle feeds observer and RLS next cycle.
+  SlidingModeDesign d;
+  CHECK(design_sliding_mode(kNominal, {0.0, -0.25, -0.27}, d).ok());
+  SelfTuningConfig c;
+  CHECK(model::continuous_to_arx(kNominal, kPeriod * c.decimation, c.initial).ok());
+  SelfTuningSmc st(d, {4.0, 0.4, 0.4}, c);
+  MeasuredChannels ch;
+  ch.pitch = true;
+  ObserverDesign od;
+  CHECK(design_observer(kNominal, ch, {-4.5, -4.75, -4.95}, kPeriod, od).ok());
+  LuenbergerObserver obs(od);
+  SternPlaneServo servo({0.4, 0.35, 0.1, 1.0, 0.0}, kPeriod);
+  Plant p = make_plant();
+  double applied = 0.0;
+  arm();
+  for (int k = 0; k < kSteps; ++k) {
+    const model::StateVector& xh = obs.update(p.x, applied);
+    const double cmd = st.step(xh - kRef, p.x(0), applied);
+    applied = servo.step(cmd);
+    p.step(applied);
+  }
+  LONGS_EQUAL(0, disarm());
+}

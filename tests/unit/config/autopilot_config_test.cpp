@@ -1,0 +1,82 @@
+#include <cmath>
+#include <string>
+
+#include "app/config/autopilot_config.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace divepilot::app::config;
+
+TEST_GROUP(AutopilotConfig){};
+
+TEST(AutopilotConfig, ExampleFileGivesSeedSectionVIValues) {
+  AutopilotConfig c;
+  const auto r = load_autopilot_config(DIVEPILOT_EXAMPLE_CONFIG, c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  DOUBLES_EQUAL(0.7, c.model.a1, 0.0);
+  DOUBLES_EQUAL(-0.035, c.model.b, 0.0);
+  DOUBLES_EQUAL(6.0, c.model.u0, 0.0);
+  DOUBLES_EQUAL(-0.27, c.smc_poles[2].real(), 0.0);
+  DOUBLES_EQUAL(0.4, c.smc.plane_limit_rad, 0.0);
+  CHECK(c.measured.depth && !c.measured.pitch_rate && !c.measured.pitch);
+  CHECK(c.state_source == StateSource::measured);
+}
+
+TEST(AutopilotConfig, ComplexPolesAndObservedSource) {
+  AutopilotConfig c;
+  const auto r = parse_autopilot_config(
+      "[smc]\npoles_per_s = [0.0, [-0.3, 0.2], [-0.3, -0.2]]\nstate_source = \"observed\"\n"
+      "[observer]\nmeasured = [\"theta\", \"z\"]\n",
+      "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  DOUBLES_EQUAL(0.2, c.smc_poles[1].imag(), 0.0);
+  CHECK(c.state_source == StateSource::observed);
+  CHECK(c.measured.pitch && c.measured.depth && !c.measured.pitch_rate);
+}
+
+TEST(AutopilotConfig, OutOfRangeValueNamesKeyValueAndRange) {
+  AutopilotConfig c;
+  const auto r = parse_autopilot_config("[smc]\nplane_limit_rad = 3.0\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("smc.plane_limit_rad", r.message.c_str());
+  STRCMP_CONTAINS("3", r.message.c_str());
+  STRCMP_CONTAINS("0 .. 1.6 rad", r.message.c_str());
+  DOUBLES_EQUAL(0.4, c.smc.plane_limit_rad, 0.0);  // unchanged on failure
+}
+
+TEST(AutopilotConfig, ZeroPlaneEffectivenessIsRejected) {
+  AutopilotConfig c;
+  const auto r = parse_autopilot_config("[vehicle.linear_model]\nb_per_s2_rad = 0\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("vehicle.linear_model.b_per_s2_rad", r.message.c_str());
+}
+
+TEST(AutopilotConfig, SyntaxErrorIsReportedWithLine) {
+  AutopilotConfig c;
+  const auto r = parse_autopilot_config("[smc]\nkn_rad = = 4\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("inline:2", r.message.c_str());
+}
+
+TEST(AutopilotConfig, IdentificationAndAdaptiveSections) {
+  AutopilotConfig c;
+  const auto r = load_autopilot_config(DIVEPILOT_EXAMPLE_CONFIG, c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  LONGS_EQUAL(25, c.identification.decimation);
+  DOUBLES_EQUAL(1e-8, c.identification.residual_ms_max, 1e-20);  // (1e-4 rad/s)^2
+  DOUBLES_EQUAL(-1e-4, c.identification.continuous_upper.b, 0.0);
+  DOUBLES_EQUAL(2.0, c.identification.rls.upper(0), 0.0);
+  // The RLS start is the ZOH equivalent of the model at T_id = 0.5 s: a1 = e^(s1 T) + e^(s2 T).
+  const double s1 = 0.5 * (-0.7 + std::sqrt(0.37)), s2 = 0.5 * (-0.7 - std::sqrt(0.37));
+  DOUBLES_EQUAL(std::exp(s1 * 0.5) + std::exp(s2 * 0.5), c.identification.initial.a1, 1e-12);
+  DOUBLES_EQUAL(-0.5, c.adaptive_poles[0].real(), 0.0);
+  DOUBLES_EQUAL(-20.3, c.adaptive.k_lower(0), 0.0);
+  DOUBLES_EQUAL(0.5, c.adaptive.mu, 0.0);
+}
+
+TEST(AutopilotConfig, AdaptiveBoundsMustBeOrdered) {
+  AutopilotConfig c;
+  const auto r = parse_autopilot_config("[adaptive_smc]\nk_lower = [0, 0, 0]\nk_upper = [1, -1, 1]\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("adaptive_smc.k_upper", r.message.c_str());
+}

@@ -1,0 +1,11 @@
+divepilot_add_cpputest(test_control
+  SOURCES
+    sliding_mode_design_test.cpp
+    luenberger_observer_test.cpp
+    closed_loop_smc_test.cpp
+    identification_test.cpp
+    adaptive_smc_test.cpp
+    closed_loop_adaptive_test.cpp
+    actuator_model_test.cpp
+  LIBRARIES divepilot_firmware
+  LABELS unit)

@@ -1,0 +1,37 @@
+# divepilot-design: gain-design calculator (host only; DIVEPILOT_HOST_TOOLS).
+add_executable(divepilot-design divepilot_design.cpp)
+target_link_libraries(divepilot-design PRIVATE divepilot_firmware divepilot_config CLI11::CLI11)
+divepilot_warnings(divepilot-design)
+
+# Command-line checks: the seed 1 sec. VI example and the documented bad inputs (exit status 2).
+add_test(NAME design_cli.SeedSectionVIExample
+  COMMAND divepilot-design --a1 0.7 --a2 0.03 --b -0.035 --U0 6 --poles 0,-0.25,-0.27)
+set_tests_properties(design_cli.SeedSectionVIExample PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "delta = -5\\.142857143 q \\+ 1\\.071428571 theta.*s   = \\[1, 0\\.52, -0\\.01125\\]")
+add_test(NAME design_cli.JsonOutput
+  COMMAND divepilot-design --a1 0.7 --a2 0.03 --b -0.035 --U0 6 --poles 0,-0.25,-0.27 --json)
+set_tests_properties(design_cli.JsonOutput PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "\"k\": \\[5\\.142857143, -1\\.071428571, 0\\]")
+add_test(NAME design_cli.ConfigFile
+  COMMAND divepilot-design --config ${CMAKE_SOURCE_DIR}/firmware/app/config/example_autopilot.toml)
+set_tests_properties(design_cli.ConfigFile PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "s\\^T b = -0\\.035")
+add_test(NAME design_cli.ArxTableI
+  COMMAND divepilot-design --arx 1.745,-0.756,-0.001,-0.016 --period 0.1)
+set_tests_properties(design_cli.ArxTableI PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "poles \\(z\\^2 - a1 z - a2 = 0\\): 0\\.945, 0\\.8")
+foreach(bad
+    "NoZeroPole|--poles;-0.1,-0.25,-0.27"
+    "NotControllable|--b;0"
+    "BadPole|--poles;0,x,-0.27"
+    "TwoPoles|--poles;0,-0.25"
+    "Unobservable|--measured;q"
+    "NegativeSpeed|--U0;-6")
+  string(REPLACE "|" ";" parts "${bad}")
+  list(GET parts 0 name)
+  list(SUBLIST parts 1 -1 args)
+  add_test(NAME design_cli.BadInput${name}
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:divepilot-design> "-DARGS=${args}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_2.cmake)
+  set_tests_properties(design_cli.BadInput${name} PROPERTIES LABELS unit)
+endforeach()
