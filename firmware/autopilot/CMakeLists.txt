@@ -1,0 +1,3 @@
+target_sources(divepilot_firmware PRIVATE
+  autopilot.cpp
+)

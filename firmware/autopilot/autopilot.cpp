@@ -1,0 +1,166 @@
+#include "autopilot/autopilot.hpp"
+
+#include <cmath>
+
+#include "autopilot/faults.hpp"
+#include "control/smc/sliding_mode_design.hpp"
+#include "core/saturation.hpp"
+
+namespace divepilot::autopilot {
+namespace {
+
+// A frame exactly one limit old still counts: cycle times are sums of the period, so the
+// difference carries rounding far below a microsecond.
+bool fresh(double stamp_s, double now_s, double limit_s) noexcept {
+  return stamp_s >= 0.0 && now_s - stamp_s <= limit_s + 1e-6;
+}
+
+bool is_active(Mode m) noexcept { return m == Mode::depth || m == Mode::pitch || m == Mode::surface; }
+
+}  // namespace
+
+core::DesignStatus Autopilot::init(const AutopilotConfig& config) noexcept {
+  config_ = config;
+  const double period = config.cycle_period_s;
+  if (!(period > 0.0)) return core::DesignStatus::failure(core::DesignError::bad_argument, "cycle period must be > 0");
+
+  control::ObserverDesign od;
+  if (auto st = control::design_observer(config.model, config.measured, config.observer_poles, period, od); !st.ok()) {
+    return st;
+  }
+  observer_.emplace(od);
+
+  control::SlidingModeDesign sd;
+  if (auto st = control::design_sliding_mode(config.model, config.smc_poles, sd); !st.ok()) return st;
+  smc_.emplace(sd, config.smc);
+  adaptive_.reset();
+  self_tuning_.reset();
+  if (config.law == Law::adaptive_smc) {
+    control::AdaptiveSmcDesign ad;
+    if (auto st = control::design_adaptive_smc(config.model, config.adaptive_poles, ad); !st.ok()) return st;
+    adaptive_.emplace(ad, config.adaptive, period);
+  } else if (config.law == Law::self_tuning_smc) {
+    self_tuning_.emplace(sd, config.smc, config.self_tuning);
+  }
+  servo_model_.emplace(config.stern_plane, period);
+  thruster_model_.emplace(config.thruster, period);
+
+  mode_ = config.start.mode;
+  depth_setpoint_m_ = config.start.depth_setpoint_m;
+  last_mode_request_stamp_s_ = -1.0;
+  previous_plane_rad_ = 0.0;
+  last_ = Outputs{};
+  last_.mode = mode_;
+  return core::DesignStatus::success();
+}
+
+double Autopilot::depth_from_pressure(double pressure_pa) const noexcept {
+  // Hydrostatic: p = p_surface + rho g z (constant density; 1025 kg/m^3 sea water is within
+  // 0.3 % of the UNESCO profile over the first 300 m).
+  const WaterConfig& w = config_.water;
+  return (pressure_pa - w.surface_pressure_pa) / (w.density_kg_m3 * w.gravity_m_s2);
+}
+
+double Autopilot::law_step(const model::StateVector& error, double q_measured) noexcept {
+  switch (config_.law) {
+    case Law::adaptive_smc:
+      return adaptive_->step(error);
+    case Law::self_tuning_smc:
+      return self_tuning_->step(error, q_measured, previous_plane_rad_);
+    case Law::smc:
+      break;
+  }
+  return smc_->step(error);
+}
+
+Outputs Autopilot::step(const Inputs& in) noexcept {
+  const double now = in.time_s;
+  const TimeoutConfig& to = config_.timeouts;
+  std::uint16_t faults = 0;
+
+  const bool depth_ok = fresh(in.pressure.stamp_s, now, to.sensor_stale_s);
+  const bool attitude_ok = fresh(in.attitude.stamp_s, now, to.sensor_stale_s);
+  if (!depth_ok) faults |= kPressureStale;
+  if (!attitude_ok) faults |= kAttitudeStale;
+  if (!fresh(in.servo.stamp_s, now, to.sensor_stale_s)) faults |= kServoStale;
+  if (!fresh(in.thruster.stamp_s, now, to.sensor_stale_s)) faults |= kThrusterStale;
+  if (in.bus.bus_off) faults |= kBusOff;
+  if (in.bus.error_passive) faults |= kBusErrorPassive;
+
+  // Mode requests act once per new request frame.
+  if (in.mode_request.stamp_s >= 0.0 && in.mode_request.stamp_s != last_mode_request_stamp_s_) {
+    last_mode_request_stamp_s_ = in.mode_request.stamp_s;
+    const Mode r = in.mode_request.mode;
+    if (r == Mode::idle || r == Mode::depth || r == Mode::pitch || r == Mode::surface) mode_ = r;
+  }
+  if (fresh(in.setpoint.stamp_s, now, to.setpoint_stale_s)) {
+    depth_setpoint_m_ = in.setpoint.depth_m;
+  } else if (in.setpoint.stamp_s >= 0.0) {
+    faults |= kSetpointStale;  // the last set point holds
+  }
+  double target_depth = mode_ == Mode::surface ? 0.0 : depth_setpoint_m_;
+  const EnvelopeConfig& env = config_.envelope;
+  if (target_depth > env.max_depth_m || target_depth < env.min_depth_m) {
+    target_depth = core::clamp(target_depth, env.min_depth_m, env.max_depth_m);
+    faults |= kDepthClipped;
+  }
+
+  // Measurements (NaN marks a channel the observer must not use this cycle).
+  const double nan = std::nan("");
+  const double depth = depth_ok ? depth_from_pressure(in.pressure.pressure_pa) : nan;
+  const double q = attitude_ok ? in.attitude.pitch_rate_rad_s : nan;
+  const double theta = attitude_ok ? in.attitude.pitch_rad : nan;
+  model::StateVector y{q, theta, depth};
+  const model::StateVector& x_hat = observer_->update(y, previous_plane_rad_);
+
+  // Gyro lost: the law runs on the observer (seed 1, sec. V) whatever the configured source.
+  const bool use_observer = config_.state_source == StateSource::observed || !attitude_ok;
+  model::StateVector x = use_observer ? x_hat : model::StateVector{q, theta, depth};
+  if (!depth_ok) x(model::kDepth) = x_hat(model::kDepth);
+
+  const double pitch_setpoint = mode_ == Mode::pitch ? in.mode_request.pitch_rad : 0.0;
+  model::StateVector error = x;
+  error(model::kPitch) -= pitch_setpoint;
+  // In pitch mode depth is not controlled: its error is held at zero.
+  error(model::kDepth) = mode_ == Mode::pitch ? 0.0 : x(model::kDepth) - target_depth;
+
+  Outputs out;
+  double plane = 0.0;
+  double rpm = 0.0;
+  if (is_active(mode_)) {
+    plane = law_step(error, q);
+    rpm = config_.start.cruise_rpm;
+  }
+  plane = core::saturate(plane, config_.smc.plane_limit_rad);
+  out.plane_cmd_rad = plane;
+  out.thruster_cmd_rpm = rpm;
+  out.plane_expected_rad = servo_model_->step(plane);
+  out.thruster_expected_rpm = thruster_model_->step(rpm);
+  previous_plane_rad_ = out.plane_expected_rad;
+
+  out.mode = mode_;
+  out.faults = faults;
+  out.depth_m = depth_ok ? depth : x_hat(model::kDepth);
+  out.pitch_rad = attitude_ok ? theta : x_hat(model::kPitch);
+  out.altitude_m = 0.0;
+  out.depth_setpoint_m = target_depth;
+  out.est_pitch_rate_rad_s = x_hat(model::kPitchRate);
+  out.est_pitch_rad = x_hat(model::kPitch);
+  out.est_depth_m = x_hat(model::kDepth);
+  out.sigma = config_.law == Law::adaptive_smc ? adaptive_->sigma()
+              : config_.law == Law::self_tuning_smc ? self_tuning_->controller().sigma()
+                                                     : smc_->sigma();
+  out.plane_saturated = std::fabs(plane) >= config_.smc.plane_limit_rad;
+  last_ = out;
+  return out;
+}
+
+Outputs Autopilot::stopped() const noexcept {
+  Outputs out = last_;
+  out.plane_cmd_rad = 0.0;
+  out.thruster_cmd_rpm = 0.0;
+  out.mode = Mode::idle;
+  return out;
+}
+
+}  // namespace divepilot::autopilot

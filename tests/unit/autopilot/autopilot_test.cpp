@@ -1,0 +1,159 @@
+// The whole core on seed 1's linear plant, fed through the same Inputs the app fills from CAN.
+#include <cmath>
+
+#include "autopilot/autopilot.hpp"
+#include "autopilot/faults.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace divepilot;
+using autopilot::Autopilot;
+using autopilot::AutopilotConfig;
+using autopilot::Inputs;
+using autopilot::Mode;
+using autopilot::Outputs;
+
+namespace {
+
+constexpr double kFoot = 0.3048;
+constexpr double kPeriod = 0.02;
+
+// Seed 1 sec. VI nominal model in SI: the pitch dynamics are unit-free, U0 = 6 ft/s.
+AutopilotConfig seed1_config() {
+  AutopilotConfig c;
+  c.cycle_period_s = kPeriod;
+  c.model = model::DivePlaneModel{0.7, 0.03, -0.035, 6.0 * kFoot};
+  c.smc_poles = {0.0, -0.25, -0.27};
+  c.smc = control::SlidingModeGains{4.0, 0.4, 0.4};
+  c.stern_plane = control::SternPlaneServoParams{0.4, 0.0, 0.0, 1.0, 0.0};  // ideal servo
+  c.start.mode = Mode::depth;
+  c.start.cruise_rpm = 500.0;
+  c.envelope.max_depth_m = 100.0;
+  return c;
+}
+
+// x' = A x + b delta for seed 1's model, RK4 over one cycle with the plane held.
+struct LinearPlant {
+  model::DivePlaneModel m;
+  model::StateVector x{model::StateVector::Zero()};
+  void step(double delta, double dt) {
+    auto f = [&](const model::StateVector& s) { return m.derivative(s, delta); };
+    const model::StateVector k1 = f(x), k2 = f(x + 0.5 * dt * k1), k3 = f(x + 0.5 * dt * k2), k4 = f(x + dt * k3);
+    x += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+};
+
+Inputs sense(const LinearPlant& p, const AutopilotConfig& c, double t, std::uint32_t k, bool gyro = true) {
+  Inputs in;
+  in.time_s = t;
+  in.cycle = k;
+  in.pressure = {c.water.surface_pressure_pa + c.water.density_kg_m3 * c.water.gravity_m_s2 * p.x(2), 10.0, t};
+  if (gyro) in.attitude = {p.x(1), p.x(0), t};
+  in.servo = {0.0, t};
+  in.thruster = {500.0, t};
+  return in;
+}
+
+}  // namespace
+
+TEST_GROUP(Autopilot){};
+
+TEST(Autopilot, DepthFromPressureIsHydrostatic) {
+  Autopilot ap;
+  AutopilotConfig c = seed1_config();
+  CHECK(ap.init(c).ok());
+  LinearPlant p{c.model};
+  p.x(2) = 12.5;
+  const Outputs out = ap.step(sense(p, c, 0.0, 0));
+  DOUBLES_EQUAL(12.5, out.depth_m, 1e-9);
+}
+
+// Seed 1 Fig. 3 through the whole core: a 100 ft command from the surface settles with < 5 %
+// overshoot (the law alone is verified against the seed in tests/unit/control).
+TEST(Autopilot, Seed1HundredFootDiveSettlesThroughTheCore) {
+  Autopilot ap;
+  AutopilotConfig c = seed1_config();
+  c.start.depth_setpoint_m = 100.0 * kFoot;
+  CHECK(ap.init(c).ok());
+  LinearPlant p{c.model};
+  double peak = 0.0;
+  Outputs out;
+  for (std::uint32_t k = 0; k < 300 * 50; ++k) {
+    out = ap.step(sense(p, c, k * kPeriod, k));
+    p.step(out.plane_cmd_rad, kPeriod);
+    peak = std::fmax(peak, p.x(2));
+    CHECK(std::fabs(out.plane_cmd_rad) <= 0.4 + 1e-12);
+  }
+  DOUBLES_EQUAL(100.0 * kFoot, p.x(2), 0.02 * 100.0 * kFoot);
+  CHECK(peak < 1.05 * 100.0 * kFoot);
+  LONGS_EQUAL(0, out.faults);
+  DOUBLES_EQUAL(500.0, out.thruster_cmd_rpm, 0.0);
+}
+
+// Gyro lost at 20 s: the stale fault is raised within the staleness limit and the law carries
+// on with the depth-only observer; the dive still settles.
+TEST(Autopilot, GyroLossFallsBackToTheObserverAndStillSettles) {
+  Autopilot ap;
+  AutopilotConfig c = seed1_config();
+  c.start.depth_setpoint_m = 100.0 * kFoot;
+  c.observer_poles = {-0.6, -0.65, -0.7};
+  CHECK(ap.init(c).ok());
+  LinearPlant p{c.model};
+  Inputs in;
+  Outputs out;
+  int first_fault_cycle = -1;
+  double last_attitude_stamp = -1.0;
+  for (std::uint32_t k = 0; k < 400 * 50; ++k) {
+    const double t = k * kPeriod;
+    const bool gyro = t < 20.0;
+    in = sense(p, c, t, k, true);
+    if (!gyro) in.attitude.stamp_s = last_attitude_stamp;  // the driver keeps the last good frame
+    else last_attitude_stamp = t;
+    out = ap.step(in);
+    if ((out.faults & autopilot::kAttitudeStale) != 0 && first_fault_cycle < 0) first_fault_cycle = static_cast<int>(k);
+    p.step(out.plane_cmd_rad, kPeriod);
+  }
+  // Last frame at cycle 999 (t = 19.98 s); stale once now - stamp > 0.1 s, i.e. at cycle 1005.
+  LONGS_EQUAL(1005, first_fault_cycle);
+  DOUBLES_EQUAL(100.0 * kFoot, p.x(2), 0.02 * 100.0 * kFoot);
+}
+
+TEST(Autopilot, IdleCommandsNeutralPlaneAndNoThrust) {
+  Autopilot ap;
+  AutopilotConfig c = seed1_config();
+  c.start.mode = Mode::idle;
+  c.start.depth_setpoint_m = 20.0;
+  CHECK(ap.init(c).ok());
+  LinearPlant p{c.model};
+  const Outputs out = ap.step(sense(p, c, 0.0, 0));
+  DOUBLES_EQUAL(0.0, out.plane_cmd_rad, 0.0);
+  DOUBLES_EQUAL(0.0, out.thruster_cmd_rpm, 0.0);
+  CHECK(out.mode == Mode::idle);
+}
+
+TEST(Autopilot, DepthSetpointBeyondTheEnvelopeIsClippedAndFlagged) {
+  Autopilot ap;
+  AutopilotConfig c = seed1_config();
+  c.envelope.max_depth_m = 50.0;
+  CHECK(ap.init(c).ok());
+  LinearPlant p{c.model};
+  Inputs in = sense(p, c, 0.0, 0);
+  in.setpoint = {80.0, 0.0, 1.5, 0.0};
+  const Outputs out = ap.step(in);
+  DOUBLES_EQUAL(50.0, out.depth_setpoint_m, 0.0);
+  CHECK((out.faults & autopilot::kDepthClipped) != 0);
+}
+
+TEST(Autopilot, ModeRequestIsTakenOncePerFrame) {
+  Autopilot ap;
+  AutopilotConfig c = seed1_config();
+  c.start.mode = Mode::idle;
+  CHECK(ap.init(c).ok());
+  LinearPlant p{c.model};
+  Inputs in = sense(p, c, 0.0, 0);
+  in.mode_request = {Mode::depth, 0.0, 0.0};
+  CHECK(ap.step(in).mode == Mode::depth);
+  in = sense(p, c, 0.02, 1);
+  in.mode_request = {Mode::failsafe, 0.0, 0.02};  // not a mode the mission computer may request
+  CHECK(ap.step(in).mode == Mode::depth);
+}
