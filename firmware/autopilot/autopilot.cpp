@@ -40,7 +40,7 @@ core::DesignStatus Autopilot::init(const AutopilotConfig& config) noexcept {
     if (auto st = control::design_adaptive_smc(config.model, config.adaptive_poles, ad); !st.ok()) return st;
     adaptive_.emplace(ad, config.adaptive, period);
   } else if (config.law == Law::self_tuning_smc) {
-    self_tuning_.emplace(sd, config.smc, config.self_tuning);
+    self_tuning_.emplace(sd, config.smc, config.identification);
   }
   servo_model_.emplace(config.stern_plane, period);
   thruster_model_.emplace(config.thruster, period);
@@ -114,9 +114,8 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   const model::StateVector& x_hat = observer_->update(y, previous_plane_rad_);
 
   // Gyro lost: the law runs on the observer (seed 1, sec. V) whatever the configured source.
-  const bool use_observer = config_.state_source == StateSource::observed || !attitude_ok;
-  model::StateVector x = use_observer ? x_hat : model::StateVector{q, theta, depth};
-  if (!depth_ok) x(model::kDepth) = x_hat(model::kDepth);
+  const model::StateVector measured{q, theta, depth_ok ? depth : x_hat(model::kDepth)};
+  const model::StateVector x = control::select_state(config_.state_source, attitude_ok, measured, x_hat);
 
   const double pitch_setpoint = mode_ == Mode::pitch ? in.mode_request.pitch_rad : 0.0;
   model::StateVector error = x;

@@ -1,13 +1,15 @@
 #pragma once
 // Everything the core needs to design its laws at start-up, in SI units (metres, seconds,
 // radians): the design model, the selected law and its parameters, the observer, the actuator
-// models, the water and the envelope. Plain values; loaded from TOML by app/config.
+// models, the water and the envelope. Plain values; loaded from TOML by app/config
+// (load_autopilot_config), which documents every key.
 
 #include "autopilot/mode.hpp"
 #include "control/actuator_model/stern_plane_servo.hpp"
 #include "control/actuator_model/thruster_shaft.hpp"
 #include "control/adaptive_smc/adaptive_sliding_mode.hpp"
 #include "control/observer/luenberger_observer.hpp"
+#include "control/observer/state_source.hpp"
 #include "control/self_tuning/self_tuning_smc.hpp"
 #include "control/smc/sliding_mode_controller.hpp"
 #include "core/poles.hpp"
@@ -16,7 +18,7 @@
 namespace divepilot::autopilot {
 
 enum class Law : std::uint8_t { smc, adaptive_smc, self_tuning_smc };
-enum class StateSource : std::uint8_t { measured, observed };
+using control::StateSource;
 
 [[nodiscard]] constexpr const char* to_string(Law l) noexcept {
   switch (l) {
@@ -58,9 +60,9 @@ struct AutopilotConfig {
   control::SlidingModeGains smc{};
   core::Poles<3> observer_poles{-4.5, -4.75, -4.95};
   control::MeasuredChannels measured{};
-  core::Poles<3> adaptive_poles{-0.25, -0.27, -0.3};
+  core::Poles<3> adaptive_poles{-0.5, -0.25, -0.27};  // first: lambda of the surface
   control::AdaptiveSmcGains adaptive{};
-  control::SelfTuningConfig self_tuning{};
+  control::SelfTuningConfig identification{};  // period_s, u0 and poles follow cycle/model/smc
   control::SternPlaneServoParams stern_plane{};
   control::ThrusterShaftParams thruster{};
   WaterConfig water{};

@@ -1,11 +1,15 @@
 #include "app/config/autopilot_config.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdint>
-#include <optional>
 #include <fstream>
+#include <functional>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <string_view>
+#include <utility>
 
 #include <toml++/toml.h>
 
@@ -19,17 +23,60 @@ struct Reader {
   const toml::table& root;
   std::string source;
   std::string error;
+  std::set<std::string, std::less<>> known{};  // every key this loader reads
+
+  // Looks a key up and records it as known (so that unknown_keys() can name the rest).
+  [[nodiscard]] toml::node_view<const toml::node> at(std::string_view key) {
+    known.emplace(key);
+    return root.at_path(key);
+  }
+
+  // One of `names` (a string key); absent keeps `value`.
+  template <class Enum, std::size_t N>
+  void choice(std::string_view key, Enum& value, const std::array<std::pair<const char*, Enum>, N>& names) {
+    const auto node = at(key);
+    if (!node) return;
+    std::string accepted;
+    for (const auto& [name, e] : names) accepted += (accepted.empty() ? "\"" : ", \"") + std::string(name) + "\"";
+    const auto v = node.value<std::string>();
+    for (const auto& [name, e] : names) {
+      if (v && *v == name) {
+        value = e;
+        return;
+      }
+    }
+    fail(key, "value " + (v ? ("\"" + *v + "\"") : std::string("non-string")), accepted);
+  }
+
+  // The first key in the file that this loader does not read (outside `ignored` tables).
+  void unknown_keys(const toml::table& t, const std::string& prefix, std::string_view ignored) {
+    for (const auto& [k, node] : t) {
+      const std::string path = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+      if (prefix.empty() && k.str() == ignored) continue;
+      if (const toml::table* sub = node.as_table()) {
+        unknown_keys(*sub, path, ignored);
+      } else if (known.find(path) == known.end()) {
+        fail(path, "unknown key", "the keys listed in firmware/app/config/example_autopilot.toml");
+      }
+      if (failed()) return;
+    }
+  }
 
   [[nodiscard]] bool failed() const { return !error.empty(); }
 
+  // "file:line: key: what (accepted: ...)"; the line is the key's own when it is in the file.
   void fail(std::string_view key, const std::string& what, std::string_view accepted) {
     if (failed()) return;
-    error = source + ":" + std::string(key) + ": " + what + " (accepted: " + std::string(accepted) + ")";
+    std::string where = source;
+    if (const auto node = root.at_path(key); node && node.node()->source().begin.line > 0) {
+      where += ":" + std::to_string(node.node()->source().begin.line);
+    }
+    error = where + ": " + std::string(key) + ": " + what + " (accepted: " + std::string(accepted) + ")";
   }
 
   // A number (integer or float) at a dotted path; absent keeps `value`.
   void number(std::string_view key, double& value, double lo, double hi, std::string_view accepted) {
-    const toml::node_view<const toml::node> node = root.at_path(key);
+    const toml::node_view<const toml::node> node = at(key);
     if (!node) return;
     const std::optional<double> v = node.value<double>();
     if (!v) {
@@ -48,7 +95,7 @@ struct Reader {
   // An array of exactly N numbers, each in [lo, hi].
   template <int N, class Vec>
   void numbers(std::string_view key, Vec& value, double lo, double hi, std::string_view accepted) {
-    const toml::node_view<const toml::node> node = root.at_path(key);
+    const toml::node_view<const toml::node> node = at(key);
     if (!node) return;
     const toml::array* arr = node.as_array();
     if (arr == nullptr || arr->size() != static_cast<std::size_t>(N)) {
@@ -68,7 +115,7 @@ struct Reader {
   }
 
   void integer(std::string_view key, int& value, int lo, int hi, std::string_view accepted) {
-    const toml::node_view<const toml::node> node = root.at_path(key);
+    const toml::node_view<const toml::node> node = at(key);
     if (!node) return;
     const std::optional<std::int64_t> v = node.value<std::int64_t>();
     if (!v || *v < lo || *v > hi) {
@@ -80,7 +127,7 @@ struct Reader {
 
   // Poles: an array of 3 entries, each a number or a [re, im] pair.
   void poles(std::string_view key, core::Poles<3>& value) {
-    const toml::node_view<const toml::node> node = root.at_path(key);
+    const toml::node_view<const toml::node> node = at(key);
     if (!node) return;
     constexpr std::string_view accepted = "array of 3 poles in 1/s, each a number or [re, im]";
     const toml::array* arr = node.as_array();
@@ -138,19 +185,15 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
   r.number("smc.kn_rad", c.smc.kn, 0.0, 100.0, "0 .. 100 rad");
   r.number("smc.phi", c.smc.phi, 0.0, kBig, ">= 0 (0: pure sign)");
   r.number("smc.plane_limit_rad", c.smc.plane_limit_rad, 0.0, 1.6, "0 .. 1.6 rad");
-  if (const auto src = root.at_path("smc.state_source"); src) {
-    const auto v = src.value<std::string>();
-    if (v && *v == "measured") {
-      c.state_source = StateSource::measured;
-    } else if (v && *v == "observed") {
-      c.state_source = StateSource::observed;
-    } else {
-      r.fail("smc.state_source", "value " + (v ? ("\"" + *v + "\"") : std::string("non-string")),
-             "\"measured\" or \"observed\"");
-    }
-  }
+  r.choice("smc.state_source", c.state_source,
+           std::array<std::pair<const char*, StateSource>, 2>{{{"measured", StateSource::measured},
+                                                               {"observed", StateSource::observed}}});
+  r.choice("autopilot.law", c.law,
+           std::array<std::pair<const char*, Law>, 3>{{{"smc", Law::smc},
+                                                        {"adaptive_smc", Law::adaptive_smc},
+                                                        {"self_tuning_smc", Law::self_tuning_smc}}});
   r.poles("observer.poles_per_s", c.observer_poles);
-  if (const auto m = root.at_path("observer.measured"); m) {
+  if (const auto m = r.at("observer.measured"); m) {
     const toml::array* arr = m.as_array();
     control::MeasuredChannels ch = c.measured;
     ch.pitch_rate = ch.pitch = ch.depth = false;
@@ -233,6 +276,24 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
   if (!r.failed() && !(c.thruster.rpm_max > c.thruster.rpm_min)) {
     r.fail("actuators.thruster.rpm_max", "not above rpm_min", "> actuators.thruster.rpm_min");
   }
+  r.number("water.density_kg_m3", c.water.density_kg_m3, 900.0, 1100.0, "900 .. 1100 kg/m^3");
+  r.number("water.surface_pressure_pa", c.water.surface_pressure_pa, 5e4, 1.5e5, "50000 .. 150000 Pa");
+  r.number("water.gravity_m_s2", c.water.gravity_m_s2, 9.7, 9.9, "9.7 .. 9.9 m/s^2");
+  r.number("envelope.max_depth_m", c.envelope.max_depth_m, 0.0, 11000.0, "0 .. 11000 m");
+  r.number("envelope.min_depth_m", c.envelope.min_depth_m, 0.0, 11000.0, "0 .. 11000 m, < max_depth_m");
+  if (!r.failed() && !(c.envelope.min_depth_m < c.envelope.max_depth_m)) {
+    r.fail("envelope.min_depth_m", "not below envelope.max_depth_m", "< envelope.max_depth_m");
+  }
+  r.number("timeouts.sensor_stale_s", c.timeouts.sensor_stale_s, 0.0, 10.0, "0 .. 10 s");
+  r.number("timeouts.setpoint_stale_s", c.timeouts.setpoint_stale_s, 0.0, 3600.0, "0 .. 3600 s");
+  r.choice("start.mode", c.start.mode,
+           std::array<std::pair<const char*, autopilot::Mode>, 4>{{{"idle", autopilot::Mode::idle},
+                                                                   {"depth", autopilot::Mode::depth},
+                                                                   {"pitch", autopilot::Mode::pitch},
+                                                                   {"surface", autopilot::Mode::surface}}});
+  r.number("start.depth_setpoint_m", c.start.depth_setpoint_m, 0.0, 11000.0, "0 .. 11000 m");
+  r.number("start.cruise_rpm", c.start.cruise_rpm, -1e5, 1e5, "-1e5 .. 1e5 rpm");
+  if (!r.failed()) r.unknown_keys(root, "", "app");
   if (r.failed()) return {false, r.error};
   out = c;
   return {};

@@ -80,3 +80,51 @@ TEST(AutopilotConfig, AdaptiveBoundsMustBeOrdered) {
   CHECK(!r.ok);
   STRCMP_CONTAINS("adaptive_smc.k_upper", r.message.c_str());
 }
+
+TEST(AutopilotConfig, UnknownKeyIsAnErrorNamingItsLine) {
+  AutopilotConfig c;
+  const auto r = parse_autopilot_config("[smc]\nkn_rad = 4\nphi_typo = 0.3\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("inline:3: smc.phi_typo: unknown key", r.message.c_str());
+}
+
+TEST(AutopilotConfig, ValueErrorsCarryTheLineOfTheKey) {
+  AutopilotConfig c;
+  const auto r = parse_autopilot_config("[cycle]\nperiod_s = 0.02\n[smc]\n\nkn_rad = -1\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("inline:5: smc.kn_rad", r.message.c_str());
+}
+
+TEST(AutopilotConfig, TheAppTableIsLeftToTheFlightBinary) {
+  AutopilotConfig c;
+  const auto r = parse_autopilot_config("[app]\ncan_interface = \"vcan0\"\nanything = 1\n", "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+}
+
+TEST(AutopilotConfig, LawWaterEnvelopeTimeoutsAndStart) {
+  AutopilotConfig c;
+  const auto r = parse_autopilot_config(
+      "[autopilot]\nlaw = \"self_tuning_smc\"\n"
+      "[water]\ndensity_kg_m3 = 1000.0\nsurface_pressure_pa = 100000\n"
+      "[envelope]\nmax_depth_m = 40.0\n"
+      "[timeouts]\nsensor_stale_s = 0.2\n"
+      "[start]\nmode = \"depth\"\ndepth_setpoint_m = 5.0\ncruise_rpm = 1500\n",
+      "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  CHECK(c.law == Law::self_tuning_smc);
+  DOUBLES_EQUAL(1000.0, c.water.density_kg_m3, 0.0);
+  DOUBLES_EQUAL(100000.0, c.water.surface_pressure_pa, 0.0);
+  DOUBLES_EQUAL(40.0, c.envelope.max_depth_m, 0.0);
+  DOUBLES_EQUAL(0.2, c.timeouts.sensor_stale_s, 0.0);
+  CHECK(c.start.mode == divepilot::autopilot::Mode::depth);
+  DOUBLES_EQUAL(5.0, c.start.depth_setpoint_m, 0.0);
+  DOUBLES_EQUAL(1500.0, c.start.cruise_rpm, 0.0);
+}
+
+TEST(AutopilotConfig, UnknownLawNamesTheAcceptedOnes) {
+  AutopilotConfig c;
+  const auto r = parse_autopilot_config("[autopilot]\nlaw = \"pid\"\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("autopilot.law: value \"pid\"", r.message.c_str());
+  STRCMP_CONTAINS("\"smc\", \"adaptive_smc\", \"self_tuning_smc\"", r.message.c_str());
+}
