@@ -1,6 +1,6 @@
 # divepilot-design: gain-design calculator (host only; DIVEPILOT_HOST_TOOLS).
 add_executable(divepilot-design divepilot_design.cpp)
-target_link_libraries(divepilot-design PRIVATE divepilot_firmware divepilot_config CLI11::CLI11)
+target_link_libraries(divepilot-design PRIVATE divepilot_firmware divepilot_config divepilot_sim_physics CLI11::CLI11)
 divepilot_warnings(divepilot-design)
 
 # Command-line checks: the seed 1 sec. VI example and the documented bad inputs (exit status 2).
@@ -20,13 +20,28 @@ add_test(NAME design_cli.ArxTableI
   COMMAND divepilot-design --arx 1.745,-0.756,-0.001,-0.016 --period 0.1)
 set_tests_properties(design_cli.ArxTableI PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "poles \\(z\\^2 - a1 z - a2 = 0\\): 0\\.945, 0\\.8")
+# --vehicle: the simulator's REMUS 100 file (308 N buoyancy against 299 N weight, so it is
+# trimmed nose-down first) linearised at 1.54 m/s; the plane effectiveness of the pitch row,
+# Muud U^2 / (Iyy - Mqdot) = -6.15 * 1.54^2 / (3.45 + 4.88) = -1.75094, does not depend on trim.
+# (The neutral-buoyancy eigenvalues of the issue are asserted in tests/unit/sil/linearise_test.)
+add_test(NAME design_cli.VehicleLinearisation
+  COMMAND divepilot-design --vehicle ${CMAKE_SOURCE_DIR}/sil/vehicles/remus100.toml --speed 1.54)
+set_tests_properties(design_cli.VehicleLinearisation PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "b = -1\\.75094 .*\\(trimmed\\)")
+add_test(NAME design_cli.VehicleDesignJson
+  COMMAND divepilot-design --vehicle ${CMAKE_SOURCE_DIR}/sil/vehicles/remus100.toml --speed 1.54
+          --poles 0,-0.4,-0.45 --json)
+set_tests_properties(design_cli.VehicleDesignJson PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "\"linearisation\": .*\"design\": .*\"sTb\"")
 foreach(bad
     "NoZeroPole|--poles;-0.1,-0.25,-0.27"
     "NotControllable|--b;0"
     "BadPole|--poles;0,x,-0.27"
     "TwoPoles|--poles;0,-0.25"
     "Unobservable|--measured;q"
-    "NegativeSpeed|--U0;-6")
+    "NegativeSpeed|--U0;-6"
+    "VehicleWithoutSpeed|--vehicle;${CMAKE_SOURCE_DIR}/sil/vehicles/remus100.toml"
+    "MissingVehicleFile|--vehicle;/nonexistent.toml;--speed;1.5")
   string(REPLACE "|" ";" parts "${bad}")
   list(GET parts 0 name)
   list(SUBLIST parts 1 -1 args)

@@ -22,6 +22,8 @@
 #include "control/smc/sliding_mode_design.hpp"
 #include "core/observer_gain.hpp"
 #include "model/arx_model.hpp"
+#include "physics/config_error.hpp"
+#include "physics/linearise.hpp"
 
 namespace {
 
@@ -153,6 +155,13 @@ int run(int argc, char** argv) {
   app.add_option("--arx", arx_text,
                  "ARX pitch-rate model a1,a2,b1,b2 of q(k)=a1 q(k-1)+a2 q(k-2)+b1 d(k-1)+b2 d(k-2): "
                  "print poles, zero and (with the period) the continuous model");
+  std::string vehicle_path;
+  std::optional<double> speed;
+  app.add_option("--vehicle", vehicle_path,
+                 "vehicle file of the simulator (sil/vehicles/*.toml): print its Jacobian linearisation "
+                 "at --speed (A, b on [w, q, theta, z], eigenvalues, depth-from-plane poles and zeros) "
+                 "and the reduced pitch model; with --poles, design on that reduced model");
+  app.add_option("--speed", speed, "trim speed for --vehicle, m/s, > 0");
   app.add_flag("--json", json, "print JSON instead of text");
   try {
     app.parse(argc, argv);
@@ -167,6 +176,29 @@ int run(int argc, char** argv) {
   if (!config_path.empty()) {
     const auto r = app::config::load_autopilot_config(config_path, cfg);
     if (!r.ok) throw BadInput(r.message);
+  }
+  // A simulator vehicle file gives the design model (issue 4, item 8): the same file the SIL
+  // flies, linearised by the simulator's own code.
+  std::string linearisation;
+  if (speed && vehicle_path.empty()) throw BadInput("--speed: only with --vehicle");
+  if (!vehicle_path.empty()) {
+    if (!speed || !(*speed > 0.0) || !std::isfinite(*speed)) {
+      throw BadInput("--speed: " + (speed ? "value " + fmt(*speed) : std::string("missing")) +
+                     " (accepted: with --vehicle, the trim speed in m/s, > 0)");
+    }
+    sil::Linearisation lin;
+    try {
+      lin = sil::linearise_vehicle_file(vehicle_path, *speed);
+    } catch (const sil::ConfigError& e) {
+      throw BadInput(e.what());
+    }
+    linearisation = json ? sil::format_linearisation_json(lin) : sil::format_linearisation_text(lin);
+    while (!linearisation.empty() && linearisation.back() == '\n') linearisation.pop_back();
+    if (poles_text.empty()) {
+      std::cout << linearisation << "\n";
+      return 0;
+    }
+    cfg.model = model::DivePlaneModel{lin.pitch.a1, lin.pitch.a2, lin.pitch.b, lin.pitch.speed_m_s};
   }
   if (a1) cfg.model.a1 = *a1;
   if (a2) cfg.model.a2 = *a2;
@@ -309,7 +341,15 @@ int run(int argc, char** argv) {
         << ", M = " << fmt_vec(od.m, false) << "\n  discrete error eigenvalues = "
         << fmt_poles(obs_disc, false) << " (= e^(p T))\n";
   }
-  std::cout << out.str();
+  if (linearisation.empty()) {
+    std::cout << out.str();
+  } else if (json) {
+    std::string design = out.str();
+    while (!design.empty() && design.back() == '\n') design.pop_back();
+    std::cout << "{\"linearisation\": " << linearisation << ",\n\"design\": " << design << "}\n";
+  } else {
+    std::cout << linearisation << "\n\ndesign on the reduced pitch model:\n" << out.str();
+  }
   return 0;
 }
 
