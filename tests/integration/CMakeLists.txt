@@ -1,4 +1,4 @@
-foreach(part tools)
+foreach(part tools app sil)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
     add_subdirectory(${part})
   endif()

@@ -1,0 +1,41 @@
+#pragma once
+// The [app] table of the divepilot TOML file: how the flight binary runs (CAN interface, timing
+// of the collection, real-time priority), as opposed to what it flies (the control law and its
+// parameters, read by app/config through load_core_config()). Start-up code: may allocate/throw.
+//
+//   [app]
+//   can_interface = "can0"        # default for --can
+//   collect_window_s = 0.010      # s after the cycle start to wait for the sensor frames
+//                                 # (real time), 0 < value < cycle.period_s
+//   overrun_tolerance_s = 0.002   # a cycle waking later than this is an overrun, 0 <= value < period
+//   lockstep_wait_s = 2.0         # --lockstep: wall-time bound of each receive wait, 0.001 .. 60 s
+//   realtime_priority = 80        # SCHED_FIFO priority of the cycle thread, 1 .. 99
+//
+// Every key is optional; unknown keys in [app] are errors; other tables are not this loader's.
+
+#include <string>
+
+namespace divepilot::app {
+
+struct AppSettings {
+  std::string can_interface{"can0"};
+  double collect_window_s{0.010};
+  double overrun_tolerance_s{0.002};
+  double lockstep_wait_s{2.0};
+  int realtime_priority{80};
+};
+
+struct SettingsResult {
+  bool ok{true};
+  std::string message;  // "FILE:LINE: app.KEY = VALUE: allowed RANGE" on failure
+};
+
+/// Reads [app] of `path` over `out`; `period_s` (the cycle period) bounds the window keys. On
+/// failure `out` is unchanged.
+[[nodiscard]] SettingsResult load_app_settings(const std::string& path, double period_s, AppSettings& out);
+
+/// Same from text; `source_name` stands for the file in messages.
+[[nodiscard]] SettingsResult parse_app_settings(const std::string& toml_text, const std::string& source_name,
+                                                double period_s, AppSettings& out);
+
+}  // namespace divepilot::app

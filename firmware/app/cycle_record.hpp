@@ -1,0 +1,54 @@
+#pragma once
+// One cycle as the log sees it: a plain, trivially copyable record that the cycle pushes into the
+// lock-free ring and the logging thread formats (app/csv_log.hpp). Numbers only: formatting mode
+// and fault names is the logging thread's work, never the cycle's.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "app/spsc_ring.hpp"
+
+namespace divepilot::app {
+
+struct CycleRecord {
+  double time_s{0.0};  // slot start on the flight clock, seconds since the first slot
+  std::uint32_t cycle{0};
+  std::uint8_t mode{0};      // autopilot::Mode by value
+  std::uint16_t faults{0};   // autopilot::Fault bits
+  std::uint8_t bus_state{0}; // hal::BusState by value
+  bool overrun{false};       // this cycle started late or finished after its slot
+  std::uint8_t missed_frames{0};  // devices that did not answer this cycle's SYNC by the deadline
+  std::uint32_t missing_mask{0};  // which ones (bit per AutopilotDevices::Device)
+  // Inputs (as handed to the core).
+  double pressure_pa{0.0};
+  double pitch_in_rad{0.0};
+  double pitch_rate_rad_s{0.0};
+  double plane_feedback_rad{0.0};
+  double rpm_feedback{0.0};
+  double echo_forward_m{0.0};
+  double echo_aft_m{0.0};
+  // Outputs of the core.
+  double depth_m{0.0};
+  double pitch_rad{0.0};
+  double altitude_m{0.0};
+  double depth_setpoint_m{0.0};
+  double plane_cmd_rad{0.0};
+  double rpm_cmd{0.0};
+  double est_pitch_rate_rad_s{0.0};
+  double est_pitch_rad{0.0};
+  double est_depth_m{0.0};
+  double sigma{0.0};
+  double plane_expected_rad{0.0};
+  double thruster_expected_rpm{0.0};
+  // Timing: how late the cycle woke and how long it took to its last frame (flight clock; both 0
+  // in lockstep, where the clock stands still inside a cycle).
+  double late_us{0.0};
+  double busy_us{0.0};
+  std::uint64_t log_drops{0};  // records lost so far because the ring was full (before this one)
+};
+
+// 4096 records: 82 s at 50 Hz, far more than the logging thread's 10 ms polling needs.
+inline constexpr std::size_t kLogRingCapacity = 4096;
+using LogRing = SpscRing<CycleRecord, kLogRingCapacity>;
+
+}  // namespace divepilot::app

@@ -1,0 +1,43 @@
+#include "app/output_frames.hpp"
+
+#include <cmath>
+#include <string_view>
+
+#include "divepilot/hal/can/message_set.hpp"
+
+namespace divepilot::app {
+namespace {
+
+namespace can = hal::can;
+
+// `v` inside [min, max] of `signal` of `m`; NaN becomes `if_nan`.
+double fit(const can::MessageDefinition& m, std::string_view signal, double v, double if_nan) noexcept {
+  const can::SignalDefinition& s = m.signals[m.index_of(signal)];
+  if (std::isnan(v)) return if_nan;
+  if (v < s.min) return s.min;
+  if (v > s.max) return s.max;
+  return v;
+}
+
+}  // namespace
+
+hal::SternServoCommand plane_command(const autopilot::Outputs& out) noexcept {
+  return {hal::Nanoseconds{0}, fit(can::kSternServoCommand, "angle_command", out.plane_cmd_rad, 0.0)};
+}
+
+hal::ThrusterCommand thruster_command(const autopilot::Outputs& out) noexcept {
+  return {hal::Nanoseconds{0}, fit(can::kThrusterCommand, "speed_command", out.thruster_cmd_rpm, 0.0)};
+}
+
+hal::AutopilotStatus status_report(const autopilot::Outputs& out, std::uint32_t cycle) noexcept {
+  hal::AutopilotStatus s;
+  s.mode = static_cast<hal::AutopilotMode>(static_cast<std::uint8_t>(out.mode));
+  s.faults = static_cast<std::uint16_t>(out.faults & 0x0FFFU);  // 12 bits on the bus
+  s.cycle_counter = static_cast<std::uint8_t>(cycle & 0xFFU);
+  s.depth_m = fit(can::kAutopilotStatus, "depth", out.depth_m, 0.0);
+  s.pitch_rad = fit(can::kAutopilotStatus, "pitch", out.pitch_rad, 0.0);
+  s.altitude_m = fit(can::kAutopilotStatus, "altitude", out.altitude_m, 0.0);
+  return s;
+}
+
+}  // namespace divepilot::app

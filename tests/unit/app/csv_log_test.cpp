@@ -1,0 +1,111 @@
+// firmware.csv: the header is run_directory.py's contract, and a row parses back to the record.
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/csv_log.hpp"
+#include "autopilot/faults.hpp"
+#include "autopilot/mode.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace divepilot;
+
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+std::string row_of(const app::CycleRecord& r) {
+  char buffer[4096] = {};
+  std::FILE* f = fmemopen(buffer, sizeof buffer, "w");
+  app::write_csv_row(f, r);
+  std::fclose(f);
+  return buffer;
+}
+
+int index_of(const std::vector<std::string>& header, const std::string& name) {
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+}  // namespace
+
+TEST_GROUP(CsvLog){};
+
+TEST(CsvLog, HeaderStartsWithTheRunDirectoryContractAndHasTheEstimates) {
+  const std::vector<std::string> h = split(app::csv_header());
+  const std::vector<std::string> required{"time_s", "cycle", "mode", "faults", "depth_m", "pitch_rad",
+                                          "pitch_rate_rad_s", "depth_setpoint_m", "plane_cmd_rad", "rpm_cmd",
+                                          "overrun", "missed_frames"};
+  CHECK(h.size() > required.size());
+  for (std::size_t i = 0; i < required.size(); ++i) STRCMP_EQUAL(required[i].c_str(), h[i].c_str());
+  for (const char* name : {"est_pitch_rate_rad_s", "est_pitch_rad", "est_depth_m", "sigma", "plane_expected_rad",
+                           "plane_feedback_rad", "rpm_feedback", "thruster_expected_rpm", "log_drops"}) {
+    CHECK_TEXT(index_of(h, name) >= 0, name);
+  }
+  // No name twice: a reader keyed on names must not see one column shadow another.
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    for (std::size_t j = i + 1; j < h.size(); ++j) CHECK_TEXT(h[i] != h[j], h[i].c_str());
+  }
+}
+
+TEST(CsvLog, ARowParsesBackUnderItsHeader) {
+  app::CycleRecord r;
+  r.time_s = 12.34;
+  r.cycle = 617;
+  r.mode = static_cast<std::uint8_t>(autopilot::Mode::depth);
+  r.faults = autopilot::kPressureStale | autopilot::kBusOff;
+  r.depth_m = 19.875;
+  r.pitch_rad = -0.0625;
+  r.pitch_rate_rad_s = 0.001953125;
+  r.depth_setpoint_m = 20.0;
+  r.plane_cmd_rad = 0.1234567891;
+  r.rpm_cmd = 500.0;
+  r.overrun = true;
+  r.missed_frames = 2;
+  r.est_depth_m = 19.5;
+  r.sigma = -0.75;
+  r.log_drops = 3;
+  const std::vector<std::string> h = split(app::csv_header());
+  const std::string row = row_of(r);
+  CHECK(!row.empty() && row.back() == '\n');
+  const std::vector<std::string> v = split(row.substr(0, row.size() - 1));
+  UNSIGNED_LONGS_EQUAL(h.size(), v.size());
+  auto num = [&](const char* name) { return std::stod(v.at(static_cast<std::size_t>(index_of(h, name)))); };
+  auto text = [&](const char* name) { return v.at(static_cast<std::size_t>(index_of(h, name))); };
+  DOUBLES_EQUAL(12.34, num("time_s"), 0.0);
+  DOUBLES_EQUAL(617, num("cycle"), 0.0);
+  STRCMP_EQUAL("DEPTH", text("mode").c_str());
+  STRCMP_EQUAL("pressure_stale|bus_off", text("faults").c_str());
+  DOUBLES_EQUAL(19.875, num("depth_m"), 0.0);
+  DOUBLES_EQUAL(-0.0625, num("pitch_rad"), 0.0);
+  DOUBLES_EQUAL(0.001953125, num("pitch_rate_rad_s"), 0.0);
+  DOUBLES_EQUAL(0.1234567891, num("plane_cmd_rad"), 1e-10);
+  DOUBLES_EQUAL(500.0, num("rpm_cmd"), 0.0);
+  DOUBLES_EQUAL(1, num("overrun"), 0.0);
+  DOUBLES_EQUAL(2, num("missed_frames"), 0.0);
+  DOUBLES_EQUAL(19.5, num("est_depth_m"), 0.0);
+  DOUBLES_EQUAL(-0.75, num("sigma"), 0.0);
+  DOUBLES_EQUAL(3, num("log_drops"), 0.0);
+  STRCMP_EQUAL("error-active", text("bus_state").c_str());
+}
+
+TEST(CsvLog, NoFaultsIsAnEmptyCell) {
+  app::CycleRecord r;
+  r.mode = static_cast<std::uint8_t>(autopilot::Mode::idle);
+  const std::vector<std::string> h = split(app::csv_header());
+  const std::string row = row_of(r);
+  const std::vector<std::string> v = split(row.substr(0, row.size() - 1));
+  STRCMP_EQUAL("", v.at(static_cast<std::size_t>(index_of(h, "faults"))).c_str());
+  STRCMP_EQUAL("IDLE", v.at(static_cast<std::size_t>(index_of(h, "mode"))).c_str());
+}

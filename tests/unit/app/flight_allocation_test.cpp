@@ -1,0 +1,125 @@
+// Issue 5, item 7: after start-up the whole cycle -- HAL drivers, codecs, Autopilot::step, the
+// frames out and the log push -- allocates nothing, over 10^4 cycles on the memory bus against a
+// scripted device side that answers every SYNC and decodes every command.
+//
+// Two counters: CppUTest's new-allocator hook (Debian's libCppUTest defines the global operator
+// new itself and routes it through the current allocator, so a replacement operator new of ours
+// would clash) sees every operator new/new[]; and, where tests/unit/alloc is present, its
+// malloc-level counter sees everything else (malloc from C code, stdio buffers, ...).
+//
+// "No lock the logging thread can hold": the only object the cycle shares with the logging thread
+// is the SpscRing, whose two indices are atomics that are lock-free on this target (asserted
+// below, so a platform where they are not fails to compile). The memory bus has a mutex of its
+// own, which the logging thread never touches.
+#include <atomic>
+#include <cstddef>
+
+#include "app/spsc_ring.hpp"
+#include "flight_rig.hpp"
+
+#include <CppUTest/TestHarness.h>
+#include <CppUTest/TestMemoryAllocator.h>
+
+#if defined(DIVEPILOT_HAVE_MALLOC_COUNTER)
+#include "allocation_counter.hpp"
+#endif
+
+static_assert(std::atomic<std::size_t>::is_always_lock_free, "the log ring's indices must be lock-free");
+
+using namespace divepilot;
+
+namespace {
+
+class CountingAllocator : public TestMemoryAllocator {
+ public:
+  explicit CountingAllocator(TestMemoryAllocator* real)
+      : TestMemoryAllocator(real->name(), real->alloc_name(), real->free_name()), real_{real} {}
+  char* alloc_memory(size_t size, const char* file, size_t line) override {
+    ++allocations;
+    return real_->alloc_memory(size, file, line);
+  }
+  void free_memory(char* memory, size_t size, const char* file, size_t line) override {
+    real_->free_memory(memory, size, file, line);
+  }
+  std::size_t allocations{0};
+
+ private:
+  TestMemoryAllocator* real_;
+};
+
+struct Counters {
+  CountingAllocator news{getCurrentNewAllocator()};
+  CountingAllocator arrays{getCurrentNewArrayAllocator()};
+  TestMemoryAllocator* previous_new{getCurrentNewAllocator()};
+  TestMemoryAllocator* previous_array{getCurrentNewArrayAllocator()};
+  long mallocs{0};
+
+  void start() {
+    setCurrentNewAllocator(&news);
+    setCurrentNewArrayAllocator(&arrays);
+#if defined(DIVEPILOT_HAVE_MALLOC_COUNTER)
+    test::allocation_counter::start();
+#endif
+  }
+  void stop() {
+#if defined(DIVEPILOT_HAVE_MALLOC_COUNTER)
+    mallocs = test::allocation_counter::stop();
+#endif
+    setCurrentNewAllocator(previous_new);
+    setCurrentNewArrayAllocator(previous_array);
+  }
+};
+
+}  // namespace
+
+TEST_GROUP(FlightCycleAllocation){};
+
+TEST(FlightCycleAllocation, TenThousandCyclesAllocateNothing) {
+  hal::memory::LockstepClock clock;
+  test::FlightRig rig{clock};
+  CHECK(rig.ok);
+  rig.devices.send_setpoint = true;
+  rig.devices.send_mode = true;
+  constexpr int kCycles = 10'000;
+  app::CycleRecord popped{};
+  std::size_t records = 0;
+
+  Counters counters;
+  counters.start();
+  for (int k = 0; k < kCycles; ++k) {
+    (void)rig.step();
+    // The logging thread's side, minus the file: keeps the ring from filling, so every push stores.
+    while (rig.ring->pop(popped)) ++records;
+  }
+  rig.cycle->send_stop();
+  rig.devices.service(rig.device_port);
+  counters.stop();
+
+  UNSIGNED_LONGS_EQUAL(0, counters.news.allocations);
+  UNSIGNED_LONGS_EQUAL(0, counters.arrays.allocations);
+  LONGS_EQUAL(0, counters.mallocs);
+  // The cycles really ran the whole path.
+  const app::FlightStatistics& s = rig.cycle->statistics();
+  UNSIGNED_LONGS_EQUAL(kCycles, s.cycles);
+  UNSIGNED_LONGS_EQUAL(kCycles, records);
+  UNSIGNED_LONGS_EQUAL(0, s.log_drops);
+  UNSIGNED_LONGS_EQUAL(0, s.missed_frames);
+  UNSIGNED_LONGS_EQUAL(kCycles, rig.devices.syncs);
+  UNSIGNED_LONGS_EQUAL(kCycles + 1, rig.devices.servo_commands.statistics().valid);
+  UNSIGNED_LONGS_EQUAL(kCycles + 1, rig.devices.thruster_commands.statistics().valid);
+  UNSIGNED_LONGS_EQUAL(kCycles + 1, rig.devices.status.statistics().valid);
+  UNSIGNED_LONGS_EQUAL(kCycles - 1, popped.cycle);
+}
+
+// The counters prove themselves: an allocation inside the window is seen.
+TEST(FlightCycleAllocation, TheCountersSeeAnAllocation) {
+  Counters counters;
+  counters.start();
+  auto* p = new int(3);
+  delete p;
+  counters.stop();
+  UNSIGNED_LONGS_EQUAL(1, counters.news.allocations);
+#if defined(DIVEPILOT_HAVE_MALLOC_COUNTER)
+  CHECK(counters.mallocs >= 1);
+#endif
+}

@@ -1,0 +1,97 @@
+#pragma once
+// The device side of the bus for app tests, as divepilot-sim will be: answers each SYNC with the
+// sensor frames (values set by the test), and decodes every command and status frame with the
+// HAL's device-side receivers, exactly as the real servo, thruster and mission computer would.
+
+#include <cstdint>
+
+#include "divepilot/hal/can_port.hpp"
+#include "divepilot/hal/device_data.hpp"
+#include "divepilot/hal/drivers/attitude_sensor.hpp"
+#include "divepilot/hal/drivers/echo_sounder.hpp"
+#include "divepilot/hal/drivers/mission_link.hpp"
+#include "divepilot/hal/drivers/pressure_sensor.hpp"
+#include "divepilot/hal/drivers/stern_plane_servo.hpp"
+#include "divepilot/hal/drivers/sync_producer.hpp"
+#include "divepilot/hal/drivers/thruster.hpp"
+
+namespace divepilot::test {
+
+struct ScriptedDevices {
+  // What the devices report (the test sets these).
+  hal::PressureReading pressure{{}, 101'325.0 + 1025.0 * 9.80665 * 12.0, 11.5, 0};
+  hal::AttitudeReading attitude{{}, 0.0125, -0.05, 0.002, 0};
+  hal::SternServoFeedback servo{{}, 0.031, 1.25, 0};
+  hal::ThrusterFeedback thruster{{}, 1180.0, 7.5, 0};
+  hal::EchoSounderReading echo_forward{{}, 18.5, 90.0, 0};
+  hal::EchoSounderReading echo_aft{{}, 19.25, 85.0, 0};
+  // Which of them answer (bit per AutopilotDevices::Device).
+  std::uint32_t answering{0x3F};
+  // Mission computer: sent with the sensor frames when set.
+  bool send_setpoint{false};
+  hal::MissionSetpoints setpoint{{}, 15.0, 10.0, 1.5};
+  bool send_mode{false};
+  hal::MissionModeRequest mode{{}, hal::AutopilotMode::kDepth, 0.0};
+
+  hal::drivers::PressureSensorDevice pressure_tx;
+  hal::drivers::AttitudeSensorDevice attitude_tx;
+  hal::drivers::SternPlaneServoDevice servo_tx;
+  hal::drivers::ThrusterDevice thruster_tx;
+  hal::drivers::ForwardEchoSounderDevice echo_forward_tx;
+  hal::drivers::AftEchoSounderDevice echo_aft_tx;
+  hal::drivers::MissionSetpointSender setpoint_tx;
+  hal::drivers::MissionModeSender mode_tx;
+
+  hal::drivers::SternPlaneServoCommandReceiver servo_commands;
+  hal::drivers::ThrusterCommandReceiver thruster_commands;
+  hal::drivers::AutopilotStatusReceiver status;
+
+  std::uint32_t syncs{0};
+  std::uint32_t servo_frames{0};
+  std::uint32_t thruster_frames{0};
+  std::uint32_t status_frames{0};
+  std::uint32_t heartbeats{0};
+  std::uint8_t last_heartbeat_state{0xFF};
+  std::uint32_t other_frames{0};
+
+  template <typename Sender, typename Value>
+  static void put(hal::CanPort& port, Sender& tx, const Value& v) noexcept {
+    hal::CanFrame f{};
+    if (tx.encode(v, f).ok()) (void)port.send(f);
+  }
+
+  void answer_sync(hal::CanPort& port) noexcept {
+    ++syncs;
+    if ((answering & 0x01U) != 0U) put(port, pressure_tx, pressure);
+    if ((answering & 0x02U) != 0U) put(port, attitude_tx, attitude);
+    if ((answering & 0x04U) != 0U) put(port, servo_tx, servo);
+    if ((answering & 0x08U) != 0U) put(port, thruster_tx, thruster);
+    if ((answering & 0x10U) != 0U) put(port, echo_forward_tx, echo_forward);
+    if ((answering & 0x20U) != 0U) put(port, echo_aft_tx, echo_aft);
+    if (send_setpoint) put(port, setpoint_tx, setpoint);
+    if (send_mode) put(port, mode_tx, mode);
+  }
+
+  /// Reads everything queued on `port`; answers each SYNC at once.
+  void service(hal::CanPort& port) noexcept {
+    hal::CanFrame in{};
+    while (port.receive(in, hal::Nanoseconds{0}) == hal::ReceiveStatus::kFrame) {
+      if (hal::drivers::sync_counter(in)) {
+        answer_sync(port);
+      } else if (servo_commands.handle(in) != hal::drivers::FrameStatus::kNotMine) {
+        ++servo_frames;
+      } else if (thruster_commands.handle(in) != hal::drivers::FrameStatus::kNotMine) {
+        ++thruster_frames;
+      } else if (status.handle(in) != hal::drivers::FrameStatus::kNotMine) {
+        ++status_frames;
+      } else if (in.id == 0x701U && in.dlc == 1U) {
+        ++heartbeats;
+        last_heartbeat_state = in.data[0];
+      } else {
+        ++other_frames;
+      }
+    }
+  }
+};
+
+}  // namespace divepilot::test

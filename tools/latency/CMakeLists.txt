@@ -1,0 +1,5 @@
+# divepilot-latency: SYNC-to-command latency of divepilot on a CAN interface (host only; run from a
+# Release build inside tools/with-vcan, see the file's header).
+add_executable(divepilot-latency divepilot_latency.cpp)
+target_link_libraries(divepilot-latency PRIVATE divepilot_hal_posix divepilot_hal CLI11::CLI11)
+divepilot_warnings(divepilot-latency)
