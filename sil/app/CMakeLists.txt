@@ -1,8 +1,23 @@
-# divepilot-sim: the SIL's vehicle and devices. For now one mode, --open-loop (fixed commands,
-# CSV out); the device emulators on CAN are another mode of the same executable (see main.cpp).
-add_library(divepilot_sim_app STATIC open_loop_mode.cpp)
+# divepilot-sim: the SIL's vehicle and devices. Modes: on a SocketCAN bus facing the divepilot binary
+# (can_mode, default), single process on the memory bus with the autopilot's FlightCycle
+# (memory_mode, when firmware/app's divepilot_flight exists), and --open-loop (see main.cpp).
+add_library(divepilot_sim_app STATIC
+  open_loop_mode.cpp
+  can_mode.cpp
+  sim_session.cpp
+  progress_line.cpp
+  pressure_feed.cpp)
 target_include_directories(divepilot_sim_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(divepilot_sim_app PUBLIC divepilot_sim_physics CLI11::CLI11)
+target_link_libraries(divepilot_sim_app PUBLIC
+  divepilot_sim_physics divepilot_sim_devices divepilot_hal_socketcan divepilot_hal_posix divepilot_hal_memory
+  CLI11::CLI11)
+if(TARGET divepilot_flight AND TARGET divepilot_app_settings)
+  target_sources(divepilot_sim_app PRIVATE memory_mode.cpp)
+  target_link_libraries(divepilot_sim_app PUBLIC divepilot_flight divepilot_app_settings)
+else()
+  message(STATUS "sil/app: no divepilot_flight library: divepilot-sim --bus memory is not available")
+  target_sources(divepilot_sim_app PRIVATE memory_mode_unavailable.cpp)
+endif()
 divepilot_warnings(divepilot_sim_app)
 
 add_executable(divepilot-sim main.cpp)

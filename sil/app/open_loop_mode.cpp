@@ -15,9 +15,6 @@ void add_open_loop_options(CLI::App& cli, OpenLoopOptions& o) {
       ->check(CLI::Range(-1.0, 1.0));
   cli.add_option("--rpm", o.rpm, "open loop: thruster command (rpm), clipped by the thruster limit")
       ->check(CLI::Range(-1e5, 1e5));
-  cli.add_option("--out", o.out_dir, "open loop: output folder (created); writes open_loop.csv there");
-  cli.add_option("--duration", o.duration_s, "open loop: run time (s), overriding the scenario's duration_s")
-      ->check(CLI::Range(0.0, 1e6));
 }
 
 int run_open_loop_mode(const std::string& scenario_file, const OpenLoopOptions& o) {

@@ -16,7 +16,7 @@ struct OpenLoopOptions {
   std::optional<double> duration_s;  // overrides the scenario's
 };
 
-// Adds --plane, --rpm, --out, --duration to the command line.
+// Adds --plane and --rpm to the command line (--out and --duration are main()'s, shared by all modes).
 void add_open_loop_options(CLI::App& cli, OpenLoopOptions& o);
 
 // Returns the process exit status: 0 ok, 2 bad input (scenario, options), 1 I/O failure.

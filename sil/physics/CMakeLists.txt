@@ -13,6 +13,7 @@ add_library(divepilot_sim_physics STATIC
   seabed.cpp
   sensor_channel.cpp
   toml_reader.cpp
+  truth_csv.cpp
   vehicle_file.cpp
   vehicle_model.cpp
   waves.cpp

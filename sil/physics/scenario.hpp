@@ -59,6 +59,9 @@ struct Scenario {
 // Throws ConfigError with file:line, key, value and the allowed range on any problem. Relative
 // paths inside (vehicle file, seabed CSV) are taken relative to the scenario file's folder.
 [[nodiscard]] Scenario load_scenario(const std::string& path);
+// Same, with [scenario] seed replaced by `seed_override` (divepilot-sim --seed) before any random
+// stream is derived from it.
+[[nodiscard]] Scenario load_scenario(const std::string& path, std::optional<std::uint64_t> seed_override);
 
 // Independent, reproducible seeds for each random consumer (splitmix64 of seed and stream id).
 [[nodiscard]] std::uint64_t derived_seed(std::uint64_t seed, std::uint64_t stream) noexcept;

@@ -209,7 +209,9 @@ std::uint64_t derived_seed(std::uint64_t seed, std::uint64_t stream) noexcept {
   return z ^ (z >> 31);
 }
 
-Scenario load_scenario(const std::string& path) {
+Scenario load_scenario(const std::string& path) { return load_scenario(path, std::nullopt); }
+
+Scenario load_scenario(const std::string& path, std::optional<std::uint64_t> seed_override) {
   const toml::table table = TomlReader::parse_file(path);
   TomlReader root(table, path, "");
   Scenario s;
@@ -221,6 +223,8 @@ Scenario load_scenario(const std::string& path) {
     s.control_rate_hz = t.number_or("control_rate_hz", 50.0, 1.0, 1000.0);
     s.substeps = static_cast<int>(t.integer_or("substeps", 4, 1, 100));
     s.seed = static_cast<std::uint64_t>(t.integer("seed", 0, std::numeric_limits<long long>::max()));
+    // Before anything derives its stream from it: a --seed run differs only in the random draws.
+    if (seed_override) s.seed = *seed_override;
     t.finish();
   }
   read_vehicle(root, s);

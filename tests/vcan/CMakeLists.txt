@@ -20,3 +20,21 @@ divepilot_add_cpputest(test_divepilot_vcan
 target_include_directories(test_divepilot_vcan PRIVATE "${CMAKE_SOURCE_DIR}/tests/unit/app")
 target_compile_definitions(test_divepilot_vcan PRIVATE DIVEPILOT_BINARY="$<TARGET_FILE:divepilot>")
 add_dependencies(test_divepilot_vcan divepilot)
+
+# The closed-loop SIL over vcan: divepilot-sim and the divepilot binary as two processes in lockstep,
+# the memory-bus determinism check, candump rates and the python-can pressure-sensor peer. Needs the
+# flight binary (firmware/app). One guest boot per TEST_GROUP.
+if(TARGET divepilot AND TARGET divepilot-sim)
+  divepilot_add_cpputest(test_sil_vcan
+    SOURCES sil_closed_loop_vcan_test.cpp
+    LABELS vcan
+    WRAPPER ${DIVEPILOT_WITH_VCAN} --iface vcan0 --timeout 600 --
+    PER_GROUP
+    TIMEOUT 700)
+  target_include_directories(test_sil_vcan PRIVATE "${CMAKE_SOURCE_DIR}/tests/integration/sil")
+  target_compile_definitions(test_sil_vcan PRIVATE
+    DIVEPILOT_SIM_BIN="$<TARGET_FILE:divepilot-sim>"
+    DIVEPILOT_BIN="$<TARGET_FILE:divepilot>"
+    DIVEPILOT_SIL_DIR="${CMAKE_SOURCE_DIR}/sil")
+  add_dependencies(test_sil_vcan divepilot divepilot-sim)
+endif()

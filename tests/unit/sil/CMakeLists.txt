@@ -20,3 +20,17 @@ divepilot_add_cpputest(test_sil_physics
 target_compile_definitions(test_sil_physics PRIVATE
   DIVEPILOT_SIL_DIR="${CMAKE_SOURCE_DIR}/sil"
   DIVEPILOT_SHARED_DIR="${DIVEPILOT_SHARED_DIR}")
+
+# The device emulators of divepilot-sim (sil/devices) against a scripted autopilot on the memory bus.
+divepilot_add_cpputest(test_sil_devices
+  SOURCES
+    device_emulator_test.cpp
+    device_readings_test.cpp
+    mission_player_test.cpp
+    emulator_allocation_test.cpp
+    realtime_emulator_test.cpp
+  LIBRARIES divepilot_sim_devices divepilot_hal_memory divepilot_hal_posix
+  LABELS unit)
+target_compile_definitions(test_sil_devices PRIVATE
+  DIVEPILOT_SIL_DIR="${CMAKE_SOURCE_DIR}/sil"
+  DIVEPILOT_SHARED_DIR="${DIVEPILOT_SHARED_DIR}")
