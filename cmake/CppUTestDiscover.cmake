@@ -12,6 +12,17 @@
 # not know about CMAKE_CROSSCOMPILING_EMULATOR (needed to list and run aarch64 tests under qemu).
 set(_DIVEPILOT_DISCOVER_SCRIPT "${CMAKE_CURRENT_LIST_DIR}/CppUTestDiscoverScript.cmake")
 
+# On a kernel with CAN, tools/with-vcan runs every vcan test on the host's one vcan0, so those
+# tests must not run at the same time (one takes the link down, others count frames). Without
+# CAN each test gets its own User-Mode Linux guest and they may run in parallel.
+set(_DIVEPILOT_VCAN_LOCK "")
+if(EXISTS /proc/net/protocols)
+  file(STRINGS /proc/net/protocols _protocols REGEX "^CAN_RAW ")
+  if(_protocols)
+    set(_DIVEPILOT_VCAN_LOCK vcan0)
+  endif()
+endif()
+
 function(divepilot_add_cpputest target)
   cmake_parse_arguments(ARG "PER_GROUP" "TIMEOUT" "SOURCES;LIBRARIES;LABELS;WRAPPER" ${ARGN})
   if(NOT ARG_SOURCES)
@@ -44,6 +55,7 @@ function(divepilot_add_cpputest target)
       "-DPER_GROUP=${ARG_PER_GROUP}"
       "-DTIMEOUT=${ARG_TIMEOUT}"
       "-DWORKDIR=${CMAKE_SOURCE_DIR}"
+      "-DVCAN_LOCK=${_DIVEPILOT_VCAN_LOCK}"
       -P "${_DIVEPILOT_DISCOVER_SCRIPT}"
     BYPRODUCTS "${_include}"
     COMMENT "Listing CppUTest tests of ${target}"

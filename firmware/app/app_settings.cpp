@@ -92,6 +92,18 @@ std::string fmt(double v) {
   return os.str();
 }
 
+// The defaults are for a 50 Hz cycle: a faster cycle must set the windows that no longer fit.
+SettingsResult check_against_period(const std::string& source_name, double period_s, const AppSettings& s) {
+  const auto too_long = [&](const char* key, double value) {
+    return SettingsResult{false, source_name + ": app." + key + " = " + fmt(value) +
+                                     " is not shorter than cycle.period_s = " + fmt(period_s) +
+                                     ": set app." + key + " below the period"};
+  };
+  if (!(s.collect_window_s < period_s)) return too_long("collect_window_s", s.collect_window_s);
+  if (!(s.overrun_tolerance_s < period_s)) return too_long("overrun_tolerance_s", s.overrun_tolerance_s);
+  return {};
+}
+
 }  // namespace
 
 SettingsResult parse_app_settings(const std::string& toml_text, const std::string& source_name, double period_s,
@@ -104,7 +116,7 @@ SettingsResult parse_app_settings(const std::string& toml_text, const std::strin
                        std::string(e.description())};
   }
   const toml::node* app_node = root.get("app");
-  if (app_node == nullptr) return {};  // all defaults
+  if (app_node == nullptr) return check_against_period(source_name, period_s, out);  // all defaults
   const toml::table* app = app_node->as_table();
   if (app == nullptr) return {false, where(source_name, *app_node) + ": app = " + shown(*app_node) + ": allowed a table [app]"};
 
@@ -130,6 +142,7 @@ SettingsResult parse_app_settings(const std::string& toml_text, const std::strin
   r.number("lockstep_wait_s", s.lockstep_wait_s, 0.001, false, 60.0, false, "seconds of wall time, 0.001 .. 60");
   r.integer("realtime_priority", s.realtime_priority, 1, 99);
   if (!r.error().empty()) return {false, r.error()};
+  if (auto c = check_against_period(source_name, period_s, s); !c.ok) return c;
   out = s;
   return {};
 }

@@ -11,4 +11,15 @@ CoreConfigResult load_core_config(const std::string& path, autopilot::AutopilotC
   return {r.ok, r.message};
 }
 
+CoreConfigResult override_law(const std::string& name, autopilot::AutopilotConfig& out) {
+  if (name.empty()) return {};
+  for (const auto law : {autopilot::Law::smc, autopilot::Law::adaptive_smc, autopilot::Law::self_tuning_smc}) {
+    if (name == autopilot::to_string(law)) {
+      out.law = law;
+      return {};
+    }
+  }
+  return {false, "--law: value \"" + name + "\" (accepted: smc, adaptive_smc, self_tuning_smc)"};
+}
+
 }  // namespace divepilot::app

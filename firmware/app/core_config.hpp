@@ -15,4 +15,8 @@ struct CoreConfigResult {
 
 [[nodiscard]] CoreConfigResult load_core_config(const std::string& path, autopilot::AutopilotConfig& out);
 
+/// The law named on a command line (--law / tools/sil --controller) in place of the file's
+/// autopilot.law: "smc", "adaptive_smc" or "self_tuning_smc"; an empty name changes nothing.
+[[nodiscard]] CoreConfigResult override_law(const std::string& name, autopilot::AutopilotConfig& out);
+
 }  // namespace divepilot::app

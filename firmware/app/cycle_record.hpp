@@ -32,6 +32,7 @@ struct CycleRecord {
   double pitch_rad{0.0};
   double altitude_m{0.0};
   double depth_setpoint_m{0.0};
+  double depth_reference_m{0.0};
   double plane_cmd_rad{0.0};
   double rpm_cmd{0.0};
   double est_pitch_rate_rad_s{0.0};

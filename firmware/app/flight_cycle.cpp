@@ -168,6 +168,7 @@ void FlightCycle::fill_record(bool overrun) noexcept {
   r.pitch_rad = out.pitch_rad;
   r.altitude_m = out.altitude_m;
   r.depth_setpoint_m = out.depth_setpoint_m;
+  r.depth_reference_m = out.depth_reference_m;
   r.plane_cmd_rad = out.plane_cmd_rad;
   r.rpm_cmd = out.thruster_cmd_rpm;
   r.est_pitch_rate_rad_s = out.est_pitch_rate_rad_s;

@@ -49,6 +49,8 @@ struct Options {
   double duration_s{0.0};
   std::uint64_t cycles{0};
   bool quiet{false};
+  std::string law;
+  bool check{false};
 };
 
 hal::Nanoseconds from_seconds(double s) {
@@ -63,6 +65,7 @@ int fail(int code, const std::string& message) {
 int fly(const Options& opt) {
   autopilot::AutopilotConfig core;
   if (const auto r = app::load_core_config(opt.config, core); !r.ok) return fail(kExitUsage, r.message);
+  if (const auto r = app::override_law(opt.law, core); !r.ok) return fail(kExitUsage, r.message);
   app::AppSettings settings;
   if (const auto r = app::load_app_settings(opt.config, core.cycle_period_s, settings); !r.ok) {
     return fail(kExitUsage, r.message);
@@ -73,6 +76,11 @@ int fly(const Options& opt) {
   auto autopilot = std::make_unique<autopilot::Autopilot>();
   if (const auto st = autopilot->init(core); !st.ok()) {
     return fail(kExitUsage, opt.config + ": the control law cannot be designed from this configuration: " + st.message);
+  }
+  if (opt.check) {
+    std::printf("divepilot: %s: configuration valid, law %s designed\n", opt.config.c_str(),
+                autopilot::to_string(core.law));
+    return kExitOk;
   }
 
   hal::posix::MonotonicClock wall_clock;
@@ -183,6 +191,10 @@ int main(int argc, char** argv) {
       ->type_name("S");
   cli.add_option("--cycles", opt.cycles, "Stop after N cycles")->check(CLI::PositiveNumber)->type_name("N");
   cli.add_flag("--quiet", opt.quiet, "No start-up and summary lines (errors and warnings still go to stderr)");
+  cli.add_option("--law", opt.law, "Control law instead of the config's autopilot.law")
+      ->check(CLI::IsMember({"smc", "adaptive_smc", "self_tuning_smc"}))
+      ->type_name("NAME");
+  cli.add_flag("--check", opt.check, "Load the configuration and design the law, then exit (0 valid, 2 not)");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

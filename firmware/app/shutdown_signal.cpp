@@ -15,7 +15,9 @@ void install_shutdown_handlers() noexcept {
   struct sigaction sa {};
   sa.sa_handler = on_shutdown_signal;
   sigemptyset(&sa.sa_mask);
-  // No SA_RESTART: a blocking receive or sleep returns early with EINTR and the loop sees the flag.
+  // No SA_RESTART, but the clock's sleep and the CAN receive retry on EINTR up to their own
+  // deadline, so the loop sees the flag at the end of the present cycle (in lockstep, at most
+  // app.lockstep_wait_s later).
   sa.sa_flags = 0;
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);

@@ -42,6 +42,11 @@ core::DesignStatus Autopilot::init(const AutopilotConfig& config) noexcept {
   } else if (config.law == Law::self_tuning_smc) {
     self_tuning_.emplace(sd, config.smc, config.identification);
   }
+  if (config.guidance.enabled) {
+    const guidance::CommandGeneratorConfig gc{config.guidance.lambda_rad_s, config.guidance.max_depth_rate_m_s, period};
+    if (auto st = generator_.init(gc, config.start.depth_setpoint_m); !st.ok()) return st;
+  }
+  generator_primed_ = false;
   servo_model_.emplace(config.stern_plane, period);
   thruster_model_.emplace(config.thruster, period);
 
@@ -117,11 +122,22 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   const model::StateVector measured{q, theta, depth_ok ? depth : x_hat(model::kDepth)};
   const model::StateVector x = control::select_state(config_.state_source, attitude_ok, measured, x_hat);
 
+  double depth_reference = target_depth;
+  if (config_.guidance.enabled) {
+    if (!is_active(mode_)) {
+      generator_primed_ = false;
+    } else if (!generator_primed_) {
+      generator_.reset(x(model::kDepth));
+      generator_primed_ = true;
+    }
+    if (generator_primed_) depth_reference = generator_.step(target_depth).z_m;
+  }
+
   const double pitch_setpoint = mode_ == Mode::pitch ? in.mode_request.pitch_rad : 0.0;
   model::StateVector error = x;
   error(model::kPitch) -= pitch_setpoint;
   // In pitch mode depth is not controlled: its error is held at zero.
-  error(model::kDepth) = mode_ == Mode::pitch ? 0.0 : x(model::kDepth) - target_depth;
+  error(model::kDepth) = mode_ == Mode::pitch ? 0.0 : x(model::kDepth) - depth_reference;
 
   Outputs out;
   double plane = 0.0;
@@ -129,6 +145,12 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   if (is_active(mode_)) {
     plane = law_step(error, q);
     rpm = config_.start.cruise_rpm;
+  }
+  // A non-finite command (a law fed a NaN it did not catch) must not become a hard-over: the
+  // saturation maps NaN to a limit, so it is caught before.
+  if (!std::isfinite(plane)) {
+    plane = 0.0;
+    faults |= kCommandNotFinite;
   }
   plane = core::saturate(plane, config_.smc.plane_limit_rad);
   out.plane_cmd_rad = plane;
@@ -141,8 +163,11 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   out.faults = faults;
   out.depth_m = depth_ok ? depth : x_hat(model::kDepth);
   out.pitch_rad = attitude_ok ? theta : x_hat(model::kPitch);
-  out.altitude_m = 0.0;
+  // Altitude from the forward (downward-looking) echo sounder while it has bottom lock.
+  const bool echo_ok = fresh(in.echo_forward.stamp_s, now, to.sensor_stale_s) && in.echo_forward.quality_percent > 0.0;
+  out.altitude_m = echo_ok ? in.echo_forward.range_m : 0.0;
   out.depth_setpoint_m = target_depth;
+  out.depth_reference_m = depth_reference;
   out.est_pitch_rate_rad_s = x_hat(model::kPitchRate);
   out.est_pitch_rad = x_hat(model::kPitch);
   out.est_depth_m = x_hat(model::kDepth);

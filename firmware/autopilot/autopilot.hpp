@@ -15,6 +15,7 @@
 #include "control/self_tuning/self_tuning_smc.hpp"
 #include "control/smc/sliding_mode_controller.hpp"
 #include "core/design_status.hpp"
+#include "guidance/command_generator.hpp"
 
 namespace divepilot::autopilot {
 
@@ -43,6 +44,8 @@ class Autopilot {
   std::optional<control::SelfTuningSmc> self_tuning_;
   std::optional<control::SternPlaneServo> servo_model_;
   std::optional<control::ThrusterShaft> thruster_model_;
+  guidance::CommandGenerator generator_;
+  bool generator_primed_{false};  // restarted from the present depth on entering an active mode
 
   Mode mode_{Mode::idle};
   double depth_setpoint_m_{0.0};

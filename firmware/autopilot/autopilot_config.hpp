@@ -45,6 +45,15 @@ struct TimeoutConfig {
   double setpoint_stale_s{2.0};      // the mission computer sends at 10 Hz
 };
 
+// Depth reference shaping (seed 3's command generator, guidance/command_generator.hpp): when
+// enabled, the law tracks lambda^4/(s+lambda)^4 of the rate-limited set point instead of the raw
+// step, which bounds the dive rate and with it the pitch angle the law asks for.
+struct GuidanceConfig {
+  bool enabled{false};               // off: the law sees set-point steps (seed 1's experiments)
+  double lambda_rad_s{0.3};
+  double max_depth_rate_m_s{0.5};
+};
+
 struct MissionStartConfig {
   Mode mode{Mode::idle};             // mode before the first mode request (SIL: depth)
   double depth_setpoint_m{0.0};      // set point before the first set-point frame
@@ -67,6 +76,7 @@ struct AutopilotConfig {
   control::ThrusterShaftParams thruster{};
   WaterConfig water{};
   EnvelopeConfig envelope{};
+  GuidanceConfig guidance{};
   TimeoutConfig timeouts{};
   MissionStartConfig start{};
 };

@@ -80,9 +80,10 @@ struct Outputs {
   std::uint16_t faults{0};        // bit set of active faults (see autopilot/faults.hpp when present)
   double depth_m{0.0};            // measured depth from pressure
   double pitch_rad{0.0};
-  double altitude_m{0.0};         // NaN-free: 0 when no echo sounder has lock
+  double altitude_m{0.0};         // forward echo sounder's range while it has lock, else 0
   // Estimates and internals, for the log.
   double depth_setpoint_m{0.0};   // the set point in force (after envelope clipping)
+  double depth_reference_m{0.0};  // what the law tracks: the shaped set point (= set point without guidance)
   double est_pitch_rate_rad_s{0.0};
   double est_pitch_rad{0.0};
   double est_depth_m{0.0};

@@ -16,10 +16,11 @@ enum Fault : std::uint16_t {
   kBusOff = 1U << 5U,
   kBusErrorPassive = 1U << 6U,
   kDepthClipped = 1U << 7U,      // the depth set point was beyond the envelope and was clipped
+  kCommandNotFinite = 1U << 8U,  // the law returned NaN/Inf: plane neutral this cycle
 };
 
-inline constexpr std::array<const char*, 8> kFaultNames{
-    "pressure_stale", "attitude_stale", "servo_stale", "thruster_stale",
-    "setpoint_stale", "bus_off",        "bus_error_passive", "depth_clipped"};
+inline constexpr std::array<const char*, 9> kFaultNames{
+    "pressure_stale", "attitude_stale", "servo_stale",  "thruster_stale",     "setpoint_stale",
+    "bus_off",        "bus_error_passive", "depth_clipped", "command_not_finite"};
 
 }  // namespace divepilot::autopilot

@@ -284,6 +284,15 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
   if (!r.failed() && !(c.envelope.min_depth_m < c.envelope.max_depth_m)) {
     r.fail("envelope.min_depth_m", "not below envelope.max_depth_m", "< envelope.max_depth_m");
   }
+  if (const auto g = r.at("guidance.enabled"); g) {
+    if (const auto v = g.value<bool>(); v && g.is_boolean()) {
+      c.guidance.enabled = *v;
+    } else {
+      r.fail("guidance.enabled", "not a boolean", "true or false");
+    }
+  }
+  r.number("guidance.lambda_rad_s", c.guidance.lambda_rad_s, 1e-3, 10.0, "0.001 .. 10 rad/s");
+  r.number("guidance.max_depth_rate_m_s", c.guidance.max_depth_rate_m_s, 0.0, 10.0, "0 .. 10 m/s (0: no rate limit)");
   r.number("timeouts.sensor_stale_s", c.timeouts.sensor_stale_s, 0.0, 10.0, "0 .. 10 s");
   r.number("timeouts.setpoint_stale_s", c.timeouts.setpoint_stale_s, 0.0, 3600.0, "0 .. 3600 s");
   r.choice("start.mode", c.start.mode,

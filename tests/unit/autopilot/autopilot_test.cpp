@@ -157,3 +157,29 @@ TEST(Autopilot, ModeRequestIsTakenOncePerFrame) {
   in.mode_request = {Mode::failsafe, 0.0, 0.02};  // not a mode the mission computer may request
   CHECK(ap.step(in).mode == Mode::depth);
 }
+
+// With the command generator on, the law tracks a reference whose rate never exceeds the limit
+// (guidance/command_generator.hpp), starting from the depth the vehicle is at, and still settles.
+TEST(Autopilot, GuidanceShapesTheStepWithinTheDepthRateLimit) {
+  Autopilot ap;
+  AutopilotConfig c = seed1_config();
+  c.start.depth_setpoint_m = 100.0 * kFoot;
+  c.guidance = autopilot::GuidanceConfig{true, 0.3, 0.2};
+  CHECK(ap.init(c).ok());
+  LinearPlant p{c.model};
+  p.x(2) = 3.0;
+  double previous_ref = 3.0;
+  double peak_ref_rate = 0.0;
+  Outputs out;
+  for (std::uint32_t k = 0; k < 600 * 50; ++k) {
+    out = ap.step(sense(p, c, k * kPeriod, k));
+    if (k == 0) DOUBLES_EQUAL(3.0, out.depth_reference_m, 0.01);  // starts where the vehicle is
+    peak_ref_rate = std::fmax(peak_ref_rate, std::fabs(out.depth_reference_m - previous_ref) / kPeriod);
+    previous_ref = out.depth_reference_m;
+    p.step(out.plane_cmd_rad, kPeriod);
+  }
+  CHECK(peak_ref_rate <= 0.2 * (1.0 + 1e-6));
+  DOUBLES_EQUAL(100.0 * kFoot, out.depth_reference_m, 1e-6);
+  DOUBLES_EQUAL(100.0 * kFoot, p.x(2), 0.02 * 100.0 * kFoot);
+  DOUBLES_EQUAL(100.0 * kFoot, out.depth_setpoint_m, 0.0);  // the log keeps the set point itself
+}

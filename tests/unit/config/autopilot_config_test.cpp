@@ -128,3 +128,16 @@ TEST(AutopilotConfig, UnknownLawNamesTheAcceptedOnes) {
   STRCMP_CONTAINS("autopilot.law: value \"pid\"", r.message.c_str());
   STRCMP_CONTAINS("\"smc\", \"adaptive_smc\", \"self_tuning_smc\"", r.message.c_str());
 }
+
+TEST(AutopilotConfig, GuidanceSection) {
+  AutopilotConfig c;
+  auto r = parse_autopilot_config("[guidance]\nenabled = true\nlambda_rad_s = 0.4\nmax_depth_rate_m_s = 0.25\n",
+                                  "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  CHECK(c.guidance.enabled);
+  DOUBLES_EQUAL(0.4, c.guidance.lambda_rad_s, 0.0);
+  DOUBLES_EQUAL(0.25, c.guidance.max_depth_rate_m_s, 0.0);
+  r = parse_autopilot_config("[guidance]\nenabled = 1\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("guidance.enabled: not a boolean", r.message.c_str());
+}

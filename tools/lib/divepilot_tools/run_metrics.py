@@ -61,9 +61,9 @@ def compute(run: Run, plane_limit_rad: float | None = None) -> dict:
     depth = _truth_on(run, "depth_m", t, "depth_m")
     pitch = _truth_on(run, "pitch_rad", t, "pitch_rad")
     plane_cmd = fw.column("plane_cmd_rad")
+    # The limit comes from tools/sil's run.json (the autopilot config's) or the command line;
+    # without it the saturated fraction is unknown (null), not guessed from the data.
     limit = plane_limit_rad if plane_limit_rad is not None else run.info.get("plane_limit_rad")
-    if limit is None:
-        limit = float(np.max(np.abs(plane_cmd))) if len(plane_cmd) else 0.0
 
     def block(i0: int, i1: int, start: float, target: float) -> dict:
         tt, yy = t[i0:i1], depth[i0:i1]
@@ -80,7 +80,7 @@ def compute(run: Run, plane_limit_rad: float | None = None) -> dict:
             "max_abs_pitch_rad": float(np.max(np.abs(pitch[i0:i1]))),
             "max_abs_plane_rad": float(np.max(np.abs(plane_cmd[i0:i1]))),
             "plane_total_variation_rad_per_s": total_variation_per_second(tt, plane_cmd[i0:i1]),
-            "plane_saturated_fraction": saturated_fraction(plane_cmd[i0:i1], limit) if limit > 0 else 0.0,
+            "plane_saturated_fraction": saturated_fraction(plane_cmd[i0:i1], limit) if limit else None,
         }
 
     leg_list = []
@@ -91,7 +91,7 @@ def compute(run: Run, plane_limit_rad: float | None = None) -> dict:
         "max_abs_pitch_rad": float(np.max(np.abs(pitch))),
         "max_abs_plane_rad": float(np.max(np.abs(plane_cmd))),
         "plane_total_variation_rad_per_s": total_variation_per_second(t, plane_cmd),
-        "plane_saturated_fraction": saturated_fraction(plane_cmd, limit) if limit > 0 else 0.0,
+        "plane_saturated_fraction": saturated_fraction(plane_cmd, limit) if limit else None,
         # Worst leg: the figure a reader compares against a requirement.
         "settling_time_s": _worst([leg["settling_time_s"] for leg in leg_list]),
         "settling_time_0p1m_s": _worst([leg["settling_time_0p1m_s"] for leg in leg_list]),

@@ -40,6 +40,10 @@ def plot_runs(runs: list[Run], out_path: str, title: str | None = None) -> None:
             ax_depth.plot(*d, color=color, label=f"{label}depth")
         ax_depth.plot(t, fw.column("depth_setpoint_m"), color=color if not single else "k",
                       linestyle="--", linewidth=1.0, label=f"{label}set point")
+        if single and fw.has("depth_reference_m") and not np.allclose(
+                fw.column("depth_reference_m"), fw.column("depth_setpoint_m")):
+            ax_depth.plot(t, fw.column("depth_reference_m"), color="0.5", linestyle=":", linewidth=1.0,
+                          label="reference (command generator)")
         p = _series(run, "pitch_rad")
         if p:
             ax_pitch.plot(p[0], p[1] * DEG, color=color, label=f"{label}pitch")
