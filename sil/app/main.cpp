@@ -4,6 +4,7 @@
 //   memory_mode.cpp   --bus memory: simulator and the autopilot's FlightCycle in one process;
 //   open_loop_mode.cpp --open-loop: fixed commands, no autopilot.
 
+#include <cstdio>
 #include <iostream>
 #include <string>
 
@@ -13,6 +14,8 @@
 #include "devices/emulated_devices.hpp"
 #include "memory_mode.hpp"
 #include "open_loop_mode.hpp"
+#include "physics/config_error.hpp"
+#include "physics/scenario.hpp"
 #include "sim_options.hpp"
 
 namespace sil_app = divepilot::sil::app;
@@ -47,8 +50,13 @@ int main(int argc, char** argv) {
                  "--autopilot-config; writes firmware.csv too)")
       ->check(CLI::IsMember({"socketcan", "memory"}))
       ->capture_default_str();
-  cli.add_option("--autopilot-config", o.autopilot_config, "--bus memory: divepilot's configuration file (TOML)")
+  cli.add_option("--autopilot-config", o.autopilot_config,
+                 "--bus memory: divepilot's configuration file (TOML; default: the scenario's [autopilot] config)")
       ->check(CLI::ExistingFile);
+  cli.add_option("--law", o.law, "--bus memory: control law instead of the configuration's (or the scenario's)")
+      ->check(CLI::IsMember({"smc", "adaptive_smc", "self_tuning_smc"}));
+  bool check = false;
+  cli.add_flag("--check", check, "load and validate the scenario, then exit (0 valid, 2 not)");
   cli.add_option("--out", o.out_dir,
                  "output folder (created): truth.csv (one row per step) and sim.json (counters); with --bus memory "
                  "also firmware.csv; with --open-loop open_loop.csv");
@@ -81,6 +89,16 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int rc = cli.exit(e);
     return rc == 0 ? 0 : sil_app::kExitBadInput;
+  }
+  if (check) {
+    try {
+      const auto sc = divepilot::sil::load_scenario(o.scenario, o.seed);
+      std::printf("divepilot-sim: %s: scenario valid (%s, %g s)\n", o.scenario.c_str(), sc.name.c_str(), sc.duration_s);
+      return sil_app::kExitOk;
+    } catch (const divepilot::sil::ConfigError& e) {
+      std::fprintf(stderr, "divepilot-sim: %s\n", e.what());
+      return sil_app::kExitBadInput;
+    }
   }
   if (open_loop) {
     open_loop_options.out_dir = o.out_dir;

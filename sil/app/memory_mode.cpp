@@ -76,38 +76,45 @@ class FirmwareLog {
 bool memory_mode_available() noexcept { return true; }
 
 int run_memory_mode(const SimOptions& o) {
-  if (o.autopilot_config.empty()) {
-    std::fprintf(stderr, "divepilot-sim: --bus memory needs --autopilot-config FILE (divepilot's configuration)\n");
-    return kExitBadInput;
-  }
+
   if (o.realtime) {
     std::fprintf(stderr, "divepilot-sim: --bus memory runs in lockstep only (--realtime needs two processes on CAN)\n");
     return kExitBadInput;
   }
   SessionInputs in;
   if (const int rc = load_session_inputs(o, in); rc != kExitOk) return rc;
+  const std::string config_path = o.autopilot_config.empty() ? in.scenario.autopilot_config : o.autopilot_config;
+  if (config_path.empty()) {
+    std::fprintf(stderr, "divepilot-sim: --bus memory needs --autopilot-config FILE or an [autopilot] config in the scenario\n");
+    return kExitBadInput;
+  }
 
   // The autopilot, configured and designed exactly as divepilot's main() does it.
   autopilot::AutopilotConfig core;
-  if (const auto r = divepilot::app::load_core_config(o.autopilot_config, core); !r.ok) {
+  if (const auto r = divepilot::app::load_core_config(config_path, core); !r.ok) {
+    std::fprintf(stderr, "divepilot-sim: %s\n", r.message.c_str());
+    return kExitBadInput;
+  }
+  const std::string law = o.law.empty() ? in.scenario.autopilot_law : o.law;
+  if (const auto r = divepilot::app::override_law(law, core); !r.ok) {
     std::fprintf(stderr, "divepilot-sim: %s\n", r.message.c_str());
     return kExitBadInput;
   }
   divepilot::app::AppSettings settings;
-  if (const auto r = divepilot::app::load_app_settings(o.autopilot_config, core.cycle_period_s, settings); !r.ok) {
+  if (const auto r = divepilot::app::load_app_settings(config_path, core.cycle_period_s, settings); !r.ok) {
     std::fprintf(stderr, "divepilot-sim: %s\n", r.message.c_str());
     return kExitBadInput;
   }
   const double sim_period = 1.0 / in.scenario.control_rate_hz;
   if (std::abs(core.cycle_period_s - sim_period) > 1e-9) {
     std::fprintf(stderr, "divepilot-sim: %s: cycle.period_s = %g s but the scenario's control period is %g s\n",
-                 o.autopilot_config.c_str(), core.cycle_period_s, sim_period);
+                 config_path.c_str(), core.cycle_period_s, sim_period);
     return kExitBadInput;
   }
   auto autopilot = std::make_unique<autopilot::Autopilot>();
   if (const auto st = autopilot->init(core); !st.ok()) {
     std::fprintf(stderr, "divepilot-sim: %s: the control law cannot be designed from this configuration: %s\n",
-                 o.autopilot_config.c_str(), st.message);
+                 config_path.c_str(), st.message);
     return kExitBadInput;
   }
 

@@ -15,7 +15,8 @@ struct SimOptions {
   std::string can_interface{"vcan0"};
   bool realtime{false};             // default: lockstep
   BusKind bus{BusKind::kSocketCan};
-  std::string autopilot_config;     // --bus memory: the divepilot configuration file
+  std::string autopilot_config;     // --bus memory: the divepilot configuration file (default: the scenario's [autopilot] config)
+  std::string law;                  // --bus memory: law instead of the configuration's
   std::string out_dir;              // DIR/truth.csv, DIR/sim.json (and DIR/firmware.csv with --bus memory)
   std::optional<double> duration_s; // overrides the scenario's
   std::optional<std::uint64_t> seed;

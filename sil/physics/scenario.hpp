@@ -54,6 +54,9 @@ struct Scenario {
   SensorSuiteConfig sensors;
 
   std::vector<MissionSetpoint> mission;
+
+  std::string autopilot_config;  // [autopilot] config, resolved; empty if the table is absent
+  std::string autopilot_law;     // [autopilot] law; empty: the configuration's own
 };
 
 // Throws ConfigError with file:line, key, value and the allowed range on any problem. Relative

@@ -286,6 +286,17 @@ Scenario load_scenario(const std::string& path, std::optional<std::uint64_t> see
     }
     m->finish();
   }
+  // Which autopilot configuration (and optionally which law) the scenario is flown with. Read
+  // by tools/sil and by divepilot-sim --bus memory; the simulator itself does not use it.
+  if (auto a = root.optional_table("autopilot")) {
+    const std::string cfg = a->text("config");
+    s.autopilot_config = (std::filesystem::path(path).parent_path() / cfg).lexically_normal().string();
+    if (!std::filesystem::exists(s.autopilot_config)) {
+      a->fail("config", "= \"" + cfg + "\": no such file (relative to the scenario's folder)");
+    }
+    s.autopilot_law = a->choice_or("law", "", {"", "smc", "adaptive_smc", "self_tuning_smc"});
+    a->finish();
+  }
   root.finish();
   return s;
 }

@@ -11,3 +11,22 @@ divepilot_add_cpputest(test_with_vcan
   LABELS vcan
   TIMEOUT 180)
 target_compile_definitions(test_with_vcan PRIVATE DIVEPILOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# tools/sil end to end with this build's binaries (no bootstrap or build inside the test): over
+# vcan (two processes, through tools/with-vcan; not under ASan, which cannot run in UML) and on the
+# memory bus (one process).
+if(TARGET divepilot AND TARGET divepilot-sim)
+  find_program(DIVEPILOT_DEBIAN_PYTHON_SIL python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+  foreach(bus can memory)
+    add_test(NAME tools_sil.${bus}
+      COMMAND "${DIVEPILOT_DEBIAN_PYTHON_SIL}" "${CMAKE_CURRENT_SOURCE_DIR}/sil_command_test.py" "${CMAKE_BINARY_DIR}" ${bus})
+    if(bus STREQUAL "can")
+      set_tests_properties(tools_sil.${bus} PROPERTIES LABELS vcan TIMEOUT 600)
+      if(_DIVEPILOT_VCAN_LOCK)
+        set_tests_properties(tools_sil.${bus} PROPERTIES RESOURCE_LOCK ${_DIVEPILOT_VCAN_LOCK})
+      endif()
+    else()
+      set_tests_properties(tools_sil.${bus} PROPERTIES LABELS integration TIMEOUT 600)
+    endif()
+  endforeach()
+endif()

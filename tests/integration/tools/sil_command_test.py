@@ -1,0 +1,95 @@
+"""tools/sil end to end on a short mission: the run directory has every file, metrics.json has
+every key of the issue with plausible values, and bad input fails before anything starts.
+
+Usage: sil_command_test.py BUILD_DIR {can|memory}"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__)))))
+SIL = os.path.join(ROOT, "tools", "sil")
+BUILD, BUS = sys.argv[1], sys.argv[2]
+LEG_KEYS = ["settling_time_s", "settling_time_0p1m_s", "overshoot_pct", "rise_time_s", "rms_depth_error_m",
+            "max_depth_m", "max_abs_pitch_rad", "max_abs_plane_rad", "plane_total_variation_rad_per_s",
+            "plane_saturated_fraction"]
+TOP_KEYS = ["legs", "overall", "cycles", "overruns", "missed_sensor_frames", "sim_speed_x", "faults", "mode_changes"]
+
+
+def sil(*args):
+    return subprocess.run([sys.executable, SIL, "--build-dir", BUILD, *args], capture_output=True, text=True)
+
+
+class SilCommand(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.out = os.path.join(tempfile.mkdtemp(), "run")
+        # The first leg of the default mission (2 m -> 10 m), long enough to settle.
+        cls.r = sil(os.path.join(ROOT, "sil", "scenarios", "default.toml"), "--duration", "100",
+                    "--bus", BUS, "--out", cls.out)
+
+    def test_run_succeeds_and_prints_the_table(self):
+        self.assertEqual(self.r.returncode, 0, self.r.stderr[-3000:])
+        self.assertIn("settle 2% s", self.r.stdout)
+        self.assertIn("overall", self.r.stdout)
+
+    def test_run_directory_holds_every_file(self):
+        expected = ["firmware.csv", "truth.csv", "run.json", "metrics.json", "plot.png", "autopilot.toml",
+                    "scenario.toml"] + (["bus.log", "processes.json"] if BUS == "can" else [])
+        for name in expected:
+            self.assertTrue(os.path.exists(os.path.join(self.out, name)), name)
+
+    def test_metrics_keys_and_plausible_values(self):
+        with open(os.path.join(self.out, "metrics.json")) as f:
+            m = json.load(f)
+        for k in TOP_KEYS:
+            self.assertIn(k, m)
+        self.assertEqual(len(m["legs"]), 1)
+        leg = m["legs"][0]
+        for k in LEG_KEYS:
+            self.assertIn(k, leg)
+        self.assertAlmostEqual(leg["depth_setpoint_m"], 10.0)
+        self.assertIsNotNone(leg["settling_time_s"])
+        self.assertLess(leg["settling_time_s"], 95.0)
+        self.assertLess(leg["overshoot_pct"], 10.0)
+        self.assertLess(abs(m["overall"]["max_depth_m"] - 10.0), 1.0)
+        self.assertLess(m["overall"]["max_abs_pitch_rad"], 0.5)
+        self.assertGreaterEqual(m["overall"]["plane_saturated_fraction"], 0.0)
+        self.assertEqual(m["cycles"], 5000)
+        self.assertEqual(m["missed_sensor_frames"], 0)
+        self.assertGreater(m["sim_speed_x"], 1.0)
+        self.assertEqual(m["mode_changes"][-1]["mode"], "DEPTH")
+        if BUS == "can":
+            with open(os.path.join(self.out, "bus.log")) as f:
+                head = f.readline()
+            self.assertRegex(head, r"^\(\d+\.\d+\) vcan0 [0-9A-F]{3}#")  # candump -l format
+
+    def test_bad_scenario_fails_before_anything_starts(self):
+        d = tempfile.mkdtemp()
+        bad = os.path.join(d, "bad.toml")
+        with open(os.path.join(ROOT, "sil", "scenarios", "default.toml")) as f:
+            text = f.read().replace("duration_s = 360.0", "duration_s = -5.0")
+        text = text.replace('config = "remus100-default.autopilot.toml"',
+                            f'config = "{os.path.join(ROOT, "sil", "scenarios", "remus100-default.autopilot.toml")}"')
+        text = text.replace('file = "../vehicles/remus100.toml"', f'file = "{os.path.join(ROOT, "sil", "vehicles", "remus100.toml")}"')
+        with open(bad, "w") as f:
+            f.write(text)
+        out = os.path.join(d, "run")
+        r = sil(bad, "--bus", BUS, "--out", out)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("duration_s", r.stderr)
+        self.assertIn("bad.toml:", r.stderr)
+        self.assertFalse(os.path.exists(out))
+
+    def test_list_names_the_shipped_scenarios_and_laws(self):
+        r = sil("--list")
+        self.assertEqual(r.returncode, 0)
+        for name in ["default.toml", "cristi1990-dive-100ft.toml", "cristi1990-dive-100ft-b600.toml",
+                     "yang2016-step-10-15m.toml", "self_tuning_smc"]:
+            self.assertIn(name, r.stdout)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0], "-v"])
