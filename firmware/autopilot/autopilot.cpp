@@ -92,7 +92,7 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   if (in.bus.bus_off) faults |= kBusOff;
   if (in.bus.error_passive) faults |= kBusErrorPassive;
 
-  // Mode requests act once per new request frame.
+  // A mode request acts once per request frame (a repeated stamp is the same frame).
   if (in.mode_request.stamp_s >= 0.0 && in.mode_request.stamp_s != last_mode_request_stamp_s_) {
     last_mode_request_stamp_s_ = in.mode_request.stamp_s;
     const Mode r = in.mode_request.mode;

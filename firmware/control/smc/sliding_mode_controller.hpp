@@ -18,7 +18,7 @@ class SlidingModeController {
  public:
   SlidingModeController(const SlidingModeDesign& design, const SlidingModeGains& gains) noexcept;
 
-  /// Swap in a new surface and gain (on-line re-design); takes effect at the next step.
+  /// Swap in a re-designed surface and gain (on-line re-design); takes effect at the next step.
   void set_design(const SlidingModeDesign& design) noexcept { design_ = design; }
   [[nodiscard]] const SlidingModeDesign& design() const noexcept { return design_; }
   [[nodiscard]] const SlidingModeGains& gains() const noexcept { return gains_; }
