@@ -38,7 +38,7 @@ add_library(divepilot_app_settings STATIC
   core_config.cpp
 )
 target_include_directories(divepilot_app_settings PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
-target_link_libraries(divepilot_app_settings PUBLIC divepilot_firmware divepilot_config tomlplusplus::tomlplusplus)
+target_link_libraries(divepilot_app_settings PUBLIC divepilot_firmware divepilot_config divepilot_hal tomlplusplus::tomlplusplus)
 divepilot_warnings(divepilot_app_settings)
 
 add_executable(divepilot main.cpp)

@@ -155,4 +155,14 @@ SettingsResult load_app_settings(const std::string& path, double period_s, AppSe
   return parse_app_settings(text.str(), path, period_s, out);
 }
 
+FlightTiming flight_timing(double period_s, const AppSettings& settings, bool lockstep) noexcept {
+  FlightTiming t;
+  t.period = hal::from_seconds(period_s);
+  t.collect_window = hal::from_seconds(settings.collect_window_s);
+  t.overrun_tolerance = hal::from_seconds(settings.overrun_tolerance_s);
+  t.lockstep = lockstep;
+  t.lockstep_wait = hal::from_seconds(settings.lockstep_wait_s);
+  return t;
+}
+
 }  // namespace divepilot::app

@@ -15,6 +15,8 @@
 
 #include <string>
 
+#include "app/flight_timing.hpp"
+
 namespace divepilot::app {
 
 struct AppSettings {
@@ -37,5 +39,9 @@ struct SettingsResult {
 /// Same from text; `source_name` stands for the file in messages.
 [[nodiscard]] SettingsResult parse_app_settings(const std::string& toml_text, const std::string& source_name,
                                                 double period_s, AppSettings& out);
+
+/// The cycle's timing from the period and these settings (the flight binary and divepilot-sim's
+/// single-process mode configure FlightCycle the same way through this).
+[[nodiscard]] FlightTiming flight_timing(double period_s, const AppSettings& settings, bool lockstep) noexcept;
 
 }  // namespace divepilot::app

@@ -53,10 +53,6 @@ struct Options {
   bool check{false};
 };
 
-hal::Nanoseconds from_seconds(double s) {
-  return std::chrono::duration_cast<hal::Nanoseconds>(std::chrono::duration<double>(s));
-}
-
 int fail(int code, const std::string& message) {
   std::fprintf(stderr, "divepilot: %s\n", message.c_str());
   return code;
@@ -96,12 +92,7 @@ int fly(const Options& opt) {
     return fail(kExitSystem, port.error_text());
   }
 
-  app::FlightTiming timing;
-  timing.period = from_seconds(core.cycle_period_s);
-  timing.collect_window = from_seconds(settings.collect_window_s);
-  timing.overrun_tolerance = from_seconds(settings.overrun_tolerance_s);
-  timing.lockstep = opt.lockstep;
-  timing.lockstep_wait = from_seconds(settings.lockstep_wait_s);
+  const app::FlightTiming timing = app::flight_timing(core.cycle_period_s, settings, opt.lockstep);
 
   // Start-up allocations happen here, before real time and before the first cycle.
   std::unique_ptr<app::LogRing> ring;

@@ -16,10 +16,6 @@
 namespace divepilot::sil::app {
 namespace {
 
-hal::Nanoseconds from_seconds(double s) {
-  return std::chrono::duration_cast<hal::Nanoseconds>(std::chrono::duration<double>(s));
-}
-
 struct Outcome {
   std::string end{"completed"};
   int status{kExitOk};
@@ -28,11 +24,11 @@ struct Outcome {
 Outcome fly_lockstep(const SimOptions& o, const SessionInputs& in, Simulation& sim, devices::BusDevices& nodes,
                      hal::CanPort& port, const hal::Clock& wall, RunDirectory& dir, ProgressLine& progress,
                      devices::LockstepCounters& counters, PressureFeed& feed) {
-  devices::LockstepEmulator emulator(sim, nodes, port, wall, from_seconds(o.command_wait_s));
+  devices::LockstepEmulator emulator(sim, nodes, port, wall, hal::from_seconds(o.command_wait_s));
   Outcome out;
   for (std::int64_t k = 0; k < in.steps; ++k) {
     feed.send(k, nodes.readings().pressure());  // before SYNC k: the peer answers it with this
-    const devices::SyncWait w = emulator.answer_sync(from_seconds(k == 0 ? o.start_wait_s : o.command_wait_s));
+    const devices::SyncWait w = emulator.answer_sync(hal::from_seconds(k == 0 ? o.start_wait_s : o.command_wait_s));
     if (w != devices::SyncWait::kAnswered) {
       char msg[200];
       if (w == devices::SyncWait::kTimeout) {
@@ -56,13 +52,13 @@ Outcome fly_lockstep(const SimOptions& o, const SessionInputs& in, Simulation& s
 Outcome fly_realtime(const SimOptions& o, const SessionInputs& in, Simulation& sim, devices::BusDevices& nodes,
                      hal::CanPort& port, const hal::Clock& wall, RunDirectory& dir, ProgressLine& progress) {
   devices::RealtimeEmulator emulator(sim, nodes, port, wall);
-  if (!emulator.wait_for_first_sync(wall.now() + from_seconds(o.start_wait_s))) {
+  if (!emulator.wait_for_first_sync(wall.now() + hal::from_seconds(o.start_wait_s))) {
     return {"the autopilot never started: no SYNC within " + std::to_string(o.start_wait_s) + " s", kExitRunFailed};
   }
   progress.restart();
   const hal::Nanoseconds t0 = wall.now();
-  const hal::Nanoseconds dt = from_seconds(sim.control_period_s());
-  const hal::Nanoseconds stall = from_seconds(o.command_wait_s);
+  const hal::Nanoseconds dt = hal::from_seconds(sim.control_period_s());
+  const hal::Nanoseconds stall = hal::from_seconds(o.command_wait_s);
   for (std::int64_t k = 0; k < in.steps; ++k) {
     const devices::PeriodResult r = emulator.run_period(t0 + (k + 1) * dt);
     if (r == devices::PeriodResult::kAutopilotStopped) return {"the autopilot stopped (heartbeat 'stopped')", kExitRunFailed};

@@ -26,10 +26,6 @@
 namespace divepilot::sil::app {
 namespace {
 
-hal::Nanoseconds from_seconds(double s) {
-  return std::chrono::duration_cast<hal::Nanoseconds>(std::chrono::duration<double>(s));
-}
-
 // firmware.csv exactly as divepilot's LogWriter writes it (header line, then csv_log rows), but
 // drained by this thread after every cycle: no logging thread, so a fast batch run can never
 // overflow the ring and drop rows (which would change the log_drops column).
@@ -134,12 +130,7 @@ int run_memory_mode(const SimOptions& o) {
   const auto sim_filters = devices::BusDevices::filters();
   hal::memory::MemoryCanPort sim_port(bus, wall, sim_filters);
 
-  divepilot::app::FlightTiming timing;
-  timing.period = from_seconds(core.cycle_period_s);
-  timing.collect_window = from_seconds(settings.collect_window_s);
-  timing.overrun_tolerance = from_seconds(settings.overrun_tolerance_s);
-  timing.lockstep = true;
-  timing.lockstep_wait = from_seconds(settings.lockstep_wait_s);
+  const divepilot::app::FlightTiming timing = divepilot::app::flight_timing(core.cycle_period_s, settings, true);
   divepilot::app::FlightCycle cycle(flight_port, flight_clock, *autopilot, timing, firmware_log.ring());
 
   Simulation sim(in.scenario);
@@ -147,7 +138,7 @@ int run_memory_mode(const SimOptions& o) {
   nodes.sample(sim);
   // Everything is in one thread, so every frame is already queued when its reader looks: waits
   // only happen for frames that will never come (a device left out), bounded by command_wait_s.
-  devices::LockstepEmulator emulator(sim, nodes, sim_port, wall, from_seconds(o.command_wait_s));
+  devices::LockstepEmulator emulator(sim, nodes, sim_port, wall, hal::from_seconds(o.command_wait_s));
   dir.truth_row(sim, nodes.commands().commands());
 
   std::fprintf(stderr,
@@ -160,7 +151,7 @@ int run_memory_mode(const SimOptions& o) {
   int status = kExitOk;
   for (std::int64_t k = 0; k < in.steps; ++k) {
     cycle.begin();
-    const devices::SyncWait w = emulator.answer_sync(from_seconds(o.command_wait_s));
+    const devices::SyncWait w = emulator.answer_sync(hal::from_seconds(o.command_wait_s));
     if (w != devices::SyncWait::kAnswered) {
       end = devices::to_string(w);
       status = kExitRunFailed;

@@ -9,4 +9,9 @@ namespace divepilot::hal {
 // do arithmetic on it without knowing which clock runs.
 using Nanoseconds = std::chrono::nanoseconds;
 
+/// Seconds from a configuration file as a HAL duration (start-up code; rounds toward zero).
+[[nodiscard]] inline Nanoseconds from_seconds(double seconds) noexcept {
+  return std::chrono::duration_cast<Nanoseconds>(std::chrono::duration<double>(seconds));
+}
+
 }  // namespace divepilot::hal
