@@ -224,7 +224,6 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
   r.number("adaptive_smc.kn_rad", c.adaptive.kn, 0.0, 100.0, "0 .. 100 rad");
   r.number("adaptive_smc.phi", c.adaptive.phi, 0.0, kBig, ">= 0");
   r.number("adaptive_smc.mu", c.adaptive.mu, 0.0, kBig, ">= 0");
-  r.number("adaptive_smc.alpha_per_s", c.adaptive.alpha, 0.0, kBig, ">= 0, 1/s");
   r.numbers<3>("adaptive_smc.k_lower", c.adaptive.k_lower, -kBig, kBig, "array of 3 numbers [q, theta, z]");
   r.numbers<3>("adaptive_smc.k_upper", c.adaptive.k_upper, -kBig, kBig, "array of 3 numbers, >= k_lower");
   if (!r.failed() && (c.adaptive.k_upper.array() < c.adaptive.k_lower.array()).any()) {

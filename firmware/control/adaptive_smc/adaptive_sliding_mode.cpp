@@ -52,23 +52,14 @@ double AdaptiveSlidingModeController::step(const model::StateVector& x) noexcept
   }
   sigma_ = design_.s.dot(x);
   const double raw = -k_hat_.dot(x) - gains_.kn * core::satsgn(sigma_, gains_.phi);
-  model::StateRow leak;
-  for (int i = 0; i < 3; ++i) {
-    if (k_hat_(i) < gains_.k_lower(i)) {
-      leak(i) = gains_.alpha * (k_hat_(i) - gains_.k_lower(i));
-    } else if (k_hat_(i) > gains_.k_upper(i)) {
-      leak(i) = gains_.alpha * (k_hat_(i) - gains_.k_upper(i));
-    } else {
-      leak(i) = 0.0;
-    }
-  }
   // Anti-windup: eq. 31 assumes delta is applied as computed. While the plane is at its limit the
   // gradient mu sigma x (large: x holds the whole depth error) would adapt K_hat to a law that is
-  // not being flown, so only the leakage acts then.
+  // not being flown, so K_hat holds then.
   const bool limited = std::abs(raw) > gains_.plane_limit_rad;
-  const double mu = limited ? 0.0 : gains_.mu;
-  k_hat_ += period_ * (mu * sigma_ * x.transpose() - leak);
-  k_hat_ = k_hat_.cwiseMax(gains_.k_lower).cwiseMin(gains_.k_upper);
+  if (!limited) {
+    k_hat_ += period_ * gains_.mu * sigma_ * x.transpose();
+    k_hat_ = k_hat_.cwiseMax(gains_.k_lower).cwiseMin(gains_.k_upper);  // the projection (header)
+  }
   return core::saturate(raw, gains_.plane_limit_rad);
 }
 

@@ -5,14 +5,15 @@
 // Am = A - b k_m, k_m placed at the configured poles) and K unknown (K = k_m on the nominal
 // model). With (lambda, s) a real eigenvalue / left eigenvector of Am, s^T b > 0:
 //   delta = -K_hat^T x - eta^2 satsgn(sigma / phi),  sigma = s^T x,
-//   K_hat' = mu sigma x - gamma(K_hat),  gamma_i = alpha (K_hat_i - bound) outside [Km_i, KM_i].
+//   K_hat' = mu sigma x - gamma(K_hat),  eq. 27: gamma_i = alpha (K_hat_i - bound) outside [Km_i, KM_i].
 // Sign of the gradient term: with K_tilde = K - K_hat, V = (sigma^2 + (s^T b / mu) |K_tilde|^2)/2
 // (eq. 30) has V' = lambda sigma^2 + s^T b sigma K_tilde^T x - ... - (s^T b / mu) K_tilde^T K_hat',
 // so the cross term cancels only for K_hat' = +mu sigma x. Seed 1's eq. 26 prints "-mu x sigma";
 // we take the sign its own Lyapunov argument requires (and the test checks V does not grow).
-// In discrete time the leakage alone lets K_hat step past a bound by T mu |sigma x|, so after
-// the eq. 27 leakage K_hat is also clamped to the bounds (the projection limit alpha -> inf; it
-// keeps V non-increasing because the clamped point is nearer to any K inside the box). The
+// The projection is implemented as its limit alpha -> inf: after each gradient step K_hat is
+// clamped to the bounds. (A finite alpha in discrete time lets K_hat step past a bound by
+// T mu |sigma x| before the leakage acts; the clamp never does, and keeps V non-increasing because
+// the clamped point is nearer to any K inside the box.) So there is no alpha to configure. The
 // gradient is frozen while the plane angle is limited (anti-windup; see the .cpp).
 
 #include "core/design_status.hpp"
@@ -39,7 +40,6 @@ struct AdaptiveSmcGains {
   double kn{0.5};               // eta^2, rad
   double phi{0.4};              // boundary layer, units of sigma
   double mu{1e-3};              // adaptation gain
-  double alpha{1.0};            // projection rate of eq. 27, 1/s
   model::StateRow k_lower = model::StateRow::Constant(-100.0);  // bounds of K_hat (eq. 23)
   model::StateRow k_upper = model::StateRow::Constant(100.0);
   double plane_limit_rad{0.4};

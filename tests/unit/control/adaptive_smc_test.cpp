@@ -21,7 +21,6 @@ AdaptiveSmcGains gains_for(const AdaptiveSmcDesign& d, double plane_limit) {
   g.kn = 0.1;
   g.phi = 0.4;
   g.mu = 0.5;
-  g.alpha = 1.0;
   // Bounds: the nominal gain +-(|k| + 2) per component -- wide enough for a2 x 3 (K2 moves by
   // 0.06/0.035 = 1.71) and tight enough that a wild estimate cannot flip a gain's sign by much.
   g.k_lower = d.k_nominal - (d.k_nominal.cwiseAbs().array() + 2.0).matrix();
@@ -104,4 +103,31 @@ TEST(AdaptiveSmc, LyapunovFunctionDoesNotGrowWithoutDisturbance) {
   CHECK(max_delta < 10.0);
   CHECK(worst_growth < 2e-6 * v0);  // measured 8.0e-8 = 0.77e-6 V0 (the O(T^2) RK4/ZOH mismatch)
   CHECK(v_prev < v0);
+}
+
+// The projection at work: a constant state error keeps sigma x constant, so the gradient
+// mu sigma x moves K_hat at a constant rate (0.02 s x 0.5 x sigma x_theta per step) until the
+// bound; there it is held exactly, never beyond, while the other components keep moving.
+TEST(AdaptiveSmc, ProjectionHoldsAnEstimateThatWouldLeaveTheBoxOnItsBound) {
+  AdaptiveSmcDesign d;
+  CHECK(design_adaptive_smc(kNominal, kAdaptivePoles, d).ok());
+  AdaptiveSmcGains g = gains_for(d, 0.4);
+  g.k_lower(1) = d.k_nominal(1) - 0.01;
+  g.k_upper(1) = d.k_nominal(1) + 0.01;
+  AdaptiveSlidingModeController asmc(d, g, kPeriod);
+  const model::StateVector x(0.0, 0.02, 0.0);  // 0.02 rad pitch error, held (plane inside its limit)
+  const double sigma = d.s.dot(x);
+  const double step_k2 = kPeriod * g.mu * sigma * x(1);
+  CHECK(std::abs(step_k2) > 0.0);
+  const double bound = step_k2 > 0.0 ? g.k_upper(1) : g.k_lower(1);
+  const int steps_to_bound = static_cast<int>(std::ceil(0.01 / std::abs(step_k2)));
+  double worst_excess = 0.0;
+  for (int k = 0; k < 3 * steps_to_bound; ++k) {
+    (void)asmc.step(x);
+    const double k2 = asmc.gains_estimate()(1);
+    worst_excess = std::max({worst_excess, k2 - g.k_upper(1), g.k_lower(1) - k2});
+    if (k == steps_to_bound / 2) DOUBLES_EQUAL(d.k_nominal(1) + (k + 1) * step_k2, k2, 1e-12);
+  }
+  DOUBLES_EQUAL(bound, asmc.gains_estimate()(1), 0.0);
+  DOUBLES_EQUAL(0.0, worst_excess, 0.0);
 }

@@ -32,7 +32,6 @@ test::StepResponse fly_adaptive(double factor) {
   g.kn = 0.1;
   g.phi = 0.4;
   g.mu = 0.5;
-  g.alpha = 1.0;
   g.k_lower = d.k_nominal - (d.k_nominal.cwiseAbs().array() + 2.0).matrix();
   g.k_upper = d.k_nominal + (d.k_nominal.cwiseAbs().array() + 2.0).matrix();
   g.plane_limit_rad = 0.4;
