@@ -83,6 +83,29 @@ class SilCommand(unittest.TestCase):
         self.assertIn("bad.toml:", r.stderr)
         self.assertFalse(os.path.exists(out))
 
+    @unittest.skipUnless(BUS == "can", "two processes only over CAN")
+    def test_a_crashing_autopilot_stops_the_run_and_is_named(self):
+        # A stand-in divepilot that validates like the real one and then dies at once.
+        fake = tempfile.mkdtemp()
+        os.makedirs(os.path.join(fake, "sil", "app"))
+        os.makedirs(os.path.join(fake, "firmware", "app"))
+        os.symlink(os.path.join(BUILD, "sil", "app", "divepilot-sim"), os.path.join(fake, "sil", "app", "divepilot-sim"))
+        fw = os.path.join(fake, "firmware", "app", "divepilot")
+        with open(fw, "w") as f:
+            f.write('#!/bin/sh\ncase " $* " in *" --check "*) exit 0;; esac\necho "divepilot: simulated crash" >&2\nexit 5\n')
+        os.chmod(fw, 0o755)
+        out = os.path.join(fake, "run")
+        r = subprocess.run([sys.executable, SIL, "--build-dir", fake, os.path.join(ROOT, "sil", "scenarios", "default.toml"),
+                            "--duration", "20", "--out", out], capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 1, r.stderr[-2000:])
+        self.assertIn("divepilot exited with status 5; stopping divepilot-sim", r.stderr)
+        self.assertIn("the run failed (", r.stderr)
+        with open(os.path.join(out, "processes.json")) as f:
+            statuses = json.load(f)
+        self.assertEqual(statuses["divepilot"], 5)
+        self.assertNotEqual(statuses["divepilot-sim"], 0)  # stopped, not completed
+        self.assertTrue(os.path.exists(os.path.join(out, "run.json")))  # logs kept
+
     def test_list_names_the_shipped_scenarios_and_laws(self):
         r = sil("--list")
         self.assertEqual(r.returncode, 0)
