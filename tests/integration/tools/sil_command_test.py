@@ -19,7 +19,7 @@ TOP_KEYS = ["legs", "overall", "cycles", "overruns", "missed_sensor_frames", "si
 
 
 def sil(*args):
-    return subprocess.run([sys.executable, SIL, "--build-dir", BUILD, *args], capture_output=True, text=True)
+    return subprocess.run([SIL, "--build-dir", BUILD, *args], capture_output=True, text=True)
 
 
 class SilCommand(unittest.TestCase):
@@ -95,7 +95,7 @@ class SilCommand(unittest.TestCase):
             f.write('#!/bin/sh\ncase " $* " in *" --check "*) exit 0;; esac\necho "divepilot: simulated crash" >&2\nexit 5\n')
         os.chmod(fw, 0o755)
         out = os.path.join(fake, "run")
-        r = subprocess.run([sys.executable, SIL, "--build-dir", fake, os.path.join(ROOT, "sil", "scenarios", "default.toml"),
+        r = subprocess.run([SIL, "--build-dir", fake, os.path.join(ROOT, "sil", "scenarios", "default.toml"),
                             "--duration", "20", "--out", out], capture_output=True, text=True, timeout=300)
         self.assertEqual(r.returncode, 1, r.stderr[-2000:])
         self.assertIn("divepilot exited with status 5; stopping divepilot-sim", r.stderr)

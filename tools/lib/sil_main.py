@@ -1,0 +1,247 @@
+"""sil: fly a SIL mission: divepilot-sim (the vehicle and every device) and the divepilot flight
+binary over virtual CAN, then print the metrics and draw the plot.
+
+  tools/sil                      the default mission (sil/scenarios/default.toml)
+  tools/sil SCENARIO [options]   another scenario (see --list)
+
+The run goes to out/sil/<scenario>-<time>/: firmware.csv (the autopilot's log), truth.csv (the
+simulator's), bus.log (candump -l, replayable with canplayer), run.json, metrics.json, plot.png.
+Over CAN the two processes run under tools/with-vcan: directly on vcan where the kernel has CAN,
+in User-Mode Linux where it has not (the line saying which is printed). --bus memory runs both in
+one process on an in-memory bus instead (no CAN, no candump: for fast batch runs).
+"""
+import argparse
+import datetime
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+import tomllib
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "tools", "lib"))
+
+DEFAULT_SCENARIO = os.path.join(ROOT, "sil", "scenarios", "default.toml")
+BUILD = os.path.join(ROOT, "build", "release")
+LAWS = {
+    "smc": "sliding-mode control of seed 1 (Cristi et al. 1990), measured or observed states",
+    "adaptive_smc": "adaptive sliding-mode control of seed 1 sec. IV (gains adapted on line)",
+    "self_tuning_smc": "SMC re-designed on line from RLS/IV identification of the pitch ARX model",
+}
+
+
+class SilError(Exception):
+    """A problem with the user's input or set-up: one line, exit status 2."""
+
+
+def say(msg: str) -> None:
+    print(f"sil: {msg}", file=sys.stderr, flush=True)
+
+
+def scenario_info(path: str) -> dict:
+    """The few things tools/sil needs from a scenario; full validation is divepilot-sim --check's."""
+    try:
+        with open(path, "rb") as f:
+            doc = tomllib.load(f)
+    except OSError as e:
+        raise SilError(f"{path}: {e.strerror}")
+    except tomllib.TOMLDecodeError as e:
+        raise SilError(f"{path}: TOML syntax error: {e}")
+    sc = doc.get("scenario", {})
+    ap = doc.get("autopilot", {})
+    if "config" not in ap:
+        raise SilError(f"{path}: [autopilot] config: missing (accepted: the autopilot TOML file the "
+                       "scenario is flown with, relative to the scenario)")
+    config = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(path)), ap["config"]))
+    limit = 0.4
+    try:
+        with open(config, "rb") as f:
+            limit = float(tomllib.load(f).get("smc", {}).get("plane_limit_rad", 0.4))
+    except (OSError, tomllib.TOMLDecodeError, ValueError):
+        pass  # divepilot --check reports the file properly
+    return {"name": sc.get("name", os.path.splitext(os.path.basename(path))[0]), "plane_limit_rad": limit,
+            "duration_s": float(sc.get("duration_s", 60.0)), "autopilot_config": config,
+            "law": ap.get("law"), "description": first_comment(path)}
+
+
+def first_comment(path: str) -> str:
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                return line.lstrip("# ").strip()
+            if line.strip():
+                break
+    return ""
+
+
+def list_everything() -> int:
+    print("scenarios (tools/sil FILE):")
+    base = os.path.join(ROOT, "sil", "scenarios")
+    for dirpath, _, files in sorted(os.walk(base)):
+        for name in sorted(files):
+            if not name.endswith(".toml") or name.endswith(".autopilot.toml"):
+                continue
+            p = os.path.join(dirpath, name)
+            with open(p, "rb") as f:
+                try:
+                    doc = tomllib.load(f)
+                except tomllib.TOMLDecodeError:
+                    continue
+            if "autopilot" not in doc:
+                continue  # open-loop scenarios: divepilot-sim --open-loop, not tools/sil
+            print(f"  {os.path.relpath(p, ROOT):<55} {first_comment(p)}")
+    print("control laws (--controller NAME):")
+    for k, v in LAWS.items():
+        print(f"  {k:<16} {v}")
+    return 0
+
+
+def ensure_built(quiet: bool) -> None:
+    """Bootstrap and build the Release binaries when missing or out of date (ninja is quick when
+    nothing changed)."""
+    if subprocess.run([os.path.join(ROOT, "tools", "bootstrap")], stdout=subprocess.DEVNULL).returncode != 0:
+        raise SilError("tools/bootstrap failed (run it to see why)")
+    if not os.path.exists(os.path.join(BUILD, "CMakeCache.txt")):
+        say("configuring the release build (first run)")
+        r = subprocess.run(["cmake", "--preset", "release"], cwd=ROOT, capture_output=True, text=True)
+        if r.returncode != 0:
+            sys.stderr.write(r.stdout + r.stderr)
+            raise SilError("cmake --preset release failed")
+    say("building divepilot and divepilot-sim (release)")
+    r = subprocess.run(["cmake", "--build", "--preset", "release", "--target", "divepilot", "divepilot-sim"],
+                       cwd=ROOT, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.stderr.write(r.stdout[-4000:] + r.stderr[-4000:])
+        raise SilError("the release build failed")
+
+
+def check_inputs(sim: str, fw: str, scenario: str, config: str, law: str | None) -> None:
+    """Both programs validate their files before anything starts (file:line, key, value, range)."""
+    r = subprocess.run([sim, "--scenario", scenario, "--check"], capture_output=True, text=True)
+    if r.returncode != 0:
+        raise SilError((r.stderr or r.stdout).strip() or f"{scenario}: rejected by divepilot-sim")
+    cmd = [fw, "--config", config, "--check"] + (["--law", law] if law else [])
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise SilError((r.stderr or r.stdout).strip() or f"{config}: rejected by divepilot")
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(prog="tools/sil", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("scenario", nargs="?", default=DEFAULT_SCENARIO, help="scenario file (default: %(default)s)")
+    ap.add_argument("--controller", choices=sorted(LAWS), help="control law, overriding the scenario's")
+    ap.add_argument("--realtime", action="store_true", help="wall clock instead of lockstep (runs as long as the mission)")
+    ap.add_argument("--bus", choices=["can", "memory"], default="can",
+                    help="can: two processes over vcan (default); memory: one process, no CAN")
+    ap.add_argument("--seed", type=int, help="random seed, overriding the scenario's")
+    ap.add_argument("--duration", type=float, help="simulated seconds, overriding the scenario's")
+    ap.add_argument("--out", help="run directory (default: out/sil/<scenario>-<time>)")
+    ap.add_argument("--no-plot", action="store_true", help="skip plot.png")
+    ap.add_argument("--list", action="store_true", help="list the shipped scenarios and control laws")
+    ap.add_argument("--timeout", type=int, default=1800, help="wall-clock limit of the run, s (default %(default)s)")
+    ap.add_argument("--build-dir", help="use the binaries of this CMake build folder as they are (no bootstrap, "
+                    "no build); default: bootstrap and build build/release")
+    args = ap.parse_args()
+    if args.list:
+        return list_everything()
+    if args.seed is not None and args.seed < 0:
+        raise SilError(f"--seed: value {args.seed} (accepted: 0 .. 2^64-1)")
+    if args.duration is not None and not args.duration > 0:
+        raise SilError(f"--duration: value {args.duration} (accepted: > 0 s)")
+    if args.bus == "memory" and args.realtime:
+        raise SilError("--realtime: not with --bus memory (one process has no wall-clock devices)")
+
+    scenario = os.path.abspath(args.scenario)
+    info = scenario_info(scenario)
+    law = args.controller or info["law"]
+    build = os.path.abspath(args.build_dir) if args.build_dir else BUILD
+    if not args.build_dir:
+        ensure_built(quiet=False)
+    sim = os.path.join(build, "sil", "app", "divepilot-sim")
+    fw = os.path.join(build, "firmware", "app", "divepilot")
+    for exe in (sim, fw):
+        if not os.access(exe, os.X_OK):
+            raise SilError(f"--build-dir: {exe} is missing (build the divepilot and divepilot-sim targets there)")
+    check_inputs(sim, fw, scenario, info["autopilot_config"], law)
+
+    stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
+    run_dir = os.path.abspath(args.out or os.path.join(ROOT, "out", "sil", f"{info['name']}-{stamp}"))
+    os.makedirs(run_dir, exist_ok=True)
+    shutil.copyfile(info["autopilot_config"], os.path.join(run_dir, "autopilot.toml"))
+    shutil.copyfile(scenario, os.path.join(run_dir, "scenario.toml"))
+    duration = args.duration or info["duration_s"]
+    run_info = {"name": os.path.basename(run_dir), "scenario": os.path.relpath(scenario, ROOT),
+                "autopilot_config": os.path.relpath(info["autopilot_config"], ROOT),
+                "controller": law or "(from the autopilot config)", "seed": args.seed,
+                "bus": args.bus, "clock": "realtime" if args.realtime else "lockstep",
+                "duration_s": duration, "plane_limit_rad": info["plane_limit_rad"], "started": stamp}
+
+    sim_args = ["--scenario", scenario, "--out", run_dir, "--duration", str(duration)]
+    if args.seed is not None:
+        sim_args += ["--seed", str(args.seed)]
+    fw_args = ["--config", info["autopilot_config"], "--log", run_dir, "--duration", str(duration)]
+    if law:
+        fw_args += ["--law", law]
+
+    t0 = time.monotonic()
+    if args.bus == "memory":
+        say("bus memory: simulator and autopilot in one process, no CAN (candump not recorded)")
+        cmd = [sim, "--bus", "memory", "--autopilot-config", info["autopilot_config"], *sim_args]
+        if law:
+            cmd += ["--law", law]
+        rc = subprocess.run(cmd).returncode
+        failed = "divepilot-sim" if rc != 0 else None
+    else:
+        if args.realtime:
+            sim_args.append("--realtime")
+        else:
+            fw_args.append("--lockstep")
+        guest = os.path.join(ROOT, "tools", "lib", "sil-guest")
+        cmd = [os.path.join(ROOT, "tools", "with-vcan"), "--iface", "vcan0", "--timeout", str(args.timeout), "--",
+               guest, run_dir, sim, *sim_args, "--", fw, *fw_args]
+        rc = subprocess.run(cmd).returncode
+        failed = None
+        status_path = os.path.join(run_dir, "processes.json")
+        if os.path.exists(status_path):
+            with open(status_path) as f:
+                statuses = json.load(f)
+            run_info["exit_status"] = statuses
+            bad = [name for name, st in statuses.items() if st != 0]
+            failed = ", ".join(bad) if bad else None
+        elif rc != 0:
+            failed = "tools/with-vcan"
+    wall = time.monotonic() - t0
+    run_info["wall_time_s"] = round(wall, 3)
+    with open(os.path.join(run_dir, "run.json"), "w") as f:
+        json.dump(run_info, f, indent=2)
+        f.write("\n")
+    if failed:
+        say(f"the run failed ({failed} exited non-zero); logs kept in {run_dir}")
+        return 1
+
+    from divepilot_tools.run_directory import load_run
+    from divepilot_tools.run_metrics import compute, format_table
+    metrics = compute(load_run(run_dir))
+    with open(os.path.join(run_dir, "metrics.json"), "w") as f:
+        json.dump(metrics, f, indent=2)
+        f.write("\n")
+    print(format_table(metrics))
+    if not args.no_plot:
+        from divepilot_tools.run_plot import plot_runs
+        plot_runs([load_run(run_dir)], os.path.join(run_dir, "plot.png"), f"{info['name']} ({law or 'config law'})")
+    print(f"sil: {duration:.0f} s simulated in {wall:.1f} s wall; results in {os.path.relpath(run_dir, os.getcwd())}")
+    return 0
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main())
+    except SilError as e:
+        say(str(e))
+        sys.exit(2)
+    except KeyboardInterrupt:
+        say("interrupted")
+        sys.exit(130)
