@@ -151,8 +151,13 @@ TEST(BusTrafficVcan, CandumpSeesTheExpectedIdsAtTheExpectedRates) {
   const std::string dump = dir + "/candump.log";
   // -r: lockstep bursts a cycle's frames faster than a default socket buffer holds under UML (the
   // autopilot saw every frame; candump did not); -d makes candump report any drop it still has.
-  const std::string before = "candump -L -d -r 8388608 vcan0 >" + shell_quote(dump) + " & DUMP=$!; sleep 0.3; ";
-  const PairResult p = fly_pair(out, 10.0, "", before, "sleep 0.3; kill -INT $DUMP; wait $DUMP; ");
+  // The run starts only once candump's socket is bound (its receiver shows in the kernel's CAN
+  // receive lists), not after a fixed sleep: a busy guest once started candump 80 ms late and the
+  // first SYNCs were not in the dump. At the end candump gets a second to read what is queued.
+  const std::string before = "candump -L -d -r 8388608 vcan0 >" + shell_quote(dump) +
+                             " & DUMP=$!; for i in $(seq 1 200); do grep -q ' raw' /proc/net/can/rcvlist_all"
+                             " 2>/dev/null && break; sleep 0.05; done; ";
+  const PairResult p = fly_pair(out, 10.0, "", before, "sleep 1; kill -INT $DUMP; wait $DUMP; ");
   LONGS_EQUAL_TEXT(0, p.flight_status, p.log.c_str());
   const std::string text = file_bytes(dump);
   CHECK_TEXT(text.find("DROPCOUNT") == std::string::npos, "candump dropped frames");

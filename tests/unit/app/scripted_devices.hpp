@@ -60,16 +60,19 @@ struct ScriptedDevices {
     if (tx.encode(v, f).ok()) (void)port.send(f);
   }
 
+  // Set points and mode requests go out before the sensor frames: the cycle stops collecting once
+  // every sensor has answered, so frames sent after the last sensor frame land in this cycle or
+  // the next depending on scheduling, and two lockstep runs would not log the same bits.
   void answer_sync(hal::CanPort& port) noexcept {
     ++syncs;
+    if (send_setpoint) put(port, setpoint_tx, setpoint);
+    if (send_mode) put(port, mode_tx, mode);
     if ((answering & 0x01U) != 0U) put(port, pressure_tx, pressure);
     if ((answering & 0x02U) != 0U) put(port, attitude_tx, attitude);
     if ((answering & 0x04U) != 0U) put(port, servo_tx, servo);
     if ((answering & 0x08U) != 0U) put(port, thruster_tx, thruster);
     if ((answering & 0x10U) != 0U) put(port, echo_forward_tx, echo_forward);
     if ((answering & 0x20U) != 0U) put(port, echo_aft_tx, echo_aft);
-    if (send_setpoint) put(port, setpoint_tx, setpoint);
-    if (send_mode) put(port, mode_tx, mode);
   }
 
   /// Reads everything queued on `port`; answers each SYNC at once.
