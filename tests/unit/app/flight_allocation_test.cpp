@@ -12,13 +12,15 @@
 // below, so a platform where they are not fails to compile). The memory bus has a mutex of its
 // own, which the logging thread never touches.
 #include <atomic>
+#include <optional>
 #include <cstddef>
 
 #include "app/spsc_ring.hpp"
 #include "flight_rig.hpp"
 
+#include "allocation_scope.hpp"
+
 #include <CppUTest/TestHarness.h>
-#include <CppUTest/TestMemoryAllocator.h>
 
 #if defined(DIVEPILOT_HAVE_MALLOC_COUNTER)
 #include "allocation_counter.hpp"
@@ -30,33 +32,15 @@ using namespace divepilot;
 
 namespace {
 
-class CountingAllocator : public TestMemoryAllocator {
- public:
-  explicit CountingAllocator(TestMemoryAllocator* real)
-      : TestMemoryAllocator(real->name(), real->alloc_name(), real->free_name()), real_{real} {}
-  char* alloc_memory(size_t size, const char* file, size_t line) override {
-    ++allocations;
-    return real_->alloc_memory(size, file, line);
-  }
-  void free_memory(char* memory, size_t size, const char* file, size_t line) override {
-    real_->free_memory(memory, size, file, line);
-  }
-  std::size_t allocations{0};
-
- private:
-  TestMemoryAllocator* real_;
-};
-
+// CppUTest's allocators (tests/support/allocation_scope.hpp) and, when the malloc-level
+// counter of tests/unit/alloc is compiled in, glibc's malloc family too.
 struct Counters {
-  CountingAllocator news{getCurrentNewAllocator()};
-  CountingAllocator arrays{getCurrentNewArrayAllocator()};
-  TestMemoryAllocator* previous_new{getCurrentNewAllocator()};
-  TestMemoryAllocator* previous_array{getCurrentNewArrayAllocator()};
+  std::optional<test::AllocationScope> cpputest;
+  std::size_t cpputest_allocations{0};
   long mallocs{0};
 
   void start() {
-    setCurrentNewAllocator(&news);
-    setCurrentNewArrayAllocator(&arrays);
+    cpputest.emplace();
 #if defined(DIVEPILOT_HAVE_MALLOC_COUNTER)
     test::allocation_counter::start();
 #endif
@@ -65,8 +49,8 @@ struct Counters {
 #if defined(DIVEPILOT_HAVE_MALLOC_COUNTER)
     mallocs = test::allocation_counter::stop();
 #endif
-    setCurrentNewAllocator(previous_new);
-    setCurrentNewArrayAllocator(previous_array);
+    cpputest->stop();
+    cpputest_allocations = cpputest->count();
   }
 };
 
@@ -95,8 +79,7 @@ TEST(FlightCycleAllocation, TenThousandCyclesAllocateNothing) {
   rig.devices.service(rig.device_port);
   counters.stop();
 
-  UNSIGNED_LONGS_EQUAL(0, counters.news.allocations);
-  UNSIGNED_LONGS_EQUAL(0, counters.arrays.allocations);
+  UNSIGNED_LONGS_EQUAL(0, counters.cpputest_allocations);
   LONGS_EQUAL(0, counters.mallocs);
   // The cycles really ran the whole path.
   const app::FlightStatistics& s = rig.cycle->statistics();
@@ -118,7 +101,7 @@ TEST(FlightCycleAllocation, TheCountersSeeAnAllocation) {
   auto* p = new int(3);
   delete p;
   counters.stop();
-  UNSIGNED_LONGS_EQUAL(1, counters.news.allocations);
+  UNSIGNED_LONGS_EQUAL(1, counters.cpputest_allocations);
 #if defined(DIVEPILOT_HAVE_MALLOC_COUNTER)
   CHECK(counters.mallocs >= 1);
 #endif

@@ -8,8 +8,9 @@
 #include "divepilot/hal/memory/memory_bus.hpp"
 #include "divepilot/hal/memory/memory_can_port.hpp"
 
+#include "allocation_scope.hpp"
+
 #include <CppUTest/TestHarness.h>
-#include <CppUTest/TestMemoryAllocator.h>
 
 // The HAL's part of the cycle (SYNC, collecting and decoding the sensor frames, encoding and sending
 // the commands and the status) in lockstep on the memory bus, with a simulated device set answering
@@ -20,24 +21,6 @@ using namespace divepilot::hal::drivers;
 using namespace std::chrono_literals;
 
 namespace {
-
-// Wraps CppUTest's new allocator (same names, so its type-mismatch check stays quiet).
-class CountingAllocator : public TestMemoryAllocator {
- public:
-  explicit CountingAllocator(TestMemoryAllocator* real)
-      : TestMemoryAllocator(real->name(), real->alloc_name(), real->free_name()), real_{real} {}
-  char* alloc_memory(size_t size, const char* file, size_t line) override {
-    ++allocations;
-    return real_->alloc_memory(size, file, line);
-  }
-  void free_memory(char* memory, size_t size, const char* file, size_t line) override {
-    real_->free_memory(memory, size, file, line);
-  }
-  std::size_t allocations{0};
-
- private:
-  TestMemoryAllocator* real_;
-};
 
 // The devices' side of the bus, as the simulator will be: answers SYNC with this cycle's frames.
 struct SimulatedDevices {
@@ -90,9 +73,7 @@ TEST(CycleOnMemoryBus, LockstepCyclesAllocateNothingAndEveryFramePasses) {
   constexpr Nanoseconds kPeriod = 20ms;
   constexpr int kCycles = 300;  // > 16 and > 240: both counters wrap
 
-  CountingAllocator counting{getCurrentNewAllocator()};
-  TestMemoryAllocator* const previous = getCurrentNewAllocator();
-  setCurrentNewAllocator(&counting);
+  divepilot::test::AllocationScope allocations;
   int complete_cycles = 0;
   for (int k = 0; k < kCycles; ++k) {
     const Nanoseconds start = kPeriod * k;
@@ -111,9 +92,9 @@ TEST(CycleOnMemoryBus, LockstepCyclesAllocateNothingAndEveryFramePasses) {
     (void)ap_port.send(f);
     sim.answer(sim_port, 0);
   }
-  setCurrentNewAllocator(previous);
+  allocations.stop();
 
-  UNSIGNED_LONGS_EQUAL(0, counting.allocations);
+  UNSIGNED_LONGS_EQUAL(0, allocations.count());
   LONGS_EQUAL(kCycles, complete_cycles);
   UNSIGNED_LONGS_EQUAL(kCycles, sim.syncs);
   UNSIGNED_LONGS_EQUAL(kCycles, ap.pressure.statistics().valid);
@@ -128,11 +109,9 @@ TEST(CycleOnMemoryBus, LockstepCyclesAllocateNothingAndEveryFramePasses) {
 
 // The counter proves itself: a cycle path that allocated would be caught.
 TEST(CycleOnMemoryBus, TheAllocationCounterSeesAnAllocation) {
-  CountingAllocator counting{getCurrentNewAllocator()};
-  TestMemoryAllocator* const previous = getCurrentNewAllocator();
-  setCurrentNewAllocator(&counting);
+  divepilot::test::AllocationScope allocations;
   auto* p = new int(3);
   delete p;
-  setCurrentNewAllocator(previous);
-  UNSIGNED_LONGS_EQUAL(1, counting.allocations);
+  allocations.stop();
+  UNSIGNED_LONGS_EQUAL(1, allocations.count());
 }

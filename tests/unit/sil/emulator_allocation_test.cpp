@@ -1,7 +1,8 @@
 #include "emulator_bench.hpp"
 
+#include "allocation_scope.hpp"
+
 #include <CppUTest/TestHarness.h>
-#include <CppUTest/TestMemoryAllocator.h>
 
 using namespace divepilot::sil;
 using namespace divepilot::sil::test;
@@ -13,20 +14,9 @@ TEST_GROUP(EmulatorAllocation){};
 TEST(EmulatorAllocation, ALockstepCycleAllocatesNothing) {
   EmulatorBench b;
   b.cycle(0.02, 1500.0);
-  MemoryAccountant accountant;
-  TestMemoryAllocator* const original_new = getCurrentNewAllocator();
-  TestMemoryAllocator* const original_array = getCurrentNewArrayAllocator();
-  TestMemoryAllocator* const original_malloc = getCurrentMallocAllocator();
-  AccountingTestMemoryAllocator count_new(accountant, original_new);
-  AccountingTestMemoryAllocator count_array(accountant, original_array);
-  AccountingTestMemoryAllocator count_malloc(accountant, original_malloc);
-  setCurrentNewAllocator(&count_new);
-  setCurrentNewArrayAllocator(&count_array);
-  setCurrentMallocAllocator(&count_malloc);
+  divepilot::test::AllocationScope allocations;
   for (int k = 0; k < 300; ++k) b.cycle(0.02, 1500.0);  // 6 s: mission and heartbeat frames included
-  setCurrentNewAllocator(original_new);
-  setCurrentNewArrayAllocator(original_array);
-  setCurrentMallocAllocator(original_malloc);
-  LONGS_EQUAL(0, accountant.totalAllocations());
+  allocations.stop();
+  LONGS_EQUAL(0, allocations.count());
   LONGS_EQUAL(301, b.emulator.step());
 }
