@@ -25,7 +25,7 @@ TEST(SimulationAllocation, StepAllocatesNothing) {
   // Sanity: the accountant does see an allocation made while installed.
   divepilot::test::AllocationScope probe_scope;
   int* probe = new int(3);
+  delete probe;  // freed through the allocator that made it
   probe_scope.stop();
   LONGS_EQUAL(1, probe_scope.count());
-  delete probe;
 }
