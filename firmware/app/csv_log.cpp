@@ -3,9 +3,9 @@
 #include <array>
 #include <cinttypes>
 
-#include "autopilot/faults.hpp"
 #include "autopilot/mode.hpp"
 #include "divepilot/hal/can_port.hpp"
+#include "safety/fault_id.hpp"
 
 namespace divepilot::app {
 namespace {
@@ -17,14 +17,14 @@ void mode_name(std::FILE* f, std::uint8_t m) {
   std::fputs(autopilot::to_string(static_cast<autopilot::Mode>(m)), f);
 }
 
-void fault_names(std::FILE* f, std::uint16_t bits) {
+void fault_names(std::FILE* f, std::uint32_t bits) {
   bool first = true;
-  for (unsigned i = 0; i < 16U; ++i) {
+  for (unsigned i = 0; i < 32U; ++i) {
     if ((bits & (1U << i)) == 0U) continue;
     if (!first) std::fputc('|', f);
     first = false;
-    if (i < autopilot::kFaultNames.size()) {
-      std::fputs(autopilot::kFaultNames[i], f);
+    if (i < safety::kFaultCount) {
+      std::fputs(safety::kFaultInfo[i].name, f);
     } else {
       std::fprintf(f, "bit%u", i);
     }

@@ -14,7 +14,7 @@ struct CycleRecord {
   double time_s{0.0};  // slot start on the flight clock, seconds since the first slot
   std::uint32_t cycle{0};
   std::uint8_t mode{0};      // autopilot::Mode by value
-  std::uint16_t faults{0};   // autopilot::Fault bits
+  std::uint32_t faults{0};   // safety::FaultSet (safety/fault_id.hpp)
   std::uint8_t bus_state{0}; // hal::BusState by value
   bool overrun{false};       // this cycle started late or finished after its slot
   std::uint8_t missed_frames{0};  // devices that did not answer this cycle's SYNC by the deadline

@@ -11,9 +11,9 @@ double stamp_s(bool has_value, hal::Nanoseconds stamp, hal::Nanoseconds epoch) n
   return has_value ? flight_seconds(stamp, epoch) : -1.0;
 }
 
-autopilot::Mode mode_of(hal::AutopilotMode m) noexcept {
-  // Same numbering on the bus and in the core (autopilot/mode.hpp); the codec range-checks 0..5.
-  return static_cast<autopilot::Mode>(static_cast<std::uint8_t>(m));
+autopilot::ModeRequest request_of(hal::ModeRequestCode m) noexcept {
+  // Same numbering on the bus and in the core (autopilot/mode.hpp); the codec range-checks 0..8.
+  return static_cast<autopilot::ModeRequest>(static_cast<std::uint8_t>(m));
 }
 
 }  // namespace
@@ -49,7 +49,7 @@ autopilot::Inputs map_inputs(const hal::drivers::AutopilotDevices& dev, const Cy
   in.setpoint = {sp.depth_m, sp.altitude_m, sp.speed_m_s, stamp_s(dev.mission.has_setpoints(), sp.stamp, e)};
 
   const hal::MissionModeRequest& mr = dev.mission.mode_request();
-  in.mode_request = {mode_of(mr.mode), mr.pitch_rad, stamp_s(dev.mission.has_mode_request(), mr.stamp, e)};
+  in.mode_request = {request_of(mr.mode), mr.pitch_rad, stamp_s(dev.mission.has_mode_request(), mr.stamp, e)};
 
   in.bus.bus_off = ctx.bus == hal::BusState::kBusOff || ctx.bus == hal::BusState::kLinkDown;
   in.bus.error_passive = ctx.bus == hal::BusState::kErrorPassive;

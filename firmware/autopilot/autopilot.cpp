@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "autopilot/faults.hpp"
+#include "safety/fault_id.hpp"
 #include "control/smc/sliding_mode_design.hpp"
 #include "core/saturation.hpp"
 
@@ -15,7 +15,12 @@ bool fresh(double stamp_s, double now_s, double limit_s) noexcept {
   return stamp_s >= 0.0 && now_s - stamp_s <= limit_s + 1e-6;
 }
 
-bool is_active(Mode m) noexcept { return m == Mode::depth || m == Mode::pitch || m == Mode::surface; }
+bool is_active(Mode m) noexcept {
+  return m == Mode::depth || m == Mode::pitch || m == Mode::surface || m == Mode::abort;
+}
+
+using safety::FaultId;
+using safety::bit;
 
 }  // namespace
 
@@ -81,33 +86,42 @@ double Autopilot::law_step(const model::StateVector& error, double q_measured) n
 Outputs Autopilot::step(const Inputs& in) noexcept {
   const double now = in.time_s;
   const TimeoutConfig& to = config_.timeouts;
-  std::uint16_t faults = 0;
+  safety::FaultSet faults = 0;
 
   const bool depth_ok = fresh(in.pressure.stamp_s, now, to.sensor_stale_s);
   const bool attitude_ok = fresh(in.attitude.stamp_s, now, to.sensor_stale_s);
-  if (!depth_ok) faults |= kPressureStale;
-  if (!attitude_ok) faults |= kAttitudeStale;
-  if (!fresh(in.servo.stamp_s, now, to.sensor_stale_s)) faults |= kServoStale;
-  if (!fresh(in.thruster.stamp_s, now, to.sensor_stale_s)) faults |= kThrusterStale;
-  if (in.bus.bus_off) faults |= kBusOff;
-  if (in.bus.error_passive) faults |= kBusErrorPassive;
+  if (!depth_ok) faults |= bit(FaultId::depth_stale);
+  if (!attitude_ok) faults |= bit(FaultId::attitude_stale);
+  if (!fresh(in.servo.stamp_s, now, to.sensor_stale_s)) faults |= bit(FaultId::servo_stale);
+  if (!fresh(in.thruster.stamp_s, now, to.sensor_stale_s)) faults |= bit(FaultId::thruster_stale);
+  if (in.bus.bus_off) faults |= bit(FaultId::bus_off);
+  if (in.bus.error_passive) faults |= bit(FaultId::bus_error_passive);
 
   // A mode request acts once per request frame (a repeated stamp is the same frame).
+  // (Interim mapping until the mode manager lands: every request is taken.)
+  const Mode mode_before = mode_;
   if (in.mode_request.stamp_s >= 0.0 && in.mode_request.stamp_s != last_mode_request_stamp_s_) {
     last_mode_request_stamp_s_ = in.mode_request.stamp_s;
-    const Mode r = in.mode_request.mode;
-    if (r == Mode::idle || r == Mode::depth || r == Mode::pitch || r == Mode::surface) mode_ = r;
+    switch (in.mode_request.request) {
+      case ModeRequest::disarm: mode_ = Mode::idle; break;
+      case ModeRequest::arm: mode_ = Mode::armed; break;
+      case ModeRequest::depth: mode_ = Mode::depth; break;
+      case ModeRequest::pitch: mode_ = Mode::pitch; break;
+      case ModeRequest::surface: mode_ = Mode::surface; break;
+      case ModeRequest::abort: mode_ = Mode::abort; break;
+      default: break;
+    }
   }
   if (fresh(in.setpoint.stamp_s, now, to.setpoint_stale_s)) {
     depth_setpoint_m_ = in.setpoint.depth_m;
   } else if (in.setpoint.stamp_s >= 0.0) {
-    faults |= kSetpointStale;  // the last set point holds
+    faults |= bit(FaultId::mission_silent);  // the last set point holds
   }
-  double target_depth = mode_ == Mode::surface ? 0.0 : depth_setpoint_m_;
+  double target_depth = mode_ == Mode::surface || mode_ == Mode::abort ? 0.0 : depth_setpoint_m_;
   const EnvelopeConfig& env = config_.envelope;
   if (target_depth > env.max_depth_m || target_depth < env.min_depth_m) {
     target_depth = core::clamp(target_depth, env.min_depth_m, env.max_depth_m);
-    faults |= kDepthClipped;
+    faults |= bit(FaultId::setpoint_clipped);
   }
 
   // Measurements (NaN marks a channel the observer must not use this cycle).
@@ -150,7 +164,7 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   // saturation maps NaN to a limit, so it is caught before.
   if (!std::isfinite(plane)) {
     plane = 0.0;
-    faults |= kCommandNotFinite;
+    faults |= bit(FaultId::command_not_finite);
   }
   plane = core::saturate(plane, config_.smc.plane_limit_rad);
   out.plane_cmd_rad = plane;
@@ -160,7 +174,12 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   previous_plane_rad_ = out.plane_expected_rad;
 
   out.mode = mode_;
+  out.previous_mode = mode_before;
+  if (mode_ != mode_before) out.cause = TransitionCause::request;
   out.faults = faults;
+  out.faults_raised = faults & ~last_.faults;
+  out.faults_cleared = last_.faults & ~faults;
+  out.max_depth_limit_m = env.max_depth_m;
   out.depth_m = depth_ok ? depth : x_hat(model::kDepth);
   out.pitch_rad = attitude_ok ? theta : x_hat(model::kPitch);
   // Altitude from the forward (downward-looking) echo sounder while it has bottom lock.

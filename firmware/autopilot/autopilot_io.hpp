@@ -4,9 +4,12 @@
 // frame (stamp_s < 0: never received), so staleness is the core's to judge. The app fills these
 // from the HAL drivers and turns the outputs into frames; nothing here knows about CAN.
 
+#include <array>
 #include <cstdint>
 
 #include "autopilot/mode.hpp"
+#include "autopilot/transition.hpp"
+#include "safety/fault_id.hpp"
 
 namespace divepilot::autopilot {
 
@@ -46,15 +49,39 @@ struct MissionSetpointInput {
 };
 
 struct ModeRequestInput {
-  Mode mode{Mode::idle};
-  double pitch_rad{0.0};  // pitch set point for Mode::pitch
-  double stamp_s{-1.0};
+  ModeRequest request{ModeRequest::none};  // the driver only passes frames with a good CRC and counter
+  double pitch_rad{0.0};  // pitch set point for ModeRequest::pitch
+  double stamp_s{-1.0};   // a new stamp is a new request frame; the same stamp is the same frame
 };
 
 struct BusHealth {
   bool bus_off{false};
   bool error_passive{false};
   std::uint32_t missing_frames{0};  // bit per device whose frame did not arrive this cycle
+  std::uint32_t overruns{0};        // overrun cycles so far (cumulative, up to the previous cycle)
+};
+
+// The CANopen nodes the autopilot watches, in this order (Inputs::nodes).
+enum class NodeSlot : std::uint8_t { pressure, attitude, servo, thruster, echo_forward, echo_aft, mission, count };
+inline constexpr std::size_t kNodeSlots = static_cast<std::size_t>(NodeSlot::count);
+
+// Per node: its last heartbeat (0x700 + node) and its last emergency frame (0x080 + node).
+struct NodeInput {
+  double heartbeat_stamp_s{-1.0};  // < 0: no heartbeat yet
+  std::uint8_t nmt_state{0};       // CiA 301: 0 boot-up, 4 stopped, 5 operational, 127 pre-operational
+  std::uint16_t emcy_code{0};      // last EMCY error code (0: error reset / none)
+  double emcy_stamp_s{-1.0};
+};
+
+// Frames each driver rejected so far (bad CRC, repeated/skipped counter, out of range, which is
+// how a NaN payload arrives, malformed, device-invalid): cumulative counts, the monitors use the
+// increase per cycle.
+struct FrameErrorCounts {
+  std::uint32_t pressure{0};
+  std::uint32_t attitude{0};
+  std::uint32_t servo{0};
+  std::uint32_t thruster{0};
+  std::uint32_t mission{0};
 };
 
 struct Inputs {
@@ -69,6 +96,8 @@ struct Inputs {
   MissionSetpointInput setpoint;
   ModeRequestInput mode_request;
   BusHealth bus;
+  std::array<NodeInput, kNodeSlots> nodes{};
+  FrameErrorCounts frame_errors{};
 };
 
 struct Outputs {
@@ -76,13 +105,26 @@ struct Outputs {
   double plane_cmd_rad{0.0};
   double thruster_cmd_rpm{0.0};
   // Status (AUTOPILOT_STATUS frame) and log.
-  Mode mode{Mode::idle};
-  std::uint16_t faults{0};        // bit set of active faults (see autopilot/faults.hpp when present)
+  Mode mode{Mode::boot};
+  bool degraded{false};           // running on a reduced configuration (see mode.hpp)
+  safety::FaultSet faults{0};     // active faults (safety/fault_id.hpp)
+  safety::FaultSet faults_raised{0};   // raised this cycle: one EMCY each and a log line
+  safety::FaultSet faults_cleared{0};  // cleared this cycle: a log line
+  // Mode change this cycle (previous_mode != mode) and why; cause_fault names the fault when
+  // cause == fault.
+  Mode previous_mode{Mode::boot};
+  TransitionCause cause{TransitionCause::none};
+  safety::FaultId cause_fault{safety::FaultId::count};
+  RejectReason rejected{RejectReason::none};  // this cycle's request, if refused
+  ModeRequest rejected_request{ModeRequest::none};
+  std::uint8_t mission_leg{0};    // 1-based leg of the configured mission; 0: none
   double depth_m{0.0};            // measured depth from pressure
   double pitch_rad{0.0};
   double altitude_m{0.0};         // forward echo sounder's range while it has lock, else 0
   // Estimates and internals, for the log.
   double depth_setpoint_m{0.0};   // the set point in force (after envelope clipping)
+  double max_depth_limit_m{0.0};  // the configured envelope limit (for the log and the metrics)
+  double depth_rate_m_s{0.0};     // the health monitor's depth rate (max-depth prediction)
   double depth_reference_m{0.0};  // what the law tracks: the shaped set point (= set point without guidance)
   double est_pitch_rate_rad_s{0.0};
   double est_pitch_rad{0.0};

@@ -16,9 +16,9 @@ const MissionTargets& MissionPlayer::at(double t_s) noexcept {
     if (m.speed_m_s) targets_.speed_m_s = *m.speed_m_s;
     if (m.pitch_rad) {
       targets_.pitch_rad = *m.pitch_rad;
-      targets_.mode = hal::AutopilotMode::kPitch;
+      targets_.mode = hal::ModeRequestCode::kPitch;
     } else if (m.depth_m) {
-      targets_.mode = hal::AutopilotMode::kDepth;  // a new depth after a pitch leg: back to depth
+      targets_.mode = hal::ModeRequestCode::kDepth;  // a new depth after a pitch leg: back to depth
     }
   }
   return targets_;

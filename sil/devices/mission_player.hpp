@@ -18,7 +18,7 @@ struct MissionTargets {
   double altitude_m{0.0};
   double speed_m_s{0.0};
   double pitch_rad{0.0};
-  hal::AutopilotMode mode{hal::AutopilotMode::kDepth};
+  hal::ModeRequestCode mode{hal::ModeRequestCode::kDepth};
 };
 
 class MissionPlayer {

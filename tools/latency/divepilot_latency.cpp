@@ -131,7 +131,7 @@ struct Devices {
     put(port, echo_aft, EchoSounderReading{{}, 21.0, 90.0, 0});
     if (sync_index % 5 == 0) {  // 10 Hz at 50 Hz cycles, like the mission computer
       put(port, setpoint, MissionSetpoints{{}, 15.0, 10.0, 1.5});
-      put(port, mode, MissionModeRequest{{}, AutopilotMode::kDepth, 0.0});
+      put(port, mode, MissionModeRequest{{}, ModeRequestCode::kDepth, 0.0});
     }
   }
 };

@@ -296,9 +296,9 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
   r.number("timeouts.setpoint_stale_s", c.timeouts.setpoint_stale_s, 0.0, 3600.0, "0 .. 3600 s");
   r.choice("start.mode", c.start.mode,
            std::array<std::pair<const char*, autopilot::Mode>, 4>{{{"idle", autopilot::Mode::idle},
+                                                                   {"armed", autopilot::Mode::armed},
                                                                    {"depth", autopilot::Mode::depth},
-                                                                   {"pitch", autopilot::Mode::pitch},
-                                                                   {"surface", autopilot::Mode::surface}}});
+                                                                   {"pitch", autopilot::Mode::pitch}}});
   r.number("start.depth_setpoint_m", c.start.depth_setpoint_m, 0.0, 11000.0, "0 .. 11000 m");
   r.number("start.cruise_rpm", c.start.cruise_rpm, -1e5, 1e5, "-1e5 .. 1e5 rpm");
   if (!r.failed()) r.unknown_keys(root, "", "app");

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "app/csv_log.hpp"
-#include "autopilot/faults.hpp"
+#include "safety/fault_id.hpp"
 #include "autopilot/mode.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -64,7 +64,7 @@ TEST(CsvLog, ARowParsesBackUnderItsHeader) {
   r.time_s = 12.34;
   r.cycle = 617;
   r.mode = static_cast<std::uint8_t>(autopilot::Mode::depth);
-  r.faults = autopilot::kPressureStale | autopilot::kBusOff;
+  r.faults = safety::bit(safety::FaultId::depth_stale) | safety::bit(safety::FaultId::bus_off);
   r.depth_m = 19.875;
   r.pitch_rad = -0.0625;
   r.pitch_rate_rad_s = 0.001953125;
@@ -86,7 +86,7 @@ TEST(CsvLog, ARowParsesBackUnderItsHeader) {
   DOUBLES_EQUAL(12.34, num("time_s"), 0.0);
   DOUBLES_EQUAL(617, num("cycle"), 0.0);
   STRCMP_EQUAL("DEPTH", text("mode").c_str());
-  STRCMP_EQUAL("pressure_stale|bus_off", text("faults").c_str());
+  STRCMP_EQUAL("depth_stale|bus_off", text("faults").c_str());
   DOUBLES_EQUAL(19.875, num("depth_m"), 0.0);
   DOUBLES_EQUAL(-0.0625, num("pitch_rad"), 0.0);
   DOUBLES_EQUAL(0.001953125, num("pitch_rate_rad_s"), 0.0);

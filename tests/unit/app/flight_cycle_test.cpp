@@ -7,7 +7,7 @@
 #include <string>
 
 #include "app/flight_loop.hpp"
-#include "autopilot/faults.hpp"
+#include "safety/fault_id.hpp"
 #include "divepilot/hal/can/error_frame.hpp"
 #include "flight_rig.hpp"
 
@@ -51,7 +51,7 @@ TEST_GROUP(FlightCycleMapping) {
 TEST(FlightCycleMapping, EveryDriverReadingReachesInputsWithItsStamp) {
   rig->devices.send_setpoint = true;
   rig->devices.send_mode = true;
-  rig->devices.mode.mode = hal::AutopilotMode::kPitch;
+  rig->devices.mode.mode = hal::ModeRequestCode::kPitch;
   rig->devices.mode.pitch_rad = 0.125;
   for (int k = 0; k < 3; ++k) (void)rig->step();
   const autopilot::Inputs& in = rig->cycle->last_inputs();
@@ -71,7 +71,7 @@ TEST(FlightCycleMapping, EveryDriverReadingReachesInputsWithItsStamp) {
   DOUBLES_EQUAL(d.setpoint.depth_m, in.setpoint.depth_m, 0.005);
   DOUBLES_EQUAL(d.setpoint.altitude_m, in.setpoint.altitude_m, 0.005);
   DOUBLES_EQUAL(d.setpoint.speed_m_s, in.setpoint.speed_m_s, 0.01);
-  CHECK(in.mode_request.mode == autopilot::Mode::pitch);
+  CHECK(in.mode_request.request == autopilot::ModeRequest::pitch);
   DOUBLES_EQUAL(0.125, in.mode_request.pitch_rad, 5e-5);
   // Stamps: the receive time of this cycle's frames, in seconds since the first slot.
   int i = 0;
@@ -99,7 +99,7 @@ TEST(FlightCycleMapping, NeverReceivedDevicesHaveStampMinusOne) {
   UNSIGNED_LONGS_EQUAL(0x3E, r.missing_mask);
   UNSIGNED_LONGS_EQUAL(5, r.missed_frames);
   // The core sees the gyro as stale from the start.
-  CHECK((r.faults & autopilot::kAttitudeStale) != 0U);
+  CHECK((r.faults & safety::bit(safety::FaultId::attitude_stale)) != 0U);
 }
 
 TEST(FlightCycleMapping, OutputsReachTheirFramesAsTheDevicesDecodeThem) {
@@ -159,7 +159,7 @@ TEST(FlightCycleMapping, LinkDownIsBusOffForTheCoreAndSendsAreCounted) {
   rig->bus.set_link_up(false);
   const CycleRecord& r = rig->step();
   CHECK(rig->cycle->last_inputs().bus.bus_off);
-  CHECK((r.faults & autopilot::kBusOff) != 0U);
+  CHECK((r.faults & safety::bit(safety::FaultId::bus_off)) != 0U);
   UNSIGNED_LONGS_EQUAL(static_cast<unsigned>(hal::BusState::kLinkDown), r.bus_state);
   // SYNC, plane, thruster, status: all refused.
   UNSIGNED_LONGS_EQUAL(4, rig->cycle->statistics().send_failures);
@@ -173,12 +173,12 @@ TEST(FlightCycleMapping, ErrorPassiveAndBusOffReachTheCore) {
   CycleRecord r = rig->step();
   CHECK(rig->cycle->last_inputs().bus.error_passive);
   CHECK_FALSE(rig->cycle->last_inputs().bus.bus_off);
-  CHECK((r.faults & autopilot::kBusErrorPassive) != 0U);
+  CHECK((r.faults & safety::bit(safety::FaultId::bus_error_passive)) != 0U);
   d[1] = 0;
   rig->ap_port.inject_error_frame(ef::kBusOff, d);
   r = rig->step();
   CHECK(rig->cycle->last_inputs().bus.bus_off);
-  CHECK((r.faults & autopilot::kBusOff) != 0U);
+  CHECK((r.faults & safety::bit(safety::FaultId::bus_off)) != 0U);
   UNSIGNED_LONGS_EQUAL(static_cast<unsigned>(hal::BusState::kBusOff), r.bus_state);
 }
 

@@ -31,7 +31,7 @@ struct ScriptedDevices {
   bool send_setpoint{false};
   hal::MissionSetpoints setpoint{{}, 15.0, 10.0, 1.5};
   bool send_mode{false};
-  hal::MissionModeRequest mode{{}, hal::AutopilotMode::kDepth, 0.0};
+  hal::MissionModeRequest mode{{}, hal::ModeRequestCode::kDepth, 0.0};
 
   hal::drivers::PressureSensorDevice pressure_tx;
   hal::drivers::AttitudeSensorDevice attitude_tx;

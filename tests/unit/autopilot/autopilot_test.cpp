@@ -2,7 +2,7 @@
 #include <cmath>
 
 #include "autopilot/autopilot.hpp"
-#include "autopilot/faults.hpp"
+#include "safety/fault_id.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -110,7 +110,7 @@ TEST(Autopilot, GyroLossFallsBackToTheObserverAndStillSettles) {
     if (!gyro) in.attitude.stamp_s = last_attitude_stamp;  // the driver keeps the last good frame
     else last_attitude_stamp = t;
     out = ap.step(in);
-    if ((out.faults & autopilot::kAttitudeStale) != 0 && first_fault_cycle < 0) first_fault_cycle = static_cast<int>(k);
+    if ((out.faults & safety::bit(safety::FaultId::attitude_stale)) != 0 && first_fault_cycle < 0) first_fault_cycle = static_cast<int>(k);
     p.step(out.plane_cmd_rad, kPeriod);
   }
   // Last frame at cycle 999 (t = 19.98 s); stale once now - stamp > 0.1 s, i.e. at cycle 1005.
@@ -141,7 +141,7 @@ TEST(Autopilot, DepthSetpointBeyondTheEnvelopeIsClippedAndFlagged) {
   in.setpoint = {80.0, 0.0, 1.5, 0.0};
   const Outputs out = ap.step(in);
   DOUBLES_EQUAL(50.0, out.depth_setpoint_m, 0.0);
-  CHECK((out.faults & autopilot::kDepthClipped) != 0);
+  CHECK((out.faults & safety::bit(safety::FaultId::setpoint_clipped)) != 0);
 }
 
 TEST(Autopilot, ModeRequestIsTakenOncePerFrame) {
@@ -151,10 +151,10 @@ TEST(Autopilot, ModeRequestIsTakenOncePerFrame) {
   CHECK(ap.init(c).ok());
   LinearPlant p{c.model};
   Inputs in = sense(p, c, 0.0, 0);
-  in.mode_request = {Mode::depth, 0.0, 0.0};
+  in.mode_request = {autopilot::ModeRequest::depth, 0.0, 0.0};
   CHECK(ap.step(in).mode == Mode::depth);
   in = sense(p, c, 0.02, 1);
-  in.mode_request = {Mode::failsafe, 0.0, 0.02};  // not a mode the mission computer may request
+  in.mode_request = {autopilot::ModeRequest::start_mission, 0.0, 0.02};  // no configured mission
   CHECK(ap.step(in).mode == Mode::depth);
 }
 

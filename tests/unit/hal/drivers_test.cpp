@@ -193,9 +193,9 @@ TEST(MissionLink, SetpointsAndModeRequestsAreCheckedAndDecoded) {
   DOUBLES_EQUAL(10.0, link.setpoints().altitude_m, 0.005);
   DOUBLES_EQUAL(2.0, link.setpoints().speed_m_s, 0.01);
   ENUMS_EQUAL_INT(FrameStatus::kRepeatedCounter, link.handle(f));
-  CHECK(modes.encode(MissionModeRequest{{}, AutopilotMode::kAltitude, -0.1}, f).ok());
+  CHECK(modes.encode(MissionModeRequest{{}, ModeRequestCode::kAltitude, -0.1}, f).ok());
   ENUMS_EQUAL_INT(FrameStatus::kValid, link.handle(f));
-  ENUMS_EQUAL_INT(AutopilotMode::kAltitude, link.mode_request().mode);
+  ENUMS_EQUAL_INT(ModeRequestCode::kAltitude, link.mode_request().mode);
   DOUBLES_EQUAL(-0.1, link.mode_request().pitch_rad, 5e-5);
   UNSIGNED_LONGS_EQUAL(1, link.setpoint_statistics().repeated_counter);
 }
@@ -204,7 +204,7 @@ TEST(MissionLink, UnknownModeNumberIsOutOfRange) {
   MissionLinkDriver link;
   CanFrame f{};
   MissionModeSender modes;
-  CHECK(modes.encode(MissionModeRequest{{}, AutopilotMode::kDepth, 0}, f).ok());
+  CHECK(modes.encode(MissionModeRequest{{}, ModeRequestCode::kDepth, 0}, f).ok());
   can::Payload d = f.data;
   can::insert_raw(d, can::kMissionMode.signals[0], 9);
   f.data = d;
@@ -217,10 +217,10 @@ TEST(MissionLink, StatusRoundTrip) {
   MissionLinkDriver link;
   AutopilotStatusReceiver monitor;
   CanFrame f{};
-  const AutopilotStatus s{{}, AutopilotMode::kFailsafe, 0x0ABC, 201, 654.32, -3.1416, 127.5};
+  const AutopilotStatus s{{}, AutopilotMode::kAbort, 0x0ABC, 201, 654.32, -3.1416, 127.5};
   CHECK(link.encode(s, f).ok());
   ENUMS_EQUAL_INT(FrameStatus::kValid, monitor.handle(f));
-  ENUMS_EQUAL_INT(AutopilotMode::kFailsafe, monitor.latest().mode);
+  ENUMS_EQUAL_INT(AutopilotMode::kAbort, monitor.latest().mode);
   UNSIGNED_LONGS_EQUAL(0x0ABC, monitor.latest().faults);
   UNSIGNED_LONGS_EQUAL(201, monitor.latest().cycle_counter);
   DOUBLES_EQUAL(654.32, monitor.latest().depth_m, 0.005);

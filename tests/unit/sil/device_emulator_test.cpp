@@ -175,7 +175,7 @@ TEST(MissionComputerEmulator, PlaysTheScenarioSetpointsAtTenHertz) {
   }
   DOUBLES_EQUAL(1.5, b.ap.mission.setpoints().speed_m_s, 1e-9);
   CHECK(b.ap.mission.has_mode_request());
-  CHECK(b.ap.mission.mode_request().mode == hal::AutopilotMode::kDepth);
+  CHECK(b.ap.mission.mode_request().mode == hal::ModeRequestCode::kDepth);
   LONGS_EQUAL(60, b.ap.mission.mode_statistics().valid);
   LONGS_EQUAL(0, b.ap.mission.setpoint_statistics().rejected());  // alive counter + CRC right
 }

@@ -22,15 +22,15 @@ TEST(MissionPlayer, HoldsTheStartDepthUntilTheFirstEntryThenAppliesOnlyTheNamedF
   m[2].depth_m = 20.0;
   MissionPlayer p(m, 3.0);
   DOUBLES_EQUAL(3.0, p.at(0.0).depth_m, 0.0);
-  CHECK(p.current().mode == hal::AutopilotMode::kDepth);
+  CHECK(p.current().mode == hal::ModeRequestCode::kDepth);
   DOUBLES_EQUAL(10.0, p.at(2.0).depth_m, 0.0);  // at t_s exactly
   DOUBLES_EQUAL(1.5, p.current().speed_m_s, 0.0);
   p.at(4.5);
-  CHECK(p.current().mode == hal::AutopilotMode::kPitch);
+  CHECK(p.current().mode == hal::ModeRequestCode::kPitch);
   DOUBLES_EQUAL(-0.1, p.current().pitch_rad, 0.0);
   DOUBLES_EQUAL(10.0, p.current().depth_m, 0.0);  // not named: kept
   p.at(6.0 - 1e-7);  // k·dt just below 6.0 in floating point still counts as 6.0
-  CHECK(p.current().mode == hal::AutopilotMode::kDepth);
+  CHECK(p.current().mode == hal::ModeRequestCode::kDepth);
   DOUBLES_EQUAL(20.0, p.current().depth_m, 0.0);
   DOUBLES_EQUAL(1.5, p.current().speed_m_s, 0.0);
   LONGS_EQUAL(3, p.applied());

@@ -60,7 +60,7 @@ struct MissionSetpoints {
 
 struct MissionModeRequest {
   Nanoseconds stamp{0};
-  AutopilotMode mode{AutopilotMode::kIdle};
+  ModeRequestCode mode{ModeRequestCode::kNone};
   double pitch_rad{0};
 };
 
@@ -77,7 +77,7 @@ struct ThrusterCommand {
 
 struct AutopilotStatus {
   Nanoseconds stamp{0};
-  AutopilotMode mode{AutopilotMode::kIdle};
+  AutopilotMode mode{AutopilotMode::kBoot};
   std::uint16_t faults{0};        // 12 bits on the bus
   std::uint8_t cycle_counter{0};  // low byte of the cycle count
   double depth_m{0};

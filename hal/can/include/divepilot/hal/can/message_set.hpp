@@ -26,7 +26,7 @@ inline constexpr std::uint32_t kSyncConsumers = kAllDevices & ~node_bit(Node::kM
 inline constexpr std::uint8_t kStatusInvalid = 0x01;   // the measurement must not be used
 inline constexpr std::uint8_t kStatusDegraded = 0x02;  // usable, but the device reports a problem
 
-// AUTOPILOT_STATUS.mode and MISSION_MODE.mode_request use hal::AutopilotMode's numbering.
+// AUTOPILOT_STATUS.mode uses hal::AutopilotMode's numbering, MISSION_MODE.mode_request hal::ModeRequestCode's.
 
 // ---- network management ----------------------------------------------------------------------
 inline constexpr std::array<SignalDefinition, 2> kNmtSignals{{
@@ -52,16 +52,16 @@ inline constexpr MessageDefinition kSync{
 
 // ---- autopilot -------------------------------------------------------------------------------
 inline constexpr std::array<SignalDefinition, 6> kAutopilotStatusSignals{{
-    {"mode", 0, 4, false, 1, 0, 0, 5, "", SignalRole::kData, "Active mode"},
+    {"mode", 0, 4, false, 1, 0, 0, 7, "", SignalRole::kData, "Active mode"},
     {"faults", 4, 12, false, 1, 0, 0, 4095, "", SignalRole::kData, "Active fault bits (firmware/safety numbering)"},
     {"cycle_counter", 16, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "Low byte of the cycle counter"},
     {"depth", 24, 16, false, 0.01, 0, 0, 655.35, "m", SignalRole::kData, "Estimated depth, positive down"},
     {"pitch", 40, 16, true, 0.0001, 0, -3.1416, 3.1416, "rad", SignalRole::kData, "Estimated pitch, nose up positive"},
     {"altitude", 56, 8, false, 0.5, 0, 0, 127.5, "m", SignalRole::kData, "Estimated altitude over the seabed"},
 }};
-inline constexpr std::array<ValueName, 6> kModeValues{{
-    {"mode", 0, "idle"}, {"mode", 1, "depth"}, {"mode", 2, "altitude"},
-    {"mode", 3, "pitch"}, {"mode", 4, "surface"}, {"mode", 5, "failsafe"},
+inline constexpr std::array<ValueName, 8> kModeValues{{
+    {"mode", 0, "boot"}, {"mode", 1, "idle"}, {"mode", 2, "armed"}, {"mode", 3, "depth"},
+    {"mode", 4, "altitude"}, {"mode", 5, "pitch"}, {"mode", 6, "surface"}, {"mode", 7, "abort"},
 }};
 inline constexpr MessageDefinition kAutopilotStatus{
     "AUTOPILOT_STATUS", FunctionCode::kTpdo1, node_id(Node::kAutopilot), node_index(Node::kAutopilot),
@@ -152,14 +152,15 @@ inline constexpr MessageDefinition kMissionSetpoint{
     node_bit(Node::kAutopilot), 7, fixed_hz(10), kMissionSetpointSignals, "Set points from the mission computer"};
 
 inline constexpr std::array<SignalDefinition, 4> kMissionModeSignals{{
-    {"mode_request", 0, 4, false, 1, 0, 0, 5, "", SignalRole::kData, "Requested mode (same numbering as AUTOPILOT_STATUS.mode)"},
+    {"mode_request", 0, 4, false, 1, 0, 0, 8, "", SignalRole::kData, "Requested mode change (hal::ModeRequestCode)"},
     {"pitch_setpoint", 8, 16, true, 0.0001, 0, -0.7, 0.7, "rad", SignalRole::kData, "Pitch set point for pitch mode"},
     {"alive_counter", 24, 4, false, 1, 0, 0, 15, "", SignalRole::kAliveCounter, "+1 per frame, mod 16"},
     {"crc", 32, 8, false, 1, 0, 0, 255, "", SignalRole::kCrc, "CRC-8 SAE J1850 over COB-ID (LE, 2 bytes) + bytes 0..dlc-2"},
 }};
-inline constexpr std::array<ValueName, 6> kModeRequestValues{{
-    {"mode_request", 0, "idle"}, {"mode_request", 1, "depth"}, {"mode_request", 2, "altitude"},
-    {"mode_request", 3, "pitch"}, {"mode_request", 4, "surface"}, {"mode_request", 5, "failsafe"},
+inline constexpr std::array<ValueName, 9> kModeRequestValues{{
+    {"mode_request", 0, "none"}, {"mode_request", 1, "disarm"}, {"mode_request", 2, "arm"},
+    {"mode_request", 3, "depth"}, {"mode_request", 4, "altitude"}, {"mode_request", 5, "pitch"},
+    {"mode_request", 6, "surface"}, {"mode_request", 7, "abort"}, {"mode_request", 8, "start_mission"},
 }};
 inline constexpr MessageDefinition kMissionMode{
     "MISSION_MODE", FunctionCode::kRpdo2, node_id(Node::kAutopilot), node_index(Node::kMissionComputer),

@@ -34,7 +34,7 @@ struct FrameMapping<MissionModeRequest> {
     v[kPitch] = m.pitch_rad;
   }
   static void from_values(std::span<const double> v, MissionModeRequest& m) noexcept {
-    m.mode = static_cast<AutopilotMode>(static_cast<std::uint8_t>(v[kMode]));  // range-checked 0..5
+    m.mode = static_cast<ModeRequestCode>(static_cast<std::uint8_t>(v[kMode]));  // range-checked 0..8
     m.pitch_rad = v[kPitch];
   }
 };
