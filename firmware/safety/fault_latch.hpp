@@ -12,6 +12,8 @@ class FaultLatch {
  public:
   /// Both counts at least 1 (smaller values are taken as 1).
   FaultLatch(std::uint16_t raise_after, std::uint16_t clear_after) noexcept;
+  /// Raise on the first bad cycle, clear on the first good one (a bank reconfigures it).
+  FaultLatch() noexcept : FaultLatch(1, 1) {}
 
   enum class Change : std::uint8_t { none, raised, cleared };
 

@@ -34,7 +34,7 @@ TEST(OutputFrames, CommandsAreClampedToTheFrameRangeAndNanIsNeutral) {
 TEST(OutputFrames, StatusCarriesModeFaultsCycleAndFittedMeasurements) {
   autopilot::Outputs o;
   o.mode = autopilot::Mode::surface;
-  o.faults = 0xF0A5;  // only 12 bits go on the bus (interim)
+  o.faults = 0xF0A5;  // only 12 bits go on the bus
   o.depth_m = -0.4;   // above the surface: reported as 0
   o.pitch_rad = 0.25;
   o.altitude_m = 300.0;  // beyond the 127.5 m of the signal
