@@ -94,18 +94,26 @@ WaveField::WaveField(const WaveConfig& config, const WaveHull& hull)
     max_wavenumber_ = std::max(max_wavenumber_, c.wavenumber_rad_m);
     max_frequency_ = std::max(max_frequency_, c.frequency_rad_s);
   }
-  series_.resize(components_.size());
-  for (std::size_t i = 0; i < components_.size(); ++i) {
+  const std::size_t N = components_.size();
+  sinhc_.assign(N * kSeriesTerms, 0.0);
+  coshc_.assign(N * kSeriesTerms, 0.0);
+  closed_form_.assign(N, 1);
+  for (std::size_t i = 0; i < N; ++i) {
     const double x2 = std::pow(components_[i].wavenumber_rad_m * hull_.length_m / 2.0, 2);
-    HullSeries& h = series_[i];
     double p = 1.0;
-    for (int n = 0; n < kSeriesTerms; ++n, p *= x2) {
-      h.sinhc[static_cast<std::size_t>(n)] = sinhc_coefficient(n) * p;
-      h.coshc[static_cast<std::size_t>(n)] = coshc_coefficient(n) * p;
-      if (h.sinhc[static_cast<std::size_t>(n)] < 1e-17 && h.coshc[static_cast<std::size_t>(n)] < 1e-17 / 3.0) {
-        h.terms = n + 1;
+    for (std::size_t n = 0; n < kSeriesTerms; ++n, p *= x2) {
+      const double sc = sinhc_coefficient(static_cast<int>(n)) * p;
+      const double cc = coshc_coefficient(static_cast<int>(n)) * p;
+      sinhc_[n * N + i] = sc;
+      coshc_[n * N + i] = cc;
+      if (sc < 1e-17 && cc < 1e-17 / 3.0) {
+        closed_form_[i] = 0;
+        series_terms_ = std::max(series_terms_, n + 1);
         break;
       }
+    }
+    if (closed_form_[i] != 0) {  // the series would not converge in kSeriesTerms: not used
+      for (std::size_t n = 0; n < kSeriesTerms; ++n) sinhc_[n * N + i] = coshc_[n * N + i] = 0.0;
     }
   }
 }
@@ -181,57 +189,61 @@ WaveLoads WaveField::sum_loads(const cplx* e0, double theta, double x_rate, doub
   // Powers of d² shared by every component's hull series.
   const cplx d(st, cos_beta_ * ct);
   const cplx d2 = d * d;
-  std::array<cplx, kSeriesTerms> d2n;
-  d2n[0] = 1.0;
-  for (std::size_t n = 1; n < d2n.size(); ++n) d2n[n] = d2n[n - 1] * d2;
-  double Z = 0, M = 0, vx = 0, vz = 0, dZ = 0, dM = 0, dvx = 0, dvz = 0;
-  for (std::size_t i = 0; i < components_.size(); ++i) {
+  // The series for every component at once, term by term: independent multiply-adds across
+  // components instead of one dependent chain per component (the loop vectorises).
+  const std::size_t N = components_.size();
+  std::array<double, kMaxComponents> sr, si, cr, ci;  // only the first N are used: not zeroed beyond
+  std::fill_n(sr.begin(), N, 0.0);
+  std::fill_n(si.begin(), N, 0.0);
+  std::fill_n(cr.begin(), N, 0.0);
+  std::fill_n(ci.begin(), N, 0.0);
+  cplx p = 1.0;
+  for (std::size_t n = 0; n < series_terms_; ++n, p *= d2) {
+    const double* sc = &sinhc_[n * N];
+    const double* cc = &coshc_[n * N];
+    const double pr = p.real(), pi = p.imag();
+    for (std::size_t i = 0; i < N; ++i) {
+      sr[i] += sc[i] * pr;
+      si[i] += sc[i] * pi;
+      cr[i] += cc[i] * pr;
+      ci[i] += cc[i] * pi;
+    }
+  }
+  // Σ aω²·E₀I₀ and Σ aω²·E₀I₁ (heave, pitch), Σ aω·E₀I₀ (hull-mean velocity) and their rates;
+  // the common factors (accel_dir, cos β, the sectional mass) are applied once after the sum.
+  cplx SP = 0.0, SQ = 0.0, SV = 0.0, dSP = 0.0, dSQ = 0.0, dSV = 0.0;
+  for (std::size_t i = 0; i < N; ++i) {
     const WaveComponent& c = components_[i];
-    const HullSeries& hs = series_[i];
     const double k = c.wavenumber_rad_m;
     const double w = c.frequency_rad_s;
-    const cplx E0 = e0[i];
-    // d/dt of E₀ along the track: −k ż (depth) + i(k ẋ cos β − ω) (phase; −ω_e for a steady run).
-    const cplx dE0 = E0 * cplx(-k * z_rate, k * x_rate * cos_beta_ - w);
     const cplx s = k * d;
-    cplx sinhc, coshc;
-    if (hs.terms > 0) {
-      double sr = 0, si = 0, cr = 0, ci = 0;
-      for (int n = 0; n < hs.terms; ++n) {
-        const cplx& p = d2n[static_cast<std::size_t>(n)];
-        sr += hs.sinhc[static_cast<std::size_t>(n)] * p.real();
-        si += hs.sinhc[static_cast<std::size_t>(n)] * p.imag();
-        cr += hs.coshc[static_cast<std::size_t>(n)] * p.real();
-        ci += hs.coshc[static_cast<std::size_t>(n)] * p.imag();
-      }
-      sinhc = cplx(sr, si);
-      coshc = cplx(cr, ci);
-    } else {  // a wave much shorter than the hull: closed form (x is far from 0 here)
+    cplx sinhc(sr[i], si[i]), coshc(cr[i], ci[i]);
+    if (closed_form_[i] != 0) {  // a wave much shorter than the hull (x is far from 0 here)
       const cplx x = s * half;
       sinhc = std::sinh(x) / x;
       coshc = (std::cosh(x) - sinhc) / (x * x);
     }
-    const cplx I0 = L * sinhc;                    // 2 sinh(sL/2)/s
+    const cplx I0 = L * sinhc;                      // 2 sinh(sL/2)/s
     const cplx I1 = s * (half * half * L) * coshc;  // (L cosh(sL/2) − I0)/s
-    const cplx P = E0 * I0;
-    const cplx Q = E0 * I1;
-    const cplx dP = dE0 * I0;
-    const cplx dQ = dE0 * I1;
-    const double aw2 = c.amplitude_m * w * w;
+    const cplx P = e0[i] * I0;
+    const cplx Q = e0[i] * I1;
+    // d/dt of E₀ along the track is E₀·g: −k ż (depth) + i(k ẋ cos β − ω) (−ω_e for a steady run).
+    const cplx g(-k * z_rate, k * x_rate * cos_beta_ - w);
+    const cplx dP = P * g;
     const double aw = c.amplitude_m * w;
-    Z += aw2 * std::real(accel_dir * P);
-    M -= aw2 * std::real(accel_dir * Q);
-    dZ += aw2 * std::real(accel_dir * dP);
-    dM -= aw2 * std::real(accel_dir * dQ);
-    // Hull-mean orbital velocity, earth axes: v_x = aω cos β Re[E], v_z = −aω Im[E].
-    vx += aw * cos_beta_ * P.real();
-    vz -= aw * P.imag();
-    dvx += aw * cos_beta_ * dP.real();
-    dvz -= aw * dP.imag();
+    const double aw2 = aw * w;
+    SP += aw2 * P;
+    SQ += aw2 * Q;
+    SV += aw * P;
+    dSP += aw2 * dP;
+    dSQ += aw2 * (Q * g);
+    dSV += aw * dP;
   }
   const double cm = hull_.sectional_mass_kg_m;
-  out.value = {vx / L, vz / L, cm * Z, cm * M};
-  out.rate = {dvx / L, dvz / L, cm * dZ, cm * dM};
+  // Heave Z = Σ aω² Re[accel_dir·P], pitch M = −Σ aω² Re[accel_dir·Q]; hull-mean orbital
+  // velocity in earth axes v_x = aω cos β Re[P]/L, v_z = −aω Im[P]/L.
+  out.value = {cos_beta_ * SV.real() / L, -SV.imag() / L, cm * std::real(accel_dir * SP), -cm * std::real(accel_dir * SQ)};
+  out.rate = {cos_beta_ * dSV.real() / L, -dSV.imag() / L, cm * std::real(accel_dir * dSP), -cm * std::real(accel_dir * dSQ)};
   return out;
 }
 

@@ -78,20 +78,19 @@ class WaveField {
  static constexpr int kSeriesTerms = 24;
 
  private:
-  // Per component, the hull-integral series in powers of d² (see waves.cpp): coefficients
-  // c_n·(kL/2)^{2n} of sinh(x)/x and of (cosh x − sinh(x)/x)/x², and how many are needed.
-  struct HullSeries {
-    std::array<double, kSeriesTerms> sinhc{};
-    std::array<double, kSeriesTerms> coshc{};
-    int terms = 0;  // 0: |kL/2| too large for the series, use the closed form
-  };
+  // The hull-integral series in powers of d² (see waves.cpp), stored term-major: coefficient
+  // c_n·(k_i L/2)^{2n} of sinh(x)/x at [n·N + i] and of (cosh x − sinh(x)/x)/x² likewise, zero
+  // past the terms component i needs, so one loop over i per term runs every component at once.
+  std::vector<double> sinhc_;
+  std::vector<double> coshc_;
+  std::vector<unsigned char> closed_form_;  // |kL/2| too large for the series: use sinh/cosh
+  std::size_t series_terms_ = 0;            // the most terms any component needs
 
   [[nodiscard]] WaveLoads sum_loads(const std::complex<double>* e0, double theta, double x_rate,
                                     double z_rate) const noexcept;
   [[nodiscard]] std::complex<double> exact_e0(const WaveComponent& c, double t, double x, double z) const noexcept;
 
   std::vector<WaveComponent> components_;
-  std::vector<HullSeries> series_;
   double max_wavenumber_ = 0.0;
   double max_frequency_ = 0.0;
   WaveHull hull_;

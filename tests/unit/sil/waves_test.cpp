@@ -161,3 +161,47 @@ TEST(Waves, CachedPhasorsAgreeWithTheExactLoads) {
   CHECK(scale > 1.0);
   CHECK_TEXT(worst < 1e-9 * scale, std::to_string(worst).c_str());
 }
+
+// The closed-form hull integrals (and their truncated series) against a brute-force strip sum of
+// the section forces written out in waves.cpp's derivation: Simpson's rule over 2000 stations of
+// a_n(ξ) = Σ aω² e^{−kζ_s} (cos β sin φ_s sin θ + cos φ_s cos θ), x_s = x + ξ cos θ,
+// ζ_s = z − ξ sin θ. Short steep waves (Hs 2 m reaches k L/2 ≈ 2.7) in following, quartering and
+// head seas, pitched 0.3 rad: heave force and pitch moment within 1e-9 of their scale.
+TEST(Waves, HullIntegralsMatchABruteForceStripSum) {
+  for (const double beta : {0.0, 0.785, 2.4, std::numbers::pi}) {
+    WaveConfig c;
+    c.kind = WaveConfig::Kind::pierson_moskowitz;
+    c.significant_height_m = 2.0;
+    c.components = 30;
+    c.encounter_angle_rad = beta;
+    c.seed = 3;
+    const WaveHull hull = remus_hull();
+    const WaveField f(c, hull);
+    for (const double th : {-0.3, 0.0, 0.12}) {
+      const double t = 7.3, x = 2.1, z = 4.0;
+      const WaveLoads l = f.loads(t, x, z, th, 0.0, 0.0);
+      const int n = 2000;
+      const double L = hull.length_m, h = L / n;
+      double Z = 0.0, M = 0.0, scale = 0.0;
+      for (int i = 0; i <= n; ++i) {
+        const double xi = -0.5 * L + i * h;
+        const double w = (i == 0 || i == n) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
+        double an = 0.0;
+        for (const WaveComponent& wc : f.components()) {
+          const double xs = x + xi * std::cos(th), zs = z - xi * std::sin(th);
+          const double phi = wc.wavenumber_rad_m * xs * std::cos(beta) - wc.frequency_rad_s * t + wc.phase_rad;
+          const double g = wc.amplitude_m * wc.frequency_rad_s * wc.frequency_rad_s * std::exp(-wc.wavenumber_rad_m * zs);
+          an += g * (std::cos(beta) * std::sin(phi) * std::sin(th) + std::cos(phi) * std::cos(th));
+          scale = std::max(scale, g * L * hull.sectional_mass_kg_m);
+        }
+        Z += w * an;
+        M -= w * xi * an;
+      }
+      Z *= hull.sectional_mass_kg_m * h / 3.0;
+      M *= hull.sectional_mass_kg_m * h / 3.0;
+      const std::string where = "beta " + std::to_string(beta) + " theta " + std::to_string(th);
+      DOUBLES_EQUAL_TEXT(Z, l.value.heave_force_N, 1e-9 * scale, where.c_str());
+      DOUBLES_EQUAL_TEXT(M, l.value.pitch_moment_Nm, 1e-9 * scale * L, where.c_str());
+    }
+  }
+}
