@@ -1,3 +1,4 @@
 target_sources(divepilot_firmware PRIVATE
   command_generator.cpp
+  mission.cpp
 )

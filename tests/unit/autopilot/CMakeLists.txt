@@ -1,5 +1,7 @@
 divepilot_add_cpputest(test_autopilot
   SOURCES
     autopilot_test.cpp
+    mode_manager_test.cpp
+    failsafe_policy_test.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)
