@@ -1,13 +1,19 @@
 #include "autopilot/autopilot.hpp"
 
 #include <cmath>
+#include <limits>
 
-#include "safety/fault_id.hpp"
 #include "control/smc/sliding_mode_design.hpp"
 #include "core/saturation.hpp"
+#include "safety/fault_id.hpp"
 
 namespace divepilot::autopilot {
 namespace {
+
+using safety::bit;
+using safety::FaultId;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A frame exactly one limit old still counts: cycle times are sums of the period, so the
 // difference carries rounding far below a microsecond.
@@ -15,12 +21,7 @@ bool fresh(double stamp_s, double now_s, double limit_s) noexcept {
   return stamp_s >= 0.0 && now_s - stamp_s <= limit_s + 1e-6;
 }
 
-bool is_active(Mode m) noexcept {
-  return m == Mode::depth || m == Mode::pitch || m == Mode::surface || m == Mode::abort;
-}
-
-using safety::FaultId;
-using safety::bit;
+bool law_runs(Mode m) noexcept { return m != Mode::boot && m != Mode::idle && m != Mode::armed; }
 
 }  // namespace
 
@@ -28,12 +29,18 @@ core::DesignStatus Autopilot::init(const AutopilotConfig& config) noexcept {
   config_ = config;
   const double period = config.cycle_period_s;
   if (!(period > 0.0)) return core::DesignStatus::failure(core::DesignError::bad_argument, "cycle period must be > 0");
-
-  control::ObserverDesign od;
-  if (auto st = control::design_observer(config.model, config.measured, config.observer_poles, period, od); !st.ok()) {
-    return st;
+  // One key each for the limits the monitor checks and the envelope enforces. A health config
+  // left at the defaults of another period gets the default hysteresis of this one (the
+  // loader does the same; explicit latch settings come with the period they were made for).
+  if (config_.health.period_s != period) {
+    const safety::HealthConfig& h = config_.health;
+    config_.health.latch = safety::default_latches(period, h.servo_jam_s, h.servo_slow_s, h.thruster_lost_s);
   }
-  observer_.emplace(od);
+  config_.health.period_s = period;
+  config_.health.max_depth_m = config.envelope.max_depth_m;
+  config_.health.min_altitude_m = config.envelope.min_altitude_m;
+
+  if (auto st = observer_.init(config.model, config.measured, config.observer_poles, period); !st.ok()) return st;
 
   control::SlidingModeDesign sd;
   if (auto st = control::design_sliding_mode(config.model, config.smc_poles, sd); !st.ok()) return st;
@@ -54,117 +61,243 @@ core::DesignStatus Autopilot::init(const AutopilotConfig& config) noexcept {
   generator_primed_ = false;
   servo_model_.emplace(config.stern_plane, period);
   thruster_model_.emplace(config.thruster, period);
+  monitor_.init(config_.health, config.water.density_kg_m3, config.water.surface_pressure_pa, config.water.gravity_m_s2);
 
-  mode_ = config.start.mode;
+  ModeManagerConfig mc;
+  mc.start_mode = config.start.mode;
+  mc.start_mission = config.start.fly_mission;
+  mc.surface_depth_m = config.surface.depth_m;
+  mc.surfaced_hold_s = config.surface.hold_s;
+  mc.idle_when_surfaced = config.surface.then_idle;
+  modes_.init(mc, config_.mission);
+
   depth_setpoint_m_ = config.start.depth_setpoint_m;
-  last_mode_request_stamp_s_ = -1.0;
+  altitude_setpoint_m_ = 0.0;
+  altitude_setpoint_known_ = false;
+  pitch_request_rad_ = 0.0;
+  ceiling_known_ = false;
+  mission_silent_ = false;
   previous_plane_rad_ = 0.0;
+  observations_ = safety::CoreObservations{};
   last_ = Outputs{};
-  last_.mode = mode_;
+  last_.mode = Mode::boot;
+  last_.previous_mode = Mode::boot;
+  last_.max_depth_limit_m = config.envelope.max_depth_m;
   return core::DesignStatus::success();
 }
 
-double Autopilot::depth_from_pressure(double pressure_pa) const noexcept {
-  // Hydrostatic: p = p_surface + rho g z (constant density; 1025 kg/m^3 sea water is within
-  // 0.3 % of the UNESCO profile over the first 300 m).
-  const WaterConfig& w = config_.water;
-  return (pressure_pa - w.surface_pressure_pa) / (w.density_kg_m3 * w.gravity_m_s2);
-}
-
-double Autopilot::law_step(const model::StateVector& error, double q_measured) noexcept {
-  switch (config_.law) {
-    case Law::adaptive_smc:
-      return adaptive_->step(error);
-    case Law::self_tuning_smc:
-      return self_tuning_->step(error, q_measured, previous_plane_rad_);
-    case Law::smc:
-      break;
+double Autopilot::law_step(const model::StateVector& error, double q_measured, bool plain) noexcept {
+  if (!plain) {
+    switch (config_.law) {
+      case Law::adaptive_smc:
+        return adaptive_->step(error);
+      case Law::self_tuning_smc:
+        return self_tuning_->step(error, q_measured, previous_plane_rad_);
+      case Law::smc:
+        break;
+    }
   }
   return smc_->step(error);
 }
 
+double Autopilot::clip_depth(double target_m, bool& clipped) const noexcept {
+  const EnvelopeConfig& env = config_.envelope;
+  double t = target_m;
+  if (t > env.max_depth_m || t < env.min_depth_m) {
+    t = core::clamp(t, env.min_depth_m, env.max_depth_m);
+    clipped = true;
+  }
+  // The seabed beats the minimum depth: the ceiling may be shallower than min_depth_m.
+  if (ceiling_known_ && t > ceiling_m_) {
+    t = ceiling_m_;
+    clipped = true;
+  }
+  return t;
+}
+
+// The settling measure of the leg in flight (MissionRunner::step): measured minus the target in
+// force, NaN when not measured this cycle.
+double Autopilot::leg_error(const safety::HealthReport& h, double pitch_rad) const noexcept {
+  const guidance::MissionRunner& run = modes_.mission();
+  if (!run.active()) return kNaN;
+  const guidance::MissionLeg& l = run.leg();
+  switch (l.kind) {
+    case guidance::LegKind::depth: {
+      bool clipped = false;
+      return h.depth_valid ? h.depth_m - clip_depth(l.target, clipped) : kNaN;
+    }
+    case guidance::LegKind::altitude:
+      return h.altitude_valid ? h.altitude_m - l.target : kNaN;
+    case guidance::LegKind::pitch:
+      return pitch_rad - core::clamp(l.target, -config_.envelope.max_pitch_rad, config_.envelope.max_pitch_rad);
+  }
+  return kNaN;
+}
+
+Autopilot::Targets Autopilot::targets(const Inputs& in, const safety::HealthReport& h,
+                                      const safety::FailsafeActions& act) noexcept {
+  const Mode mode = modes_.mode();
+  const guidance::MissionRunner& run = modes_.mission();
+  const guidance::MissionLeg* leg = run.active() ? &run.leg() : nullptr;
+  const EnvelopeConfig& env = config_.envelope;
+  Targets t;
+
+  // The mission computer's set points (the last one holds when it falls silent).
+  if (fresh(in.setpoint.stamp_s, in.time_s, config_.timeouts.setpoint_stale_s)) {
+    depth_setpoint_m_ = in.setpoint.depth_m;
+    altitude_setpoint_m_ = in.setpoint.altitude_m;
+    altitude_setpoint_known_ = true;
+  }
+  if (in.mode_request.stamp_s >= 0.0 && in.mode_request.request == ModeRequest::pitch) {
+    pitch_request_rad_ = in.mode_request.pitch_rad;
+  }
+  // The min-altitude ceiling z + altitude - min_altitude - margin (z + altitude is the seabed's
+  // depth, so this is a depth target, not a function of where the vehicle is). Held while the
+  // echo is lost only if the min_altitude fault is in force.
+  if (env.min_altitude_m > 0.0 && h.altitude_valid && h.depth_valid) {
+    ceiling_m_ = h.depth_m + h.altitude_m - env.min_altitude_m - env.min_altitude_margin_m;
+    ceiling_known_ = true;
+  } else if (!act.min_altitude_climb) {
+    ceiling_known_ = false;
+  }
+
+  const double cruise = config_.start.cruise_rpm;
+  t.rpm = leg != nullptr && !leg->cruise ? leg->rpm : cruise;
+  switch (mode) {
+    case Mode::depth:
+      t.depth_m = clip_depth(leg != nullptr ? leg->target : depth_setpoint_m_, t.clipped);
+      break;
+    case Mode::altitude: {
+      const double a_sp = leg != nullptr ? leg->target : altitude_setpoint_m_;
+      if (!altitude_setpoint_known_ && leg == nullptr) {
+        altitude_setpoint_m_ = h.altitude_m;  // nothing asked yet: hold the altitude it has
+        altitude_setpoint_known_ = h.altitude_valid;
+      }
+      // Without an echo the last target holds (the policy surfaces if it stays lost).
+      if (h.altitude_valid && h.depth_valid) depth_setpoint_m_ = h.depth_m + h.altitude_m - a_sp;
+      t.depth_m = clip_depth(depth_setpoint_m_, t.clipped);
+      break;
+    }
+    case Mode::pitch:
+      t.depth_style = false;
+      t.pitch_rad = leg != nullptr ? leg->target : pitch_request_rad_;
+      break;
+    case Mode::surface:
+      t.depth_m = 0.0;  // the surface is the goal: neither min depth nor a flag
+      break;
+    case Mode::abort:
+      t.depth_style = false;
+      t.pitch_rad = config_.abort.rise_pitch_rad;
+      t.rpm = act.thrust == safety::AbortThrust::none     ? 0.0
+              : act.thrust == safety::AbortThrust::jammed ? config_.abort.jammed_rpm
+                                                          : config_.abort.rpm.value_or(cruise);
+      break;
+    case Mode::boot:
+    case Mode::idle:
+    case Mode::armed:
+      t.rpm = 0.0;
+      break;
+  }
+  // Min altitude: PITCH gives way to a climb to the ceiling.
+  if (act.min_altitude_climb && ceiling_known_ && mode == Mode::pitch) {
+    t.depth_style = true;
+    t.depth_m = ceiling_m_;
+    t.pitch_rad = 0.0;
+    t.clipped = true;
+  }
+  t.pitch_rad = core::clamp(t.pitch_rad, -env.max_pitch_rad, env.max_pitch_rad);
+  t.rpm = core::clamp(t.rpm, 0.0, std::fmax(0.0, config_.thruster.rpm_max));
+  return t;
+}
+
 Outputs Autopilot::step(const Inputs& in) noexcept {
   const double now = in.time_s;
-  const TimeoutConfig& to = config_.timeouts;
-  safety::FaultSet faults = 0;
 
-  const bool depth_ok = fresh(in.pressure.stamp_s, now, to.sensor_stale_s);
-  const bool attitude_ok = fresh(in.attitude.stamp_s, now, to.sensor_stale_s);
-  if (!depth_ok) faults |= bit(FaultId::depth_stale);
-  if (!attitude_ok) faults |= bit(FaultId::attitude_stale);
-  if (!fresh(in.servo.stamp_s, now, to.sensor_stale_s)) faults |= bit(FaultId::servo_stale);
-  if (!fresh(in.thruster.stamp_s, now, to.sensor_stale_s)) faults |= bit(FaultId::thruster_stale);
-  if (in.bus.bus_off) faults |= bit(FaultId::bus_off);
-  if (in.bus.error_passive) faults |= bit(FaultId::bus_error_passive);
+  // 1. Health, from this cycle's inputs and what the core predicted last cycle.
+  observations_.altitude_needed = modes_.mode() == Mode::altitude;
+  const safety::HealthReport& h = monitor_.update(in, observations_);
 
-  // A mode request acts once per request frame (a repeated stamp is the same frame).
-  // (Interim mapping until the mode manager lands: every request is taken.)
-  const Mode mode_before = mode_;
-  if (in.mode_request.stamp_s >= 0.0 && in.mode_request.stamp_s != last_mode_request_stamp_s_) {
-    last_mode_request_stamp_s_ = in.mode_request.stamp_s;
-    switch (in.mode_request.request) {
-      case ModeRequest::disarm: mode_ = Mode::idle; break;
-      case ModeRequest::arm: mode_ = Mode::armed; break;
-      case ModeRequest::depth: mode_ = Mode::depth; break;
-      case ModeRequest::pitch: mode_ = Mode::pitch; break;
-      case ModeRequest::surface: mode_ = Mode::surface; break;
-      case ModeRequest::abort: mode_ = Mode::abort; break;
-      default: break;
-    }
+  // 2. Policy.
+  if (safety::has(h.active, FaultId::mission_silent)) {
+    if (!mission_silent_) mission_silent_since_s_ = now;
+    mission_silent_ = true;
+  } else {
+    mission_silent_ = false;
   }
-  if (fresh(in.setpoint.stamp_s, now, to.setpoint_stale_s)) {
-    depth_setpoint_m_ = in.setpoint.depth_m;
-  } else if (in.setpoint.stamp_s >= 0.0) {
-    faults |= bit(FaultId::mission_silent);  // the last set point holds
-  }
-  double target_depth = mode_ == Mode::surface || mode_ == Mode::abort ? 0.0 : depth_setpoint_m_;
-  const EnvelopeConfig& env = config_.envelope;
-  if (target_depth > env.max_depth_m || target_depth < env.min_depth_m) {
-    target_depth = core::clamp(target_depth, env.min_depth_m, env.max_depth_m);
-    faults |= bit(FaultId::setpoint_clipped);
-  }
+  safety::PolicyInput pin;
+  pin.mode = modes_.mode();
+  pin.active = h.active;
+  pin.raised = h.raised;
+  pin.mission_silent_for_s = mission_silent_ ? now - mission_silent_since_s_ : 0.0;
+  pin.mission_from_config = modes_.mission().active();
+  const safety::FailsafeActions act = safety::decide(pin, config_.failsafe);
 
-  // Measurements (NaN marks a channel the observer must not use this cycle).
-  const double nan = std::nan("");
-  const double depth = depth_ok ? depth_from_pressure(in.pressure.pressure_pa) : nan;
-  const double q = attitude_ok ? in.attitude.pitch_rate_rad_s : nan;
-  const double theta = attitude_ok ? in.attitude.pitch_rad : nan;
-  model::StateVector y{q, theta, depth};
-  const model::StateVector& x_hat = observer_->update(y, previous_plane_rad_);
+  // 3. Measurements (NaN marks a channel the observer must not use this cycle).
+  const bool depth_ok = h.depth_valid;
+  const bool attitude_ok = h.attitude_valid && !act.use_observer;
+  const double depth = depth_ok ? h.depth_m : kNaN;
+  const double q = attitude_ok ? in.attitude.pitch_rate_rad_s : kNaN;
+  const double theta = attitude_ok ? in.attitude.pitch_rad : kNaN;
+  const model::StateVector& x_hat = observer_.update(model::StateVector{q, theta, depth}, previous_plane_rad_, attitude_ok);
 
-  // Gyro lost: the law runs on the observer (seed 1, sec. V) whatever the configured source.
+  // 4. Mode.
+  ModeCycleInput mi;
+  mi.time_s = now;
+  mi.ready = depth_ok;
+  mi.request = in.mode_request.request;
+  mi.request_stamp_s = in.mode_request.stamp_s;
+  mi.context.depth_valid = depth_ok;
+  mi.context.depth_m = h.depth_m;
+  mi.context.altitude_valid = h.altitude_valid;
+  mi.context.faults = h.active;
+  mi.context.blocking = act.blocking;
+  mi.failsafe = act;
+  mi.leg_error = leg_error(h, attitude_ok ? theta : x_hat(model::kPitch));
+  const ModeChange change = modes_.step(mi);
+  const Mode mode = modes_.mode();
+
+  // 5. Set points and envelope.
+  const Targets tg = targets(in, h, act);
+
+  // 6. State: gyro lost (or degraded onto the observer) -> the observer, whatever the configured
+  // source. With the depth lost the measured attitude still flies the pitch-style laws.
   const model::StateVector measured{q, theta, depth_ok ? depth : x_hat(model::kDepth)};
-  const model::StateVector x = control::select_state(config_.state_source, attitude_ok, measured, x_hat);
+  const model::StateVector& x = control::select_state(config_.state_source, attitude_ok, measured, x_hat);
 
-  double depth_reference = target_depth;
+  double depth_reference = tg.depth_m;
   if (config_.guidance.enabled) {
-    if (!is_active(mode_)) {
+    if (!law_runs(mode) || !tg.depth_style) {
       generator_primed_ = false;
     } else if (!generator_primed_) {
       generator_.reset(x(model::kDepth));
       generator_primed_ = true;
     }
-    if (generator_primed_) depth_reference = generator_.step(target_depth).z_m;
+    if (generator_primed_) depth_reference = generator_.step(tg.depth_m).z_m;
   }
 
-  const double pitch_setpoint = mode_ == Mode::pitch ? in.mode_request.pitch_rad : 0.0;
   model::StateVector error = x;
-  error(model::kPitch) -= pitch_setpoint;
-  // In pitch mode depth is not controlled: its error is held at zero.
-  error(model::kDepth) = mode_ == Mode::pitch ? 0.0 : x(model::kDepth) - depth_reference;
+  error(model::kPitch) -= tg.pitch_rad;
+  error(model::kDepth) = tg.depth_style ? x(model::kDepth) - depth_reference : 0.0;
 
+  // 7. Law.
   Outputs out;
   double plane = 0.0;
   double rpm = 0.0;
-  if (is_active(mode_)) {
-    plane = law_step(error, q);
-    rpm = config_.start.cruise_rpm;
+  bool not_finite = false;
+  if (law_runs(mode)) {
+    rpm = tg.rpm;
+    if (mode == Mode::abort && act.plane == safety::AbortPlane::fixed) {
+      // Neither gyro nor depth: nose up by the plane's own sign convention (see AbortConfig).
+      plane = std::copysign(config_.abort.fallback_plane_rad, config_.model.b);
+    } else {
+      plane = law_step(error, q, act.plain_smc);
+    }
   }
   // A non-finite command (a law fed a NaN it did not catch) must not become a hard-over: the
   // saturation maps NaN to a limit, so it is caught before.
   if (!std::isfinite(plane)) {
     plane = 0.0;
-    faults |= bit(FaultId::command_not_finite);
+    not_finite = true;
   }
   plane = core::saturate(plane, config_.smc.plane_limit_rad);
   out.plane_cmd_rad = plane;
@@ -172,27 +305,38 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   out.plane_expected_rad = servo_model_->step(plane);
   out.thruster_expected_rpm = thruster_model_->step(rpm);
   previous_plane_rad_ = out.plane_expected_rad;
+  // The next cycle's monitor compares the actuators against these predictions and learns of this
+  // cycle's clipping and guard (so those two faults appear one cycle after the event).
+  observations_.plane_expected_rad = out.plane_expected_rad;
+  observations_.thruster_expected_rpm = out.thruster_expected_rpm;
+  observations_.setpoint_clipped = law_runs(mode) && tg.depth_style && tg.clipped;
+  observations_.command_not_finite = not_finite;
 
-  out.mode = mode_;
-  out.previous_mode = mode_before;
-  if (mode_ != mode_before) out.cause = TransitionCause::request;
-  out.faults = faults;
-  out.faults_raised = faults & ~last_.faults;
-  out.faults_cleared = last_.faults & ~faults;
-  out.max_depth_limit_m = env.max_depth_m;
+  // 8. Status.
+  out.mode = mode;
+  out.previous_mode = change.previous;
+  out.cause = change.cause;
+  out.cause_fault = change.cause_fault;
+  out.rejected = change.rejected;
+  out.rejected_request = change.rejected_request;
+  out.degraded = act.degraded();
+  out.faults = h.active;
+  out.faults_raised = h.raised;
+  out.faults_cleared = h.cleared;
+  out.mission_leg = modes_.mission().leg_number();
+  out.max_depth_limit_m = config_.envelope.max_depth_m;
+  out.depth_rate_m_s = h.depth_rate_m_s;
   out.depth_m = depth_ok ? depth : x_hat(model::kDepth);
   out.pitch_rad = attitude_ok ? theta : x_hat(model::kPitch);
-  // Altitude from the forward (downward-looking) echo sounder while it has bottom lock.
-  const bool echo_ok = fresh(in.echo_forward.stamp_s, now, to.sensor_stale_s) && in.echo_forward.quality_percent > 0.0;
-  out.altitude_m = echo_ok ? in.echo_forward.range_m : 0.0;
-  out.depth_setpoint_m = target_depth;
-  out.depth_reference_m = depth_reference;
+  out.altitude_m = h.altitude_valid ? h.altitude_m : 0.0;
+  out.depth_setpoint_m = tg.depth_style ? tg.depth_m : (depth_ok ? depth : x_hat(model::kDepth));
+  out.depth_reference_m = tg.depth_style ? depth_reference : out.depth_setpoint_m;
   out.est_pitch_rate_rad_s = x_hat(model::kPitchRate);
   out.est_pitch_rad = x_hat(model::kPitch);
   out.est_depth_m = x_hat(model::kDepth);
-  out.sigma = config_.law == Law::adaptive_smc ? adaptive_->sigma()
-              : config_.law == Law::self_tuning_smc ? self_tuning_->controller().sigma()
-                                                     : smc_->sigma();
+  out.sigma = config_.law == Law::adaptive_smc && !act.plain_smc      ? adaptive_->sigma()
+              : config_.law == Law::self_tuning_smc && !act.plain_smc ? self_tuning_->controller().sigma()
+                                                                      : smc_->sigma();
   out.plane_saturated = std::fabs(plane) >= config_.smc.plane_limit_rad;
   last_ = out;
   return out;

@@ -1,28 +1,33 @@
 #pragma once
 // The fixed-step core: one call per cycle turns the devices' latest accepted values into plane
-// and thruster commands (DESIGN.md, "The cycle", step 4): measurements -> observer -> mode and
-// set point -> selected law -> actuator models -> outputs. All laws are designed once in init();
-// step() is noexcept, allocation-free and bounded in time.
+// and thruster commands (DESIGN.md, "The cycle", step 4):
+//   health monitor -> failsafe policy -> mode manager (requests, failsafes, mission legs)
+//   -> observer -> set point and envelope -> guidance -> selected law -> actuator models.
+// All laws are designed once in init(); step() is noexcept, allocation-free and bounded in time.
 
 #include <optional>
 
 #include "autopilot/autopilot_config.hpp"
 #include "autopilot/autopilot_io.hpp"
+#include "autopilot/mode_manager.hpp"
+#include "autopilot/observer_bank.hpp"
 #include "control/actuator_model/stern_plane_servo.hpp"
 #include "control/actuator_model/thruster_shaft.hpp"
 #include "control/adaptive_smc/adaptive_sliding_mode.hpp"
-#include "control/observer/luenberger_observer.hpp"
 #include "control/self_tuning/self_tuning_smc.hpp"
 #include "control/smc/sliding_mode_controller.hpp"
 #include "core/design_status.hpp"
 #include "guidance/command_generator.hpp"
+#include "safety/failsafe_policy.hpp"
+#include "safety/health_monitor.hpp"
 
 namespace divepilot::autopilot {
 
 class Autopilot {
  public:
-  /// Designs the selected law, the observer and the actuator models. On failure the autopilot
-  /// must not be stepped; the status says which design failed.
+  /// Designs the selected law, the observer and the actuator models; the mode is BOOT until the
+  /// first valid depth. On failure the autopilot must not be stepped; the status says which
+  /// design failed.
   [[nodiscard]] core::DesignStatus init(const AutopilotConfig& config) noexcept;
 
   [[nodiscard]] Outputs step(const Inputs& in) noexcept;
@@ -30,27 +35,48 @@ class Autopilot {
   /// The commands of an orderly stop (plane neutral, thruster stopped) with the last status.
   [[nodiscard]] Outputs stopped() const noexcept;
 
+  /// The configuration in force (health.period_s, max_depth_m, min_altitude_m as derived).
   [[nodiscard]] const AutopilotConfig& config() const noexcept { return config_; }
-  [[nodiscard]] Mode mode() const noexcept { return mode_; }
+  [[nodiscard]] Mode mode() const noexcept { return modes_.mode(); }
+  [[nodiscard]] const safety::HealthMonitor& health() const noexcept { return monitor_; }
 
  private:
-  [[nodiscard]] double depth_from_pressure(double pressure_pa) const noexcept;
-  [[nodiscard]] double law_step(const model::StateVector& error, double q_measured) noexcept;
+  struct Targets {
+    bool depth_style{true};     // false: the depth error is held at zero (PITCH, ABORT)
+    double depth_m{0.0};        // after the envelope
+    double pitch_rad{0.0};
+    double rpm{0.0};
+    bool clipped{false};
+  };
+
+  [[nodiscard]] double law_step(const model::StateVector& error, double q_measured, bool plain) noexcept;
+  [[nodiscard]] double clip_depth(double target_m, bool& clipped) const noexcept;
+  [[nodiscard]] double leg_error(const safety::HealthReport& h, double pitch_rad) const noexcept;
+  [[nodiscard]] Targets targets(const Inputs& in, const safety::HealthReport& h,
+                                const safety::FailsafeActions& act) noexcept;
 
   AutopilotConfig config_{};
-  std::optional<control::LuenbergerObserver> observer_;
+  safety::HealthMonitor monitor_{};
+  ModeManager modes_{};
+  ObserverBank observer_{};
   std::optional<control::SlidingModeController> smc_;
   std::optional<control::AdaptiveSlidingModeController> adaptive_;
   std::optional<control::SelfTuningSmc> self_tuning_;
   std::optional<control::SternPlaneServo> servo_model_;
   std::optional<control::ThrusterShaft> thruster_model_;
   guidance::CommandGenerator generator_;
-  bool generator_primed_{false};  // restarted from the present depth on entering an active mode
+  bool generator_primed_{false};  // restarted from the present depth on entering depth control
 
-  Mode mode_{Mode::idle};
-  double depth_setpoint_m_{0.0};
-  double last_mode_request_stamp_s_{-1.0};
-  double previous_plane_rad_{0.0};  // the angle flown over the last cycle (actuator model)
+  double depth_setpoint_m_{0.0};       // the mission computer's (or start.depth_setpoint_m)
+  double altitude_setpoint_m_{0.0};
+  bool altitude_setpoint_known_{false};
+  double pitch_request_rad_{0.0};      // MISSION_MODE's pitch set point
+  double ceiling_m_{0.0};              // min-altitude depth ceiling (held while the echo is lost)
+  bool ceiling_known_{false};
+  double mission_silent_since_s_{0.0};
+  bool mission_silent_{false};
+  double previous_plane_rad_{0.0};     // the angle flown over the last cycle (actuator model)
+  safety::CoreObservations observations_{};  // for the next cycle's monitor
   Outputs last_{};
 };
 

@@ -4,6 +4,8 @@
 // models, the water and the envelope. Plain values; loaded from TOML by app/config
 // (load_autopilot_config), which documents every key.
 
+#include <optional>
+
 #include "autopilot/mode.hpp"
 #include "control/actuator_model/stern_plane_servo.hpp"
 #include "control/actuator_model/thruster_shaft.hpp"
@@ -13,7 +15,10 @@
 #include "control/self_tuning/self_tuning_smc.hpp"
 #include "control/smc/sliding_mode_controller.hpp"
 #include "core/poles.hpp"
+#include "guidance/mission.hpp"
 #include "model/dive_plane_model.hpp"
+#include "safety/failsafe_policy.hpp"
+#include "safety/health_monitor.hpp"
 
 namespace divepilot::autopilot {
 
@@ -35,14 +40,43 @@ struct WaterConfig {
   double gravity_m_s2{9.80665};
 };
 
+// Envelope protection (issue 7): applied whatever the commands. The one max-depth and
+// min-altitude limits: the health monitor's copies (health.max_depth_m, health.min_altitude_m)
+// are overwritten from these in Autopilot::init.
 struct EnvelopeConfig {
-  double max_depth_m{100.0};         // depth set points beyond are clipped (and flagged)
-  double min_depth_m{0.0};
+  double max_depth_m{100.0};         // depth set points beyond are clipped (and flagged); the
+                                     // max_depth fault (now or predicted) aborts
+  double min_depth_m{0.0};           // mission set points shallower are clipped (SURFACE/ABORT are not)
+  double max_pitch_rad{0.5235987755982988};  // 30 deg: pitch set points are limited to +-this
+  double min_altitude_m{3.0};        // over the seabed while an echo sounder has lock; <= 0: off
+  double min_altitude_margin_m{0.5}; // the depth target stays above z + altitude - min_altitude - margin
 };
 
+// Only the mission computer's set-point age is left here (the flight binary resynchronises its
+// alive counter after this silence); sensor staleness is the health monitor's (health).
 struct TimeoutConfig {
-  double sensor_stale_s{0.1};        // 5 cycles at 50 Hz
   double setpoint_stale_s{2.0};      // the mission computer sends at 10 Hz
+};
+
+// How ABORT flies (safety/failsafe_policy.hpp chooses the style from the faults): the law in
+// PITCH style at the rise pitch with the depth error held at zero, or without the gyro a fixed
+// nose-up plane. Signs: pitch is nose-up positive; the plane's nose-up sign is taken from the
+// design model (q' = ... + b delta: nose up needs sign(delta) = sign(b); b < 0 for REMUS and
+// seed 1, so the fallback plane is negative, trailing edge up).
+struct AbortConfig {
+  double rise_pitch_rad{0.2617993877991494};      // 15 deg nose up
+  std::optional<double> rpm{};                    // absent: start.cruise_rpm
+  double jammed_rpm{0.0};   // plane jammed: a plane stuck nose-down drives the vehicle down with any
+                            // thrust; buoyancy alone rises whatever the angle it stuck at
+  double fallback_plane_rad{0.17453292519943295};  // 10 deg, magnitude; applied nose-up
+};
+
+// SURFACE: the normal law to depth 0 (shaped by guidance when enabled); at the surface for
+// hold_s it ends in IDLE when then_idle.
+struct SurfaceConfig {
+  double depth_m{0.5};               // shallower than this is at the surface (also ABORT's disarm)
+  double hold_s{5.0};
+  bool then_idle{true};
 };
 
 // Depth reference shaping (seed 3's command generator, guidance/command_generator.hpp): when
@@ -55,7 +89,8 @@ struct GuidanceConfig {
 };
 
 struct MissionStartConfig {
-  Mode mode{Mode::idle};             // mode before the first mode request (SIL: depth)
+  Mode mode{Mode::idle};             // mode after BOOT: idle, armed, depth or pitch (SIL: armed)
+  bool fly_mission{false};           // after BOOT: fly the configured mission (start.mode = "mission")
   double depth_setpoint_m{0.0};      // set point before the first set-point frame
   double cruise_rpm{0.0};            // thruster command in the active modes
 };
@@ -79,6 +114,11 @@ struct AutopilotConfig {
   GuidanceConfig guidance{};
   TimeoutConfig timeouts{};
   MissionStartConfig start{};
+  safety::HealthConfig health{};     // period_s, max_depth_m, min_altitude_m follow cycle/envelope
+  safety::FailsafeConfig failsafe{};
+  AbortConfig abort{};
+  SurfaceConfig surface{};
+  guidance::Mission mission{};       // empty: set points from the mission computer
 };
 
 }  // namespace divepilot::autopilot

@@ -14,6 +14,8 @@
 #include <toml++/toml.h>
 
 #include "model/arx_model.hpp"
+#include "safety/failsafe_policy.hpp"
+#include "safety/fault_id.hpp"
 
 namespace divepilot::app::config {
 
@@ -114,6 +116,25 @@ struct Reader {
     value = v;
   }
 
+  void boolean(std::string_view key, bool& value) {
+    const auto node = at(key);
+    if (!node) return;
+    if (const auto v = node.value<bool>(); v && node.is_boolean()) {
+      value = *v;
+    } else {
+      fail(key, "not a boolean", "true or false");
+    }
+  }
+
+  // An angle given in degrees (the key ends in _deg), stored in radians.
+  void degrees(std::string_view key, double& value_rad, double lo_deg, double hi_deg, std::string_view accepted) {
+    constexpr double kDegPerRad = 57.29577951308232;
+    double deg = value_rad * kDegPerRad;
+    const double before = deg;
+    number(key, deg, lo_deg, hi_deg, accepted);
+    if (deg != before) value_rad = deg / kDegPerRad;
+  }
+
   void integer(std::string_view key, int& value, int lo, int hi, std::string_view accepted) {
     const toml::node_view<const toml::node> node = at(key);
     if (!node) return;
@@ -156,6 +177,204 @@ struct Reader {
     value = p;
   }
 };
+
+// [envelope] beyond depth, and [safety] (the health monitor's thresholds, HealthConfig).
+void read_envelope_and_safety(Reader& r, AutopilotConfig& c) {
+  r.degrees("envelope.max_pitch_deg", c.envelope.max_pitch_rad, 1.0, 89.0, "1 .. 89 deg");
+  r.number("envelope.min_altitude_m", c.envelope.min_altitude_m, 0.0, 1000.0, "0 .. 1000 m (0: not checked)");
+  r.number("envelope.min_altitude_margin_m", c.envelope.min_altitude_margin_m, 0.0, 100.0, "0 .. 100 m");
+  safety::HealthConfig& h = c.health;
+  // timeouts.sensor_stale_s is the key's former name; both at once would be two answers.
+  if (r.root.at_path("timeouts.sensor_stale_s") && r.root.at_path("safety.sensor_stale_s")) {
+    r.fail("timeouts.sensor_stale_s", "given together with safety.sensor_stale_s",
+           "one of them (timeouts.sensor_stale_s is the former name of safety.sensor_stale_s)");
+    return;
+  }
+  r.number("timeouts.sensor_stale_s", h.sensor_stale_s, 0.0, 10.0, "0 .. 10 s");
+  r.number("safety.sensor_stale_s", h.sensor_stale_s, 0.0, 10.0, "0 .. 10 s");
+  r.number("safety.depth.min_m", h.depth_min_m, -100.0, 0.0, "-100 .. 0 m (above the surface)");
+  r.number("safety.depth.max_m", h.depth_max_m, 1.0, 11000.0, "1 .. 11000 m (the sensor's rating)");
+  r.number("safety.depth.max_rate_m_s", h.depth_max_rate_m_s, 0.0, 100.0, "0 .. 100 m/s (0: not checked)");
+  r.number("safety.depth.jump_allowance_m", h.depth_jump_allowance_m, 0.0, 100.0, "0 .. 100 m");
+  r.number("safety.depth.stuck_s", h.depth_stuck_s, 0.0, 3600.0, "0 .. 3600 s (0: not checked)");
+  r.number("safety.attitude.max_rate_rad_s", h.pitch_max_rate_rad_s, 0.0, 100.0, "0 .. 100 rad/s (0: not checked)");
+  r.number("safety.attitude.jump_allowance_rad", h.pitch_jump_allowance_rad, 0.0, 3.2, "0 .. 3.2 rad");
+  r.number("safety.attitude.stuck_s", h.attitude_stuck_s, 0.0, 3600.0, "0 .. 3600 s (0: not checked)");
+  r.number("safety.servo.error_rad", h.servo_error_rad, 0.0, 1.6, "0 .. 1.6 rad");
+  r.number("safety.servo.jam_motion_rad", h.servo_jam_motion_rad, 0.0, 1.6, "0 .. 1.6 rad per cycle");
+  r.number("safety.servo.jam_s", h.servo_jam_s, 0.0, 600.0, "0 .. 600 s");
+  r.number("safety.servo.slow_s", h.servo_slow_s, 0.0, 600.0, "0 .. 600 s");
+  r.number("safety.thruster.lost_fraction", h.thruster_lost_fraction, 0.0, 1.0, "0 .. 1");
+  r.number("safety.thruster.min_expected_rpm", h.thruster_min_expected_rpm, 0.0, 1e5, "0 .. 1e5 rpm");
+  r.number("safety.thruster.lost_s", h.thruster_lost_s, 0.0, 600.0, "0 .. 600 s");
+  r.number("safety.mission_silent_s", h.mission_silent_s, 0.0, 3600.0, "0 .. 3600 s");
+  r.number("safety.heartbeat_timeout_s", h.heartbeat_timeout_s, 0.0, 600.0, "0 .. 600 s");
+  int window = h.overrun_window_cycles;
+  int in_window = h.overruns_in_window;
+  r.integer("safety.overruns.window_cycles", window, 1, 65535, "1 .. 65535 cycles");
+  r.integer("safety.overruns.in_window", in_window, 1, 65535, "1 .. 65535, <= safety.overruns.window_cycles");
+  if (!r.failed() && in_window > window) {
+    r.fail("safety.overruns.in_window", "more than safety.overruns.window_cycles", "<= safety.overruns.window_cycles");
+  }
+  h.overrun_window_cycles = static_cast<std::uint16_t>(window);
+  h.overruns_in_window = static_cast<std::uint16_t>(in_window);
+  r.number("safety.max_depth_horizon_s", h.max_depth_horizon_s, 0.0, 600.0, "0 .. 600 s (0: the depth now only)");
+  r.number("safety.depth_rate_time_constant_s", h.depth_rate_time_constant_s, 0.0, 60.0, "0 .. 60 s");
+  // The default hysteresis is counted in cycles of the configured period (health_monitor.hpp).
+  h.period_s = c.cycle_period_s;
+  h.latch = safety::default_latches(h.period_s, h.servo_jam_s, h.servo_slow_s, h.thruster_lost_s);
+  // Hysteresis per fault: safety.latch.<fault name> = [raise_cycles, clear_cycles].
+  for (std::size_t i = 0; i < safety::kFaultCount; ++i) {
+    const std::string key = std::string("safety.latch.") + safety::kFaultInfo[i].name;
+    Eigen::Vector2d v(h.latch[i].raise_cycles, h.latch[i].clear_cycles);
+    r.numbers<2>(key, v, 1.0, 65535.0, "[raise_cycles, clear_cycles], each 1 .. 65535");
+    if (!r.failed() && (v(0) != std::floor(v(0)) || v(1) != std::floor(v(1)))) {
+      r.fail(key, "not whole cycles", "[raise_cycles, clear_cycles], integers 1 .. 65535");
+    }
+    h.latch[i] = {static_cast<std::uint16_t>(v(0)), static_cast<std::uint16_t>(v(1))};
+  }
+}
+
+// [failsafe]: one reaction per rule (safety/failsafe_policy.hpp), from that rule's accepted set.
+void read_failsafe(Reader& r, AutopilotConfig& c) {
+  using safety::Reaction;
+  static constexpr std::array<Reaction, 6> kAll{Reaction::log,     Reaction::degrade, Reaction::climb,
+                                                Reaction::surface, Reaction::abort,   Reaction::continue_then_surface};
+  for (std::size_t i = 0; i < safety::kFailsafeRuleCount; ++i) {
+    const safety::FailsafeRuleInfo& rule = safety::kFailsafeRules[i];
+    const std::string key = std::string("failsafe.") + rule.key;
+    const auto node = r.at(key);
+    if (!node) continue;
+    std::string accepted;
+    for (Reaction x : kAll) {
+      if ((rule.accepted & safety::reaction_bit(x)) == 0U) continue;
+      accepted += (accepted.empty() ? "\"" : ", \"") + std::string(safety::to_string(x)) + "\"";
+    }
+    const auto v = node.value<std::string>();
+    bool found = false;
+    for (Reaction x : kAll) {
+      if (v && *v == safety::to_string(x) && (rule.accepted & safety::reaction_bit(x)) != 0U) {
+        c.failsafe.reaction[i] = x;
+        found = true;
+      }
+    }
+    if (!found) r.fail(key, "value " + (v ? ("\"" + *v + "\"") : std::string("non-string")), accepted);
+  }
+  r.number("failsafe.mission_silent_continue_s", c.failsafe.mission_silent_continue_s, 0.0, 86400.0,
+           "0 .. 86400 s");
+}
+
+void read_abort_and_surface(Reader& r, AutopilotConfig& c) {
+  constexpr double kDegPerRad = 57.29577951308232;
+  r.degrees("abort.rise_pitch_deg", c.abort.rise_pitch_rad, 1.0, 45.0, "1 .. 45 deg nose up, <= envelope.max_pitch_deg");
+  if (!r.failed() && c.abort.rise_pitch_rad > c.envelope.max_pitch_rad + 1e-12) {
+    r.fail("abort.rise_pitch_deg", "above envelope.max_pitch_deg", "<= envelope.max_pitch_deg");
+  }
+  const double rpm_max = c.thruster.rpm_max;
+  const std::string rpm_range = "0 .. actuators.thruster.rpm_max (" + std::to_string(rpm_max) + ") rpm";
+  if (r.at("abort.rpm")) {
+    double rpm = 0.0;
+    r.number("abort.rpm", rpm, 0.0, std::fmax(0.0, rpm_max), rpm_range);
+    c.abort.rpm = rpm;
+  }
+  r.number("abort.jammed_rpm", c.abort.jammed_rpm, 0.0, std::fmax(0.0, rpm_max), rpm_range);
+  const double limit_deg = c.smc.plane_limit_rad * kDegPerRad;
+  r.degrees("abort.fallback_plane_deg", c.abort.fallback_plane_rad, 0.1, 90.0,
+            "0.1 .. smc.plane_limit_rad in deg, a magnitude (applied nose up)");
+  if (!r.failed() && c.abort.fallback_plane_rad > c.smc.plane_limit_rad + 1e-12) {
+    r.fail("abort.fallback_plane_deg", "beyond smc.plane_limit_rad (" + std::to_string(limit_deg) + " deg)",
+           "0.1 .. smc.plane_limit_rad in deg");
+  }
+  r.number("surface.depth_m", c.surface.depth_m, 0.01, 100.0, "0.01 .. 100 m");
+  r.number("surface.hold_s", c.surface.hold_s, 0.0, 3600.0, "0 .. 3600 s");
+  r.boolean("surface.then_idle", c.surface.then_idle);
+}
+
+// [[mission.leg]]: exactly one of depth_m / altitude_m / pitch_deg; rpm (absent: start.cruise_rpm);
+// either duration_s, or until settled: tolerance_m (tolerance_deg for pitch), hold_s, timeout_s.
+void read_mission(Reader& r, AutopilotConfig& c) {
+  const auto node = r.at("mission.leg");
+  if (!node) return;
+  const toml::array* arr = node.as_array();
+  if (arr == nullptr || !arr->is_array_of_tables() || arr->empty()) {
+    r.fail("mission.leg", "not an array of tables", "[[mission.leg]] tables");
+    return;
+  }
+  if (arr->size() > guidance::kMaxMissionLegs) {
+    r.fail("mission.leg", std::to_string(arr->size()) + " legs", "at most " + std::to_string(guidance::kMaxMissionLegs));
+    return;
+  }
+  static constexpr std::array<std::string_view, 9> kKeys{"depth_m", "altitude_m",    "pitch_deg", "rpm",      "duration_s",
+                                                         "tolerance_m", "tolerance_deg", "hold_s",    "timeout_s"};
+  constexpr std::string_view kKeyList =
+      "depth_m | altitude_m | pitch_deg, rpm, duration_s | (tolerance_m | tolerance_deg, hold_s, timeout_s)";
+  guidance::Mission m;
+  for (std::size_t i = 0; i < arr->size() && !r.failed(); ++i) {
+    const toml::table& t = *arr->get(i)->as_table();
+    const std::string path = "mission.leg[" + std::to_string(i) + "]";
+    for (const auto& [k, v] : t) {
+      bool ok = false;
+      for (std::string_view known : kKeys) ok = ok || k.str() == known;
+      if (!ok) {
+        r.fail(path + "." + std::string(k.str()), "unknown key", kKeyList);
+        return;
+      }
+    }
+    guidance::MissionLeg l;
+    const int kinds = static_cast<int>(t.contains("depth_m")) + static_cast<int>(t.contains("altitude_m")) +
+                      static_cast<int>(t.contains("pitch_deg"));
+    if (kinds != 1) {
+      r.fail(path, "needs exactly one of depth_m, altitude_m, pitch_deg", kKeyList);
+      return;
+    }
+    if (t.contains("depth_m")) {
+      l.kind = guidance::LegKind::depth;
+      r.number(path + ".depth_m", l.target, 0.0, 11000.0, "0 .. 11000 m");
+    } else if (t.contains("altitude_m")) {
+      l.kind = guidance::LegKind::altitude;
+      r.number(path + ".altitude_m", l.target, 0.0, 1000.0, "0 .. 1000 m");
+    } else {
+      l.kind = guidance::LegKind::pitch;
+      r.degrees(path + ".pitch_deg", l.target, -89.0, 89.0, "-89 .. 89 deg (nose up positive)");
+    }
+    if (t.contains("rpm")) {
+      l.cruise = false;
+      r.number(path + ".rpm", l.rpm, 0.0, std::fmax(0.0, c.thruster.rpm_max), "0 .. actuators.thruster.rpm_max rpm");
+    }
+    const bool settled = t.contains("tolerance_m") || t.contains("tolerance_deg") || t.contains("hold_s") ||
+                         t.contains("timeout_s");
+    if (t.contains("duration_s") == settled) {
+      r.fail(path, "needs either duration_s or an until-settled end (tolerance, hold_s, timeout_s)", kKeyList);
+      return;
+    }
+    if (!settled) {
+      l.end = guidance::LegEnd::duration;
+      r.number(path + ".duration_s", l.duration_s, 0.0, 1e6, "0 .. 1e6 s");
+    } else {
+      l.end = guidance::LegEnd::until_settled;
+      const bool pitch = l.kind == guidance::LegKind::pitch;
+      const char* tol_key = pitch ? ".tolerance_deg" : ".tolerance_m";
+      if (!t.contains(tol_key + 1) || !t.contains("timeout_s")) {
+        // A leg that waits for ever for a vehicle that cannot settle is a mission that never ends.
+        r.fail(path, std::string("until settled needs ") + (tol_key + 1) + " and timeout_s", kKeyList);
+        return;
+      }
+      if (pitch) {
+        r.degrees(path + tol_key, l.tolerance, 0.0, 90.0, "0 .. 90 deg");
+      } else {
+        r.number(path + tol_key, l.tolerance, 0.0, 1000.0, "0 .. 1000 m");
+      }
+      r.number(path + ".hold_s", l.hold_s, 0.0, 1e5, "0 .. 1e5 s");
+      r.number(path + ".timeout_s", l.timeout_s, 0.0, 1e6, "0 .. 1e6 s, > hold_s");
+      if (!r.failed() && !(l.timeout_s > l.hold_s)) {
+        r.fail(path + ".timeout_s", "not above hold_s", "> hold_s");
+      }
+    }
+    m.legs[i] = l;
+    m.count = static_cast<std::uint8_t>(i + 1);
+  }
+  if (!r.failed()) c.mission = m;
+}
 
 }  // namespace
 
@@ -283,24 +502,38 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
   if (!r.failed() && !(c.envelope.min_depth_m < c.envelope.max_depth_m)) {
     r.fail("envelope.min_depth_m", "not below envelope.max_depth_m", "< envelope.max_depth_m");
   }
-  if (const auto g = r.at("guidance.enabled"); g) {
-    if (const auto v = g.value<bool>(); v && g.is_boolean()) {
-      c.guidance.enabled = *v;
-    } else {
-      r.fail("guidance.enabled", "not a boolean", "true or false");
-    }
-  }
+  r.boolean("guidance.enabled", c.guidance.enabled);
   r.number("guidance.lambda_rad_s", c.guidance.lambda_rad_s, 1e-3, 10.0, "0.001 .. 10 rad/s");
   r.number("guidance.max_depth_rate_m_s", c.guidance.max_depth_rate_m_s, 0.0, 10.0, "0 .. 10 m/s (0: no rate limit)");
-  r.number("timeouts.sensor_stale_s", c.timeouts.sensor_stale_s, 0.0, 10.0, "0 .. 10 s");
   r.number("timeouts.setpoint_stale_s", c.timeouts.setpoint_stale_s, 0.0, 3600.0, "0 .. 3600 s");
-  r.choice("start.mode", c.start.mode,
-           std::array<std::pair<const char*, autopilot::Mode>, 4>{{{"idle", autopilot::Mode::idle},
-                                                                   {"armed", autopilot::Mode::armed},
-                                                                   {"depth", autopilot::Mode::depth},
-                                                                   {"pitch", autopilot::Mode::pitch}}});
+  read_envelope_and_safety(r, c);
+  read_failsafe(r, c);
+  // "mission" is not a mode: it is ARMED's start_mission done at boot.
+  enum class Start : std::uint8_t { idle, armed, depth, pitch, mission };
+  Start start = c.start.fly_mission ? Start::mission
+                : c.start.mode == autopilot::Mode::armed ? Start::armed
+                : c.start.mode == autopilot::Mode::depth ? Start::depth
+                : c.start.mode == autopilot::Mode::pitch ? Start::pitch
+                                                         : Start::idle;
+  r.choice("start.mode", start,
+           std::array<std::pair<const char*, Start>, 5>{{{"idle", Start::idle},
+                                                         {"armed", Start::armed},
+                                                         {"depth", Start::depth},
+                                                         {"pitch", Start::pitch},
+                                                         {"mission", Start::mission}}});
+  c.start.fly_mission = start == Start::mission;
+  c.start.mode = start == Start::armed   ? autopilot::Mode::armed
+                 : start == Start::depth ? autopilot::Mode::depth
+                 : start == Start::pitch ? autopilot::Mode::pitch
+                 : start == Start::mission ? autopilot::Mode::armed
+                                           : autopilot::Mode::idle;
   r.number("start.depth_setpoint_m", c.start.depth_setpoint_m, 0.0, 11000.0, "0 .. 11000 m");
   r.number("start.cruise_rpm", c.start.cruise_rpm, -1e5, 1e5, "-1e5 .. 1e5 rpm");
+  read_abort_and_surface(r, c);
+  read_mission(r, c);
+  if (!r.failed() && c.start.fly_mission && c.mission.empty()) {
+    r.fail("start.mode", "value \"mission\" without [[mission.leg]]", "\"mission\" only with at least one [[mission.leg]]");
+  }
   if (!r.failed()) r.unknown_keys(root, "", "app");
   if (r.failed()) return {false, r.error};
   out = c;

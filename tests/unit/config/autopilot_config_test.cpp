@@ -115,7 +115,7 @@ TEST(AutopilotConfig, LawWaterEnvelopeTimeoutsAndStart) {
   DOUBLES_EQUAL(1000.0, c.water.density_kg_m3, 0.0);
   DOUBLES_EQUAL(100000.0, c.water.surface_pressure_pa, 0.0);
   DOUBLES_EQUAL(40.0, c.envelope.max_depth_m, 0.0);
-  DOUBLES_EQUAL(0.2, c.timeouts.sensor_stale_s, 0.0);
+  DOUBLES_EQUAL(0.2, c.health.sensor_stale_s, 0.0);  // timeouts.sensor_stale_s: the former name
   CHECK(c.start.mode == divepilot::autopilot::Mode::depth);
   DOUBLES_EQUAL(5.0, c.start.depth_setpoint_m, 0.0);
   DOUBLES_EQUAL(1500.0, c.start.cruise_rpm, 0.0);
@@ -140,4 +140,191 @@ TEST(AutopilotConfig, GuidanceSection) {
   r = parse_autopilot_config("[guidance]\nenabled = 1\n", "inline", c);
   CHECK(!r.ok);
   STRCMP_CONTAINS("guidance.enabled: not a boolean", r.message.c_str());
+}
+
+// ---- issue 7: safety, failsafe, abort, surface, envelope and mission keys ----
+
+namespace {
+using divepilot::safety::FailsafeRule;
+using divepilot::safety::FaultId;
+using divepilot::safety::Reaction;
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+std::size_t idx(FaultId f) { return static_cast<std::size_t>(f); }
+}  // namespace
+
+TEST(AutopilotConfig, ExampleFileCarriesTheSafetyDefaults) {
+  AutopilotConfig c;
+  const auto r = load_autopilot_config(DIVEPILOT_EXAMPLE_CONFIG, c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  const AutopilotConfig d;  // the example states the defaults
+  for (std::size_t i = 0; i < divepilot::safety::kFailsafeRuleCount; ++i) {
+    CHECK_TEXT(c.failsafe.reaction[i] == d.failsafe.reaction[i], divepilot::safety::kFailsafeRules[i].key);
+  }
+  DOUBLES_EQUAL(60.0, c.failsafe.mission_silent_continue_s, 0.0);
+  DOUBLES_EQUAL(0.1, c.health.sensor_stale_s, 0.0);
+  DOUBLES_EQUAL(5.0, c.health.max_depth_horizon_s, 0.0);
+  DOUBLES_EQUAL(0.5, c.health.servo_jam_s, 0.0);
+  DOUBLES_EQUAL(15.0 * kDeg, c.abort.rise_pitch_rad, 1e-15);
+  CHECK(!c.abort.rpm.has_value());
+  DOUBLES_EQUAL(10.0 * kDeg, c.abort.fallback_plane_rad, 1e-15);
+  DOUBLES_EQUAL(30.0 * kDeg, c.envelope.max_pitch_rad, 1e-15);
+  DOUBLES_EQUAL(3.0, c.envelope.min_altitude_m, 0.0);
+  DOUBLES_EQUAL(0.5, c.surface.depth_m, 0.0);
+  CHECK(c.surface.then_idle);
+  CHECK(c.start.mode == divepilot::autopilot::Mode::idle && !c.start.fly_mission);
+  CHECK(c.mission.empty());
+}
+
+TEST(AutopilotConfig, SafetyKeysReachTheHealthConfig) {
+  AutopilotConfig c;
+  const auto r = parse_autopilot_config(
+      "[cycle]\nperiod_s = 0.01\n"
+      "[safety]\nsensor_stale_s = 0.25\nmission_silent_s = 7\nmax_depth_horizon_s = 8\n"
+      "[safety.depth]\nstuck_s = 0\nmax_rate_m_s = 2.5\n"
+      "[safety.servo]\njam_s = 0.8\n"
+      "[safety.overruns]\nwindow_cycles = 100\nin_window = 10\n"
+      "[safety.latch]\ndepth_stale = [3, 40]\n",
+      "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  DOUBLES_EQUAL(0.25, c.health.sensor_stale_s, 0.0);
+  DOUBLES_EQUAL(7.0, c.health.mission_silent_s, 0.0);
+  DOUBLES_EQUAL(8.0, c.health.max_depth_horizon_s, 0.0);
+  DOUBLES_EQUAL(0.0, c.health.depth_stuck_s, 0.0);
+  DOUBLES_EQUAL(2.5, c.health.depth_max_rate_m_s, 0.0);
+  DOUBLES_EQUAL(0.8, c.health.servo_jam_s, 0.0);
+  LONGS_EQUAL(100, c.health.overrun_window_cycles);
+  LONGS_EQUAL(10, c.health.overruns_in_window);
+  LONGS_EQUAL(3, c.health.latch[idx(FaultId::depth_stale)].raise_cycles);
+  LONGS_EQUAL(40, c.health.latch[idx(FaultId::depth_stale)].clear_cycles);
+  // The other latches are the defaults for 100 Hz: 1 s of good frames clears a frame-error fault.
+  DOUBLES_EQUAL(0.01, c.health.period_s, 0.0);
+  LONGS_EQUAL(100, c.health.latch[idx(FaultId::depth_frame_errors)].clear_cycles);
+  LONGS_EQUAL(80, c.health.latch[idx(FaultId::servo_jammed)].raise_cycles);  // 0.8 s
+}
+
+TEST(AutopilotConfig, SensorStaleUnderBothNamesIsAnError) {
+  AutopilotConfig c;
+  const auto r = parse_autopilot_config("[timeouts]\nsensor_stale_s = 0.2\n[safety]\nsensor_stale_s = 0.1\n",
+                                        "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("inline:2: timeouts.sensor_stale_s: given together with safety.sensor_stale_s", r.message.c_str());
+}
+
+TEST(AutopilotConfig, BadLatchAndOverrunSettingsNameTheirKeys) {
+  AutopilotConfig c;
+  auto r = parse_autopilot_config("[safety.latch]\nservo_jammed = [0, 5]\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("inline:2: safety.latch.servo_jammed", r.message.c_str());
+  STRCMP_CONTAINS("[raise_cycles, clear_cycles]", r.message.c_str());
+  r = parse_autopilot_config("[safety.latch]\nno_such_fault = [1, 5]\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("safety.latch.no_such_fault: unknown key", r.message.c_str());
+  r = parse_autopilot_config("[safety.overruns]\nwindow_cycles = 10\nin_window = 11\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("inline:3: safety.overruns.in_window: more than", r.message.c_str());
+}
+
+TEST(AutopilotConfig, FailsafeReactionsAndTheirAcceptedValues) {
+  AutopilotConfig c;
+  auto r = parse_autopilot_config(
+      "[failsafe]\nservo_slow = \"abort\"\nmission_silent = \"surface\"\nmission_silent_continue_s = 30\n"
+      "attitude_lost = \"abort\"\n",
+      "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  CHECK(c.failsafe.of(FailsafeRule::servo_slow) == Reaction::abort);
+  CHECK(c.failsafe.of(FailsafeRule::mission_silent) == Reaction::surface);
+  CHECK(c.failsafe.of(FailsafeRule::attitude_lost) == Reaction::abort);
+  CHECK(c.failsafe.of(FailsafeRule::depth_lost) == Reaction::abort);  // untouched default
+  DOUBLES_EQUAL(30.0, c.failsafe.mission_silent_continue_s, 0.0);
+  r = parse_autopilot_config("[failsafe]\n\ndepth_lost = \"degrade\"\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("inline:3: failsafe.depth_lost: value \"degrade\" (accepted: \"log\", \"abort\")", r.message.c_str());
+  r = parse_autopilot_config("[failsafe]\nmission_silent = \"wait\"\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("(accepted: \"surface\", \"abort\", \"continue\")", r.message.c_str());
+}
+
+TEST(AutopilotConfig, AbortSurfaceAndEnvelopeKeys) {
+  AutopilotConfig c;
+  auto r = parse_autopilot_config(
+      "[envelope]\nmax_pitch_deg = 20\nmin_altitude_m = 0\n"
+      "[abort]\nrise_pitch_deg = 18\nrpm = 800\njammed_rpm = 200\nfallback_plane_deg = 12\n"
+      "[surface]\ndepth_m = 1.0\nhold_s = 2\nthen_idle = false\n",
+      "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  DOUBLES_EQUAL(20.0 * kDeg, c.envelope.max_pitch_rad, 1e-15);
+  DOUBLES_EQUAL(0.0, c.envelope.min_altitude_m, 0.0);
+  DOUBLES_EQUAL(18.0 * kDeg, c.abort.rise_pitch_rad, 1e-15);
+  DOUBLES_EQUAL(800.0, c.abort.rpm.value_or(-1.0), 0.0);
+  DOUBLES_EQUAL(200.0, c.abort.jammed_rpm, 0.0);
+  DOUBLES_EQUAL(12.0 * kDeg, c.abort.fallback_plane_rad, 1e-15);
+  DOUBLES_EQUAL(1.0, c.surface.depth_m, 0.0);
+  DOUBLES_EQUAL(2.0, c.surface.hold_s, 0.0);
+  CHECK(!c.surface.then_idle);
+  r = parse_autopilot_config("[envelope]\nmax_pitch_deg = 10\n[abort]\nrise_pitch_deg = 15\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("inline:4: abort.rise_pitch_deg: above envelope.max_pitch_deg", r.message.c_str());
+  r = parse_autopilot_config("[abort]\nfallback_plane_deg = 30\n", "inline", c);  // limit 0.4 rad = 22.9 deg
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("abort.fallback_plane_deg: beyond smc.plane_limit_rad", r.message.c_str());
+  r = parse_autopilot_config("[abort]\nrpm = 5000\n", "inline", c);  // default rpm_max 1500
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("abort.rpm: value 5000 out of range", r.message.c_str());
+}
+
+TEST(AutopilotConfig, MissionLegsAreReadInOrder) {
+  AutopilotConfig c;
+  const auto r = parse_autopilot_config(
+      "[start]\nmode = \"mission\"\ncruise_rpm = 1000\n"
+      "[[mission.leg]]\ndepth_m = 10\ntolerance_m = 0.3\nhold_s = 8\ntimeout_s = 120\n"
+      "[[mission.leg]]\npitch_deg = -5\nrpm = 600\nduration_s = 20\n"
+      "[[mission.leg]]\naltitude_m = 4\nduration_s = 60\n",
+      "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  CHECK(c.start.fly_mission);
+  CHECK(c.start.mode == divepilot::autopilot::Mode::armed);
+  LONGS_EQUAL(3, c.mission.count);
+  const auto& l0 = c.mission.legs[0];
+  CHECK(l0.kind == divepilot::guidance::LegKind::depth && l0.end == divepilot::guidance::LegEnd::until_settled);
+  DOUBLES_EQUAL(10.0, l0.target, 0.0);
+  DOUBLES_EQUAL(0.3, l0.tolerance, 0.0);
+  DOUBLES_EQUAL(8.0, l0.hold_s, 0.0);
+  DOUBLES_EQUAL(120.0, l0.timeout_s, 0.0);
+  CHECK(l0.cruise);
+  const auto& l1 = c.mission.legs[1];
+  CHECK(l1.kind == divepilot::guidance::LegKind::pitch && l1.end == divepilot::guidance::LegEnd::duration);
+  DOUBLES_EQUAL(-5.0 * kDeg, l1.target, 1e-15);
+  CHECK(!l1.cruise);
+  DOUBLES_EQUAL(600.0, l1.rpm, 0.0);
+  DOUBLES_EQUAL(20.0, l1.duration_s, 0.0);
+  CHECK(c.mission.legs[2].kind == divepilot::guidance::LegKind::altitude);
+}
+
+TEST(AutopilotConfig, BadMissionLegsNameTheLegAndTheKey) {
+  AutopilotConfig c;
+  auto r = parse_autopilot_config("[[mission.leg]]\ndepth_m = 5\nduration_s = 5\n[[mission.leg]]\ndepth_m = 5\nspeed = 1\n",
+                                  "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("inline:6: mission.leg[1].speed: unknown key", r.message.c_str());
+  r = parse_autopilot_config("[[mission.leg]]\ndepth_m = 5\npitch_deg = 3\nduration_s = 5\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("mission.leg[0]: needs exactly one of depth_m, altitude_m, pitch_deg", r.message.c_str());
+  r = parse_autopilot_config("[[mission.leg]]\ndepth_m = 5\ntolerance_m = 0.5\nhold_s = 5\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("mission.leg[0]: until settled needs tolerance_m and timeout_s", r.message.c_str());
+  r = parse_autopilot_config("[[mission.leg]]\ndepth_m = 5\nduration_s = 5\ntimeout_s = 9\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("mission.leg[0]: needs either duration_s or an until-settled end", r.message.c_str());
+  r = parse_autopilot_config("[[mission.leg]]\n\ndepth_m = -3\nduration_s = 5\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("inline:3: mission.leg[0].depth_m: value -3 out of range", r.message.c_str());
+  std::string many;
+  for (int i = 0; i < 33; ++i) many += "[[mission.leg]]\ndepth_m = 5\nduration_s = 1\n";
+  r = parse_autopilot_config(many, "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("mission.leg: 33 legs (accepted: at most 32)", r.message.c_str());
+  r = parse_autopilot_config("[start]\nmode = \"mission\"\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("start.mode: value \"mission\" without [[mission.leg]]", r.message.c_str());
+  CHECK(c.mission.empty());  // every failure left the config as it was
 }
