@@ -66,7 +66,12 @@ FailsafeActions decide(const PolicyInput& in, const FailsafeConfig& config) noex
   } else if (has(in.active, FaultId::servo_jammed)) {
     a.thrust = AbortThrust::jammed;
   }
-  if ((in.active & info(FailsafeRule::attitude_lost).faults) != 0U) a.plane = AbortPlane::fixed;
+  // Without the gyro the law still has the depth-only observer's pitch; only with the depth gone
+  // too is there nothing to close a loop on.
+  if ((in.active & info(FailsafeRule::attitude_lost).faults) != 0U &&
+      (in.active & info(FailsafeRule::depth_lost).faults) != 0U) {
+    a.plane = AbortPlane::fixed;
+  }
 
   if (flying(in.mode) && abort_set != 0U) {
     a.abort = true;

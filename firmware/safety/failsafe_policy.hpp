@@ -163,7 +163,9 @@ struct PolicyInput {
 // How ABORT drives the thruster and the plane, from every active fault (not only the first):
 // a thruster lost after a depth abort still makes the rise a buoyant one.
 enum class AbortThrust : std::uint8_t { rise, jammed, none };  // abort.rpm, abort.jammed_rpm, 0
-enum class AbortPlane : std::uint8_t { pitch_law, fixed };      // law at the rise pitch, or abort.fallback_plane
+// The law at the rise pitch (on the gyro, or on the depth-only observer without it), or with
+// neither gyro nor depth a fixed nose-up plane (abort.fallback_plane_deg).
+enum class AbortPlane : std::uint8_t { pitch_law, fixed };
 
 struct FailsafeActions {
   bool abort{false};                 // enter ABORT now (only from a flying mode, see decide())

@@ -37,19 +37,24 @@ TEST(FailsafePolicy, NoFaultNoAction) {
   LONGS_EQUAL(0, a.blocking);
 }
 
-TEST(FailsafePolicy, GyroLostDegradesOntoTheObserverAndFixesTheAbortPlane) {
+TEST(FailsafePolicy, GyroLostDegradesOntoTheObserver) {
   for (FaultId f : {FaultId::attitude_stale, FaultId::attitude_frame_errors, FaultId::attitude_jump,
                     FaultId::attitude_stuck, FaultId::attitude_node_silent}) {
     const auto a = decide(in(Mode::depth, bit(f), bit(f)), kDefaults);
     CHECK_TEXT(!a.abort, safety::to_string(f));
     CHECK(a.use_observer && !a.plain_smc && a.degraded());
-    CHECK(a.plane == AbortPlane::fixed);  // should an abort follow, the law has no pitch to fly
+    CHECK(a.plane == AbortPlane::pitch_law);  // an abort would fly on the observer's pitch
     LONGS_EQUAL(0, a.blocking);
   }
   FailsafeConfig c;
   c.set(FailsafeRule::attitude_lost, Reaction::abort);
   const auto a = decide(in(Mode::depth, bit(FaultId::attitude_stale)), c);
   CHECK(a.abort && a.abort_fault == FaultId::attitude_stale && !a.use_observer);
+}
+
+TEST(FailsafePolicy, GyroAndDepthBothLostFixTheAbortPlane) {
+  const auto a = decide(in(Mode::depth, bit(FaultId::attitude_stale) | bit(FaultId::depth_stale)), kDefaults);
+  CHECK(a.abort && a.plane == AbortPlane::fixed);
 }
 
 TEST(FailsafePolicy, DepthLostOrImplausibleAborts) {
