@@ -1,7 +1,8 @@
-// The whole core on seed 1's linear plant, fed through the same Inputs the app fills from CAN.
+// The whole core on seed 1's linear plant (autopilot_bench.hpp).
 #include <cmath>
 
 #include "autopilot/autopilot.hpp"
+#include "autopilot_bench.hpp"
 #include "safety/fault_id.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -13,48 +14,11 @@ using autopilot::Inputs;
 using autopilot::Mode;
 using autopilot::Outputs;
 
-namespace {
-
-constexpr double kFoot = 0.3048;
-constexpr double kPeriod = 0.02;
-
-// Seed 1 sec. VI nominal model in SI: the pitch dynamics are unit-free, U0 = 6 ft/s.
-AutopilotConfig seed1_config() {
-  AutopilotConfig c;
-  c.cycle_period_s = kPeriod;
-  c.model = model::DivePlaneModel{0.7, 0.03, -0.035, 6.0 * kFoot};
-  c.smc_poles = {0.0, -0.25, -0.27};
-  c.smc = control::SlidingModeGains{4.0, 0.4, 0.4};
-  c.stern_plane = control::SternPlaneServoParams{0.4, 0.0, 0.0, 1.0, 0.0};  // ideal servo
-  c.start.mode = Mode::depth;
-  c.start.cruise_rpm = 500.0;
-  c.envelope.max_depth_m = 100.0;
-  return c;
-}
-
-// x' = A x + b delta for seed 1's model, RK4 over one cycle with the plane held.
-struct LinearPlant {
-  model::DivePlaneModel m;
-  model::StateVector x{model::StateVector::Zero()};
-  void step(double delta, double dt) {
-    auto f = [&](const model::StateVector& s) { return m.derivative(s, delta); };
-    const model::StateVector k1 = f(x), k2 = f(x + 0.5 * dt * k1), k3 = f(x + 0.5 * dt * k2), k4 = f(x + dt * k3);
-    x += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-  }
-};
-
-Inputs sense(const LinearPlant& p, const AutopilotConfig& c, double t, std::uint32_t k, bool gyro = true) {
-  Inputs in;
-  in.time_s = t;
-  in.cycle = k;
-  in.pressure = {c.water.surface_pressure_pa + c.water.density_kg_m3 * c.water.gravity_m_s2 * p.x(2), 10.0, t};
-  if (gyro) in.attitude = {p.x(1), p.x(0), t};
-  in.servo = {0.0, t};
-  in.thruster = {500.0, t};
-  return in;
-}
-
-}  // namespace
+using test::kFoot;
+using test::kPeriod;
+using test::LinearPlant;
+using test::seed1_config;
+using test::sense;
 
 TEST_GROUP(Autopilot){};
 
@@ -79,7 +43,7 @@ TEST(Autopilot, Seed1HundredFootDiveSettlesThroughTheCore) {
   double peak = 0.0;
   Outputs out;
   for (std::uint32_t k = 0; k < 300 * 50; ++k) {
-    out = ap.step(sense(p, c, k * kPeriod, k));
+    out = ap.step(sense(p, c, k * kPeriod, k, true, &out));
     p.step(out.plane_cmd_rad, kPeriod);
     peak = std::fmax(peak, p.x(2));
     CHECK(std::fabs(out.plane_cmd_rad) <= 0.4 + 1e-12);
@@ -106,15 +70,18 @@ TEST(Autopilot, GyroLossFallsBackToTheObserverAndStillSettles) {
   for (std::uint32_t k = 0; k < 400 * 50; ++k) {
     const double t = k * kPeriod;
     const bool gyro = t < 20.0;
-    in = sense(p, c, t, k, true);
+    in = sense(p, c, t, k, true, &out);
     if (!gyro) in.attitude.stamp_s = last_attitude_stamp;  // the driver keeps the last good frame
     else last_attitude_stamp = t;
     out = ap.step(in);
     if ((out.faults & safety::bit(safety::FaultId::attitude_stale)) != 0 && first_fault_cycle < 0) first_fault_cycle = static_cast<int>(k);
     p.step(out.plane_cmd_rad, kPeriod);
   }
-  // Last frame at cycle 999 (t = 19.98 s); stale once now - stamp > 0.1 s, i.e. at cycle 1005.
-  LONGS_EQUAL(1005, first_fault_cycle);
+  // Last frame at cycle 999 (t = 19.98 s); stale once now - stamp > 0.1 s, i.e. from cycle 1005,
+  // raised on the second stale cycle (the monitor's default raise count of 2): cycle 1006.
+  LONGS_EQUAL(1006, first_fault_cycle);
+  CHECK(out.degraded);
+  CHECK(out.mode == Mode::depth);
   DOUBLES_EQUAL(100.0 * kFoot, p.x(2), 0.02 * 100.0 * kFoot);
 }
 
@@ -139,9 +106,17 @@ TEST(Autopilot, DepthSetpointBeyondTheEnvelopeIsClippedAndFlagged) {
   LinearPlant p{c.model};
   Inputs in = sense(p, c, 0.0, 0);
   in.setpoint = {80.0, 0.0, 1.5, 0.0};
-  const Outputs out = ap.step(in);
+  Outputs out = ap.step(in);
+  DOUBLES_EQUAL(50.0, out.depth_setpoint_m, 0.0);
+  // The monitor learns of the clipping from the core's observations of the cycle before: the
+  // fault is in the status one cycle after the set point was clipped.
+  CHECK((out.faults & safety::bit(safety::FaultId::setpoint_clipped)) == 0);
+  in = sense(p, c, kPeriod, 1, true, &out);
+  in.setpoint = {80.0, 0.0, 1.5, kPeriod};
+  out = ap.step(in);
   DOUBLES_EQUAL(50.0, out.depth_setpoint_m, 0.0);
   CHECK((out.faults & safety::bit(safety::FaultId::setpoint_clipped)) != 0);
+  CHECK((out.faults_raised & safety::bit(safety::FaultId::setpoint_clipped)) != 0);
 }
 
 TEST(Autopilot, ModeRequestIsTakenOncePerFrame) {
@@ -150,12 +125,36 @@ TEST(Autopilot, ModeRequestIsTakenOncePerFrame) {
   c.start.mode = Mode::idle;
   CHECK(ap.init(c).ok());
   LinearPlant p{c.model};
+  // Cycle 0 leaves BOOT for IDLE; DEPTH needs arming first.
   Inputs in = sense(p, c, 0.0, 0);
   in.mode_request = {autopilot::ModeRequest::depth, 0.0, 0.0};
-  CHECK(ap.step(in).mode == Mode::depth);
-  in = sense(p, c, 0.02, 1);
-  in.mode_request = {autopilot::ModeRequest::start_mission, 0.0, 0.02};  // no configured mission
-  CHECK(ap.step(in).mode == Mode::depth);
+  Outputs out = ap.step(in);
+  CHECK(out.mode == Mode::idle);
+  CHECK(out.previous_mode == Mode::boot && out.cause == autopilot::TransitionCause::boot_complete);
+  in = sense(p, c, 0.02, 1, true, &out);
+  in.mode_request = {autopilot::ModeRequest::depth, 0.0, 0.0};  // judged now, behind the boot change
+  out = ap.step(in);
+  CHECK(out.mode == Mode::idle);
+  CHECK(out.rejected == autopilot::RejectReason::not_armed);
+  CHECK(out.rejected_request == autopilot::ModeRequest::depth);
+  in = sense(p, c, 0.04, 2, true, &out);
+  in.mode_request = {autopilot::ModeRequest::depth, 0.0, 0.0};  // the same frame again: ignored
+  out = ap.step(in);
+  CHECK(out.rejected == autopilot::RejectReason::none);
+  in = sense(p, c, 0.06, 3, true, &out);
+  in.mode_request = {autopilot::ModeRequest::arm, 0.0, 0.06};
+  out = ap.step(in);
+  CHECK(out.mode == Mode::armed && out.cause == autopilot::TransitionCause::request);
+  DOUBLES_EQUAL(0.0, out.thruster_cmd_rpm, 0.0);
+  in = sense(p, c, 0.08, 4, true, &out);
+  in.mode_request = {autopilot::ModeRequest::depth, 0.0, 0.08};
+  out = ap.step(in);
+  CHECK(out.previous_mode == Mode::armed && out.mode == Mode::depth);
+  in = sense(p, c, 0.10, 5, true, &out);
+  in.mode_request = {autopilot::ModeRequest::start_mission, 0.0, 0.10};  // only from ARMED
+  out = ap.step(in);
+  CHECK(out.mode == Mode::depth);
+  CHECK(out.rejected == autopilot::RejectReason::illegal_transition);
 }
 
 // With the command generator on, the law tracks a reference whose rate never exceeds the limit
@@ -172,7 +171,7 @@ TEST(Autopilot, GuidanceShapesTheStepWithinTheDepthRateLimit) {
   double peak_ref_rate = 0.0;
   Outputs out;
   for (std::uint32_t k = 0; k < 600 * 50; ++k) {
-    out = ap.step(sense(p, c, k * kPeriod, k));
+    out = ap.step(sense(p, c, k * kPeriod, k, true, &out));
     if (k == 0) DOUBLES_EQUAL(3.0, out.depth_reference_m, 0.01);  // starts where the vehicle is
     peak_ref_rate = std::fmax(peak_ref_rate, std::fabs(out.depth_reference_m - previous_ref) / kPeriod);
     previous_ref = out.depth_reference_m;

@@ -1,0 +1,54 @@
+#pragma once
+// The whole core flown against seed 1's linear dive-plane model (tests/unit/control/closed_loop.hpp
+// integrates it), fed through the same Inputs the app fills from CAN. The servo and thruster are
+// ideal: they report what the core's actuator models predicted.
+
+#include <cstdint>
+
+#include "../control/closed_loop.hpp"
+#include "autopilot/autopilot.hpp"
+
+namespace divepilot::test {
+
+inline constexpr double kFoot = 0.3048;
+inline constexpr double kPeriod = 0.02;
+
+// Seed 1 sec. VI nominal model in SI: the pitch dynamics are unit-free, U0 = 6 ft/s.
+inline autopilot::AutopilotConfig seed1_config() {
+  autopilot::AutopilotConfig c;
+  c.cycle_period_s = kPeriod;
+  c.model = model::DivePlaneModel{0.7, 0.03, -0.035, 6.0 * kFoot};
+  c.smc_poles = {0.0, -0.25, -0.27};
+  c.smc = control::SlidingModeGains{4.0, 0.4, 0.4};
+  c.stern_plane = control::SternPlaneServoParams{0.4, 0.0, 0.0, 1.0, 0.0};  // ideal servo
+  c.start.mode = autopilot::Mode::depth;
+  c.start.cruise_rpm = 500.0;
+  c.envelope.max_depth_m = 100.0;
+  // The linear plant is noiseless: a depth or pitch held exactly is not a stuck sensor here.
+  c.health.depth_stuck_s = 0.0;
+  c.health.attitude_stuck_s = 0.0;
+  return c;
+}
+
+// x' = A x + b delta, RK4 over one cycle (4 sub-steps) with the plane held.
+struct LinearPlant {
+  model::DivePlaneModel m;
+  model::StateVector x{model::StateVector::Zero()};
+  void step(double delta, double dt) {
+    for (int i = 0; i < 4; ++i) x = rk4(m, x, delta, dt / 4.0);
+  }
+};
+
+inline autopilot::Inputs sense(const LinearPlant& p, const autopilot::AutopilotConfig& c, double t, std::uint32_t k,
+                               bool gyro = true, const autopilot::Outputs* last = nullptr) {
+  autopilot::Inputs in;
+  in.time_s = t;
+  in.cycle = k;
+  in.pressure = {c.water.surface_pressure_pa + c.water.density_kg_m3 * c.water.gravity_m_s2 * p.x(2), 10.0, t};
+  if (gyro) in.attitude = {p.x(1), p.x(0), t};
+  in.servo = {last != nullptr ? last->plane_expected_rad : 0.0, t};
+  in.thruster = {last != nullptr ? last->thruster_expected_rpm : 0.0, t};
+  return in;
+}
+
+}  // namespace divepilot::test
