@@ -77,6 +77,7 @@ core::DesignStatus Autopilot::init(const AutopilotConfig& config) noexcept {
   pitch_request_rad_ = 0.0;
   ceiling_known_ = false;
   mission_silent_ = false;
+  abort_thrust_ = safety::AbortThrust::rise;
   previous_plane_rad_ = 0.0;
   observations_ = safety::CoreObservations{};
   last_ = Outputs{};
@@ -188,9 +189,13 @@ Autopilot::Targets Autopilot::targets(const Inputs& in, const safety::HealthRepo
     case Mode::abort:
       t.depth_style = false;
       t.pitch_rad = config_.abort.rise_pitch_rad;
-      t.rpm = act.thrust == safety::AbortThrust::none     ? 0.0
-              : act.thrust == safety::AbortThrust::jammed ? config_.abort.jammed_rpm
-                                                          : config_.abort.rpm.value_or(cruise);
+      if (act.thrust == safety::AbortThrust::none ||
+          (act.thrust == safety::AbortThrust::jammed && abort_thrust_ == safety::AbortThrust::rise)) {
+        abort_thrust_ = act.thrust;
+      }
+      t.rpm = abort_thrust_ == safety::AbortThrust::none     ? 0.0
+              : abort_thrust_ == safety::AbortThrust::jammed ? config_.abort.jammed_rpm
+                                                             : config_.abort.rpm.value_or(cruise);
       break;
     case Mode::boot:
     case Mode::idle:
@@ -255,6 +260,7 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   mi.leg_error = leg_error(h, attitude_ok ? theta : x_hat(model::kPitch));
   const ModeChange change = modes_.step(mi);
   const Mode mode = modes_.mode();
+  if (mode != Mode::abort) abort_thrust_ = safety::AbortThrust::rise;
 
   // 5. Set points and envelope.
   const Targets tg = targets(in, h, act);

@@ -75,6 +75,9 @@ class Autopilot {
   bool ceiling_known_{false};
   double mission_silent_since_s_{0.0};
   bool mission_silent_{false};
+  // The harshest thrust style seen since ABORT began: a thruster commanded to 0 no longer looks
+  // lost to the monitor, which must not bring the thrust back (none > jammed > rise).
+  safety::AbortThrust abort_thrust_{safety::AbortThrust::rise};
   double previous_plane_rad_{0.0};     // the angle flown over the last cycle (actuator model)
   safety::CoreObservations observations_{};  // for the next cycle's monitor
   Outputs last_{};

@@ -3,5 +3,6 @@ divepilot_add_cpputest(test_autopilot
     autopilot_test.cpp
     mode_manager_test.cpp
     failsafe_policy_test.cpp
+    autopilot_failsafe_test.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)
