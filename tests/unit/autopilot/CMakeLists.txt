@@ -1,5 +1,8 @@
 divepilot_add_cpputest(test_autopilot
   SOURCES
     autopilot_test.cpp
+    mode_manager_test.cpp
+    failsafe_policy_test.cpp
+    autopilot_failsafe_test.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)
