@@ -29,6 +29,7 @@ FrameStatus AutopilotDevices::handle(const CanFrame& frame) noexcept {
     return s;
   }
   if ((s = mission.handle(frame)) != FrameStatus::kNotMine) return s;
+  if ((s = nodes.handle(frame)) != FrameStatus::kNotMine) return s;
   ++unknown_frames_;
   return FrameStatus::kNotMine;
 }

@@ -6,10 +6,8 @@ namespace divepilot::hal::memory {
 
 MemoryCanPort::MemoryCanPort(MemoryBus& bus, const Clock& clock, std::span<const CanFilter> filters) noexcept
     : bus_{bus}, clock_{clock} {
-  for (const CanFilter& f : filters) {
-    if (filter_count_ == filters_.size()) break;  // more filters than SocketCAN's sane use; documented cap
-    filters_[filter_count_++] = f;
-  }
+  if (filters.size() > filters_.size()) return;  // refused: attached() stays false
+  for (const CanFilter& f : filters) filters_[filter_count_++] = f;
   attached_ = bus_.attach(this);
 }
 

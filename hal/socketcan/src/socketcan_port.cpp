@@ -62,6 +62,11 @@ OpenStatus SocketCanPort::open(std::string_view interface, std::span<const CanFi
                   name_len, interface.data());
     return OpenStatus::kNoSuchInterface;
   }
+  if (filters.size() > kMaxFilters) {
+    std::snprintf(error_text_.data(), error_text_.size(), "%.*s: %zu CAN filters, at most %zu are supported",
+                  name_len, interface.data(), filters.size(), kMaxFilters);
+    return OpenStatus::kSocketError;
+  }
   ifname_.fill('\0');
   std::memcpy(ifname_.data(), interface.data(), interface.size());
   const char* name = ifname_.data();
@@ -112,7 +117,6 @@ OpenStatus SocketCanPort::open(std::string_view interface, std::span<const CanFi
   std::array<can_filter, kMaxFilters> kf{};
   std::size_t n = 0;
   for (const CanFilter& f : filters) {
-    if (n == kf.size()) break;
     const std::uint32_t mask = f.mask & CAN_SFF_MASK;
     kf[n].can_id = f.id & mask;
     kf[n].can_mask = mask | CAN_EFF_FLAG | CAN_RTR_FLAG;

@@ -6,6 +6,8 @@ divepilot_add_cpputest(test_hal
     message_codec_test.cpp
     bus_load_test.cpp
     drivers_test.cpp
+    node_monitor_test.cpp
+    autopilot_reports_test.cpp
     memory_bus_test.cpp
     dbc_test.cpp
     socketcan_open_test.cpp

@@ -31,4 +31,10 @@ TEST(Dbc, EveryFrameAndSignalIsInTheExport) {
   CHECK(dbc.find(" SG_ angle_command : 0|16@1- (0.0001,0) [-0.6|0.6] \"rad\" STERN_SERVO\n") != std::string::npos);
   CHECK(dbc.find(" SG_ pressure : 0|32@1+ (1,0) [0|20000000] \"Pa\" AUTOPILOT\n") != std::string::npos);
   CHECK(dbc.find("BA_ \"GenMsgCycleTime\" BO_ 544 20;") != std::string::npos);  // 0x220 at 50 Hz
+  // AUTOPILOT_HEALTH (0x281) fills all 64 bits; the autopilot's EMCY has its vendor bytes split.
+  CHECK(dbc.find("BO_ 641 AUTOPILOT_HEALTH: 8 AUTOPILOT\n SG_ faults : 0|32@1+ (1,0) [0|4294967295] \"\" MISSION_COMPUTER\n") !=
+        std::string::npos);
+  CHECK(dbc.find(" SG_ previous_mode : 60|4@1+ (1,0) [0|7] \"\" MISSION_COMPUTER\n") != std::string::npos);
+  CHECK(dbc.find(" SG_ times_raised : 32|8@1+ (1,0) [0|255] \"\" MISSION_COMPUTER\n") != std::string::npos);
+  CHECK(dbc.find("BA_ \"GenMsgCycleTime\" BO_ 641 20;") != std::string::npos);
 }

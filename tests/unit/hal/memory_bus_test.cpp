@@ -66,6 +66,18 @@ TEST(MemoryBus, FiltersPassOnlyTheConfiguredIds) {
   ENUMS_EQUAL_INT(ReceiveStatus::kTimeout, deaf.receive(got, clock.now()));
 }
 
+// The autopilot's 22 filters fit; a list longer than SocketCAN's 32 is refused, not shortened.
+TEST(MemoryBus, TheAutopilotsFiltersFitAndTooManyAreRefused) {
+  static_assert(MemoryCanPort::kMaxFilters == 32);
+  std::array<CanFilter, 32> full{};
+  for (std::size_t i = 0; i < full.size(); ++i) full[i] = {static_cast<std::uint32_t>(0x100 + i), 0x7FF};
+  MemoryCanPort ok{bus, clock, full};
+  CHECK(ok.attached());
+  std::array<CanFilter, 33> too_many{};
+  MemoryCanPort refused{bus, clock, too_many};
+  CHECK_FALSE(refused.attached());
+}
+
 TEST(MemoryBus, FramesAreStampedWithTheReceiversClockAtDelivery) {
   MemoryCanPort tx{bus, clock, kAll};
   MemoryCanPort rx{bus, clock, kAll};

@@ -171,6 +171,7 @@ TEST(MessageCodec, TableIdsFollowTheCanopenPredefinedConnectionSet) {
   UNSIGNED_LONGS_EQUAL(0x000, kNmt.cob_id());
   UNSIGNED_LONGS_EQUAL(0x080, kSync.cob_id());
   UNSIGNED_LONGS_EQUAL(0x181, kAutopilotStatus.cob_id());
+  UNSIGNED_LONGS_EQUAL(0x281, kAutopilotHealth.cob_id());  // TPDO2 of the autopilot
   UNSIGNED_LONGS_EQUAL(0x190, kPressure.cob_id());
   UNSIGNED_LONGS_EQUAL(0x191, kAttitude.cob_id());
   UNSIGNED_LONGS_EQUAL(0x1A0, kSternServoStatus.cob_id());

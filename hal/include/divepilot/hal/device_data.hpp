@@ -78,11 +78,47 @@ struct ThrusterCommand {
 struct AutopilotStatus {
   Nanoseconds stamp{0};
   AutopilotMode mode{AutopilotMode::kBoot};
-  std::uint16_t faults{0};        // 12 bits on the bus
+  std::uint16_t faults{0};        // 12 bits on the bus: fault GROUPS (can::StatusFaultGroup)
   std::uint8_t cycle_counter{0};  // low byte of the cycle count
   double depth_m{0};
   double pitch_rad{0};
   double altitude_m{0};
+};
+
+// AUTOPILOT_HEALTH: every fault and the latest transition/rejection (message_set.hpp has the layout).
+struct AutopilotHealth {
+  Nanoseconds stamp{0};
+  std::uint32_t faults{0};                 // bit n = firmware FaultId n
+  bool degraded{false};
+  std::uint8_t cause{0};                   // autopilot::TransitionCause by value, of the last change
+  std::uint8_t rejected{0};                // autopilot::RejectReason by value, of the last refusal
+  std::uint8_t mission_leg{0};
+  std::uint8_t cause_fault{127};           // FaultId when cause = fault; can::kNoCauseFault (127) none
+  ModeRequestCode rejected_request{ModeRequestCode::kNone};
+  AutopilotMode previous_mode{AutopilotMode::kBoot};
+};
+
+// EMCY_AUTOPILOT: one raised fault (or the error reset, error_code 0).
+struct AutopilotEmergency {
+  Nanoseconds stamp{0};
+  std::uint16_t error_code{0};     // CiA 301 code of the fault (safety/fault_id.hpp); 0 error reset
+  std::uint8_t error_register{0};  // CiA 301 0x1001 of the faults active when sent
+  std::uint8_t fault_id{0xFF};     // 0xFF with the error reset
+  std::uint8_t times_raised{0};    // saturating at 255
+};
+
+// ---- network management of the other nodes -------------------------------------------------------
+// What the autopilot last heard from one node: its heartbeat (0x700 + id) and its emergency
+// (0x080 + id). Stamps are receive times of the last well-formed frame; has_* false: never heard.
+struct NodeStatus {
+  Nanoseconds heartbeat_stamp{0};
+  bool has_heartbeat{false};
+  std::uint8_t nmt_state{0};      // CiA 301: 0 boot-up, 4 stopped, 5 operational, 127 pre-operational
+  Nanoseconds emcy_stamp{0};
+  bool has_emcy{false};
+  std::uint16_t emcy_code{0};     // 0: error reset
+  std::uint8_t emcy_register{0};
+  std::uint64_t emcy_vendor{0};   // 40 bits, device specific
 };
 
 }  // namespace divepilot::hal

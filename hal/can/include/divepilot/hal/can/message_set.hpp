@@ -51,9 +51,32 @@ inline constexpr MessageDefinition kSync{
     kSyncSignals, "Cycle start, produced by the autopilot"};
 
 // ---- autopilot -------------------------------------------------------------------------------
+// AUTOPILOT_STATUS.faults is a SUMMARY: one bit per group of the 31 faults of
+// firmware/safety/fault_id.hpp (a bit is set while any fault of its group is active), so a
+// listener that reads only the status frame still knows which part of the vehicle is in trouble;
+// AUTOPILOT_HEALTH carries every fault. The app maps fault -> group (firmware/app/fault_summary.hpp).
+//   bit 0 depth       depth_stale, depth_frame_errors, depth_out_of_range, depth_jump, depth_stuck
+//   bit 1 attitude    attitude_stale, attitude_frame_errors, attitude_jump, attitude_stuck
+//   bit 2 servo       servo_stale, servo_jammed, servo_slow
+//   bit 3 thruster    thruster_stale, thruster_lost
+//   bit 4 altitude    altitude_invalid
+//   bit 5 mission     mission_silent (the mission computer's set points / requests)
+//   bit 6 network     *_node_silent (heartbeat timeouts), node_not_operational
+//   bit 7 bus         bus_off, bus_error_passive
+//   bit 8 timing      overruns
+//   bit 9 envelope    max_depth, min_altitude, setpoint_clipped
+//   bit 10 command    command_not_finite
+//   bit 11 emergency  device_emergency (a device sent a non-zero EMCY)
+enum class StatusFaultGroup : std::uint8_t {
+  kDepth, kAttitude, kServo, kThruster, kAltitude, kMission, kNetwork, kBus, kTiming, kEnvelope, kCommand, kEmergency, kCount
+};
+static_assert(static_cast<unsigned>(StatusFaultGroup::kCount) == 12, "AUTOPILOT_STATUS.faults has 12 bits");
+
 inline constexpr std::array<SignalDefinition, 6> kAutopilotStatusSignals{{
     {"mode", 0, 4, false, 1, 0, 0, 7, "", SignalRole::kData, "Active mode"},
-    {"faults", 4, 12, false, 1, 0, 0, 4095, "", SignalRole::kData, "Active fault bits (firmware/safety numbering)"},
+    {"faults", 4, 12, false, 1, 0, 0, 4095, "", SignalRole::kData,
+     "Fault groups: bit0 depth, 1 attitude, 2 servo, 3 thruster, 4 altitude, 5 mission link, 6 network (heartbeats/NMT), 7 bus, "
+     "8 timing, 9 envelope, 10 command, 11 device emergency"},
     {"cycle_counter", 16, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "Low byte of the cycle counter"},
     {"depth", 24, 16, false, 0.01, 0, 0, 655.35, "m", SignalRole::kData, "Estimated depth, positive down"},
     {"pitch", 40, 16, true, 0.0001, 0, -3.1416, 3.1416, "rad", SignalRole::kData, "Estimated pitch, nose up positive"},
@@ -67,6 +90,47 @@ inline constexpr MessageDefinition kAutopilotStatus{
     "AUTOPILOT_STATUS", FunctionCode::kTpdo1, node_id(Node::kAutopilot), node_index(Node::kAutopilot),
     node_bit(Node::kMissionComputer), 8, kEveryCycle, kAutopilotStatusSignals,
     "Autopilot status, sent after the commands every cycle", kModeValues};
+
+// AUTOPILOT_HEALTH (TPDO2 of the autopilot), every cycle after AUTOPILOT_STATUS: the whole fault
+// set and the latest transition and rejection, so a monitor that missed the one cycle in which
+// they happened still reads why. 64 bits, all used:
+//   0..31   faults            FaultSet: bit n = FaultId n (firmware/safety/fault_id.hpp)
+//   32      degraded          running on a reduced configuration
+//   33..36  cause             TransitionCause of the LAST mode change (sticky)
+//   37..40  rejected          RejectReason of the last refused request (sticky until a request is accepted)
+//   41..48  mission_leg       1-based leg of the configured mission, 0 none
+//   49..55  cause_fault       FaultId behind the last change when cause = fault; 127 none
+//   56..59  rejected_request  the ModeRequest that was refused
+//   60..63  previous_mode     the mode before the last change
+inline constexpr std::uint8_t kNoCauseFault = 127;
+inline constexpr std::array<SignalDefinition, 8> kAutopilotHealthSignals{{
+    {"faults", 0, 32, false, 1, 0, 0, 4294967295.0, "", SignalRole::kData, "Active faults, bit n = FaultId n (firmware/safety/fault_id.hpp)"},
+    {"degraded", 32, 1, false, 1, 0, 0, 1, "", SignalRole::kData, "Running on a reduced configuration"},
+    {"cause", 33, 4, false, 1, 0, 0, 15, "", SignalRole::kData, "Cause of the last mode change (TransitionCause)"},
+    {"rejected", 37, 4, false, 1, 0, 0, 15, "", SignalRole::kData, "Reason the last mode request was refused (RejectReason)"},
+    {"mission_leg", 41, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "1-based leg of the configured mission; 0 none"},
+    {"cause_fault", 49, 7, false, 1, 0, 0, 127, "", SignalRole::kData, "FaultId of the last change when cause = fault; 127 none"},
+    {"rejected_request", 56, 4, false, 1, 0, 0, 15, "", SignalRole::kData, "The refused mode request (hal::ModeRequestCode)"},
+    {"previous_mode", 60, 4, false, 1, 0, 0, 7, "", SignalRole::kData, "Mode before the last change"},
+}};
+inline constexpr std::array<ValueName, 33> kAutopilotHealthValues{{
+    {"cause", 0, "none"}, {"cause", 1, "boot_complete"}, {"cause", 2, "request"}, {"cause", 3, "mission_leg"},
+    {"cause", 4, "mission_end"}, {"cause", 5, "fault"}, {"cause", 6, "mission_silent"}, {"cause", 7, "surfaced"},
+    {"rejected", 0, "none"}, {"rejected", 1, "unknown_request"}, {"rejected", 2, "not_armed"},
+    {"rejected", 3, "illegal_transition"}, {"rejected", 4, "fault_active"}, {"rejected", 5, "abort_latched"},
+    {"rejected", 6, "no_mission"}, {"rejected", 7, "no_altitude"},
+    {"rejected_request", 0, "none"}, {"rejected_request", 1, "disarm"}, {"rejected_request", 2, "arm"},
+    {"rejected_request", 3, "depth"}, {"rejected_request", 4, "altitude"}, {"rejected_request", 5, "pitch"},
+    {"rejected_request", 6, "surface"}, {"rejected_request", 7, "abort"}, {"rejected_request", 8, "start_mission"},
+    {"previous_mode", 0, "boot"}, {"previous_mode", 1, "idle"}, {"previous_mode", 2, "armed"}, {"previous_mode", 3, "depth"},
+    {"previous_mode", 4, "altitude"}, {"previous_mode", 5, "pitch"}, {"previous_mode", 6, "surface"},
+    {"previous_mode", 7, "abort"},
+}};
+inline constexpr MessageDefinition kAutopilotHealth{
+    "AUTOPILOT_HEALTH", FunctionCode::kTpdo2, node_id(Node::kAutopilot), node_index(Node::kAutopilot),
+    node_bit(Node::kMissionComputer), 8, kEveryCycle, kAutopilotHealthSignals,
+    "Autopilot health: every fault, the last transition and the last rejection; every cycle after the status",
+    kAutopilotHealthValues};
 
 // ---- sensors (TPDO1, answer every SYNC) --------------------------------------------------------
 inline constexpr std::array<SignalDefinition, 3> kPressureSignals{{
@@ -180,6 +244,19 @@ inline constexpr std::array<SignalDefinition, 3> kEmcySignals{{
     {"error_register", 16, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "CiA 301 object 0x1001"},
     {"vendor_data", 24, 40, false, 1, 0, 0, 1099511627775.0, "", SignalRole::kData, "Device specific"},
 }};
+// The autopilot's own EMCY: one per raised fault, the CiA 301 code of firmware/safety/fault_id.hpp,
+// and the vendor bytes split into the fault id (byte 3) and how often it was raised (byte 4,
+// saturating at 255); an error reset (code 0) when the last fault cleared. Bytes 5..7 are 0.
+inline constexpr std::uint8_t kErrorRegisterGeneric = 0x01;        // CiA 301 0x1001 bit 0: any error
+inline constexpr std::uint8_t kErrorRegisterCommunication = 0x10;  // bit 4: communication (0x81xx/0x82xx codes)
+inline constexpr std::uint8_t kErrorRegisterManufacturer = 0x80;   // bit 7: manufacturer specific (0xFFxx: envelope)
+inline constexpr std::array<SignalDefinition, 4> kAutopilotEmcySignals{{
+    {"error_code", 0, 16, false, 1, 0, 0, 65535, "", SignalRole::kData, "CiA 301 emergency error code (0 = reset)"},
+    {"error_register", 16, 8, false, 1, 0, 0, 255, "", SignalRole::kData,
+     "CiA 301 object 0x1001 of the active faults: bit0 generic, bit4 communication, bit7 manufacturer (envelope)"},
+    {"fault_id", 24, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "FaultId (firmware/safety/fault_id.hpp); 255 with the error reset"},
+    {"times_raised", 32, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "How often this fault was raised so far (saturates at 255)"},
+}};
 
 namespace detail {
 constexpr std::uint32_t heartbeat_receivers(Node n) {
@@ -190,6 +267,10 @@ constexpr MessageDefinition heartbeat(std::string_view name, Node n) {
           kHeartbeatSignals, "NMT heartbeat", kHeartbeatValues};
 }
 constexpr MessageDefinition emcy(std::string_view name, Node n) {
+  if (n == Node::kAutopilot) {
+    return {name, FunctionCode::kEmcy, node_id(n), node_index(n), heartbeat_receivers(n), 8, kOnEvent,
+            kAutopilotEmcySignals, "Emergency of the autopilot: one per raised fault, error reset when all cleared"};
+  }
   return {name, FunctionCode::kEmcy, node_id(n), node_index(n), heartbeat_receivers(n), 8, kOnEvent,
           kEmcySignals, "Emergency"};
 }
@@ -216,9 +297,10 @@ inline constexpr std::array<MessageDefinition, kNodes.size()> kEmergencies{{
     detail::emcy("EMCY_MISSION_COMPUTER", Node::kMissionComputer),
 }};
 
-// Every frame on the bus, in COB-ID order within each group; the DBC and the bus load iterate this.
-inline constexpr std::array<const MessageDefinition*, 13 + 2 * kNodes.size()> kMessageSet{{
-    &kNmt, &kSync, &kAutopilotStatus, &kPressure, &kAttitude, &kSternServoStatus, &kThrusterStatus,
+// Every frame on the bus, grouped (management, autopilot out, sensors, commands, mission, heartbeats,
+// emergencies); the DBC and the bus load iterate this.
+inline constexpr std::array<const MessageDefinition*, 14 + 2 * kNodes.size()> kMessageSet{{
+    &kNmt, &kSync, &kAutopilotStatus, &kAutopilotHealth, &kPressure, &kAttitude, &kSternServoStatus, &kThrusterStatus,
     &kEchoSounderForward, &kEchoSounderAft, &kMissionSetpoint, &kSternServoCommand, &kThrusterCommand,
     &kMissionMode,
     &kHeartbeats[0], &kHeartbeats[1], &kHeartbeats[2], &kHeartbeats[3],

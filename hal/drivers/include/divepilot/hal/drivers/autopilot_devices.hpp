@@ -6,7 +6,9 @@
 #include "divepilot/hal/can_frame.hpp"
 #include "divepilot/hal/drivers/attitude_sensor.hpp"
 #include "divepilot/hal/drivers/echo_sounder.hpp"
+#include "divepilot/hal/drivers/autopilot_reports.hpp"
 #include "divepilot/hal/drivers/mission_link.hpp"
+#include "divepilot/hal/drivers/node_monitor.hpp"
 #include "divepilot/hal/drivers/pressure_sensor.hpp"
 #include "divepilot/hal/drivers/stern_plane_servo.hpp"
 #include "divepilot/hal/drivers/sync_producer.hpp"
@@ -15,31 +17,43 @@
 namespace divepilot::hal::drivers {
 
 // Every driver the autopilot node owns, with what the cycle needs around them:
-//   filters()            the ids to open the CAN port with (kernel filters on SocketCAN);
+//   filters()            the ids to open the CAN port with (kernel filters on SocketCAN): the six
+//                        sensor/feedback frames, the two mission frames, and the heartbeat and
+//                        EMCY of each watched node;
 //   begin_cycle()        after sending SYNC;
 //   handle(frame)        for each received frame until cycle_complete() or the deadline;
 //   missing_this_cycle() which per-cycle frames did not come (a bit per Device), for the fault log.
+// The autopilot's own outgoing reports (health, EMCY) are encoded by `health` and `emergency`.
 class AutopilotDevices {
  public:
   enum class Device : std::uint8_t { kPressure, kAttitude, kSternServo, kThruster, kEchoForward, kEchoAft, kCount };
   static constexpr std::uint32_t kAllDevices = (1U << static_cast<unsigned>(Device::kCount)) - 1U;
-  static constexpr std::size_t kFilterCount = 8;
+  static constexpr std::size_t kDeviceFilterCount = 8;
+  static constexpr std::size_t kFilterCount = kDeviceFilterCount + NodeMonitor::kFilterCount;  // 22
 
   [[nodiscard]] static constexpr std::array<CanFilter, kFilterCount> filters() noexcept {
-    return {PressureSensorDriver::filter(),
-            AttitudeSensorDriver::filter(),
-            SternPlaneServoDriver::filter(),
-            ThrusterDriver::filter(),
-            ForwardEchoSounderDriver::filter(),
-            AftEchoSounderDriver::filter(),
-            FrameReceiver<MissionSetpoints, can::kMissionSetpoint>::filter(),
-            FrameReceiver<MissionModeRequest, can::kMissionMode>::filter()};
+    const std::array<CanFilter, kDeviceFilterCount> devices{
+        PressureSensorDriver::filter(),
+        AttitudeSensorDriver::filter(),
+        SternPlaneServoDriver::filter(),
+        ThrusterDriver::filter(),
+        ForwardEchoSounderDriver::filter(),
+        AftEchoSounderDriver::filter(),
+        FrameReceiver<MissionSetpoints, can::kMissionSetpoint>::filter(),
+        FrameReceiver<MissionModeRequest, can::kMissionMode>::filter()};
+    const auto nmt = NodeMonitor::filters();
+    std::array<CanFilter, kFilterCount> all{};
+    for (std::size_t i = 0; i < devices.size(); ++i) all[i] = devices[i];
+    for (std::size_t i = 0; i < nmt.size(); ++i) all[devices.size() + i] = nmt[i];
+    return all;
   }
 
   void begin_cycle() noexcept { arrived_ = 0; }
 
   // A rejected frame still counts as arrived (the device answered; the reading stays old and the
   // driver's counters say why), so a bad frame does not make the cycle wait for the deadline.
+  // Heartbeats, EMCYs and mission frames never count as an answer: they are not sent per SYNC,
+  // so a node that only sends its heartbeat has not answered.
   FrameStatus handle(const CanFrame& frame) noexcept;
 
   [[nodiscard]] bool cycle_complete() const noexcept { return arrived_ == kAllDevices; }
@@ -53,7 +67,10 @@ class AutopilotDevices {
   ForwardEchoSounderDriver echo_forward{};
   AftEchoSounderDriver echo_aft{};
   MissionLinkDriver mission{};
+  NodeMonitor nodes{};
   SyncProducer sync{};
+  AutopilotHealthSender health{};
+  AutopilotEmergencySender emergency{};
 
  private:
   void mark(Device d) noexcept { arrived_ |= 1U << static_cast<unsigned>(d); }

@@ -18,10 +18,12 @@ namespace divepilot::hal::memory {
 class MemoryCanPort final : public CanPort {
  public:
   static constexpr std::size_t kRxCapacity = 64;  // frames; more than a cycle's worth
-  static constexpr std::size_t kMaxFilters = 16;
+  // As many as SocketCanPort takes, so a filter list that opens one opens the other.
+  static constexpr std::size_t kMaxFilters = 32;
 
   // No filters: receives nothing (the SocketCAN meaning of an empty filter list). Attaching fails
-  // only when the bus is full; attached() says whether it worked.
+  // when the bus is full or when there are more than kMaxFilters filters (a silently shortened
+  // list would lose frames); attached() says whether it worked.
   MemoryCanPort(MemoryBus& bus, const Clock& clock, std::span<const CanFilter> filters) noexcept;
   ~MemoryCanPort() override;
 

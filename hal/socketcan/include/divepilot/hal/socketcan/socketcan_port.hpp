@@ -36,8 +36,9 @@ class SocketCanPort final : public CanPort {
   explicit SocketCanPort(const Clock& clock) noexcept : clock_{clock} {}
   ~SocketCanPort() override;
 
-  // No filters: only error frames are received. On failure error_text() is ONE line naming the
-  // interface and what to do about it.
+  // No filters: only error frames are received. More than kMaxFilters: refused (kSocketError),
+  // never silently shortened. On failure error_text() is ONE line naming the interface and what
+  // to do about it.
   [[nodiscard]] OpenStatus open(std::string_view interface, std::span<const CanFilter> filters,
                                 SocketCanOptions options = {}) noexcept;
   [[nodiscard]] const char* error_text() const noexcept { return error_text_.data(); }
