@@ -26,7 +26,10 @@ add_library(divepilot_flight STATIC
   flight_loop.cpp
   input_mapping.cpp
   output_frames.cpp
+  health_report.cpp
+  emcy_scheduler.cpp
   csv_log.cpp
+  event_log.cpp
 )
 target_include_directories(divepilot_flight PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(divepilot_flight PUBLIC divepilot_firmware divepilot_hal Threads::Threads)

@@ -4,6 +4,7 @@
 #include <cinttypes>
 
 #include "autopilot/mode.hpp"
+#include "autopilot/transition.hpp"
 #include "divepilot/hal/can_port.hpp"
 #include "safety/fault_id.hpp"
 
@@ -29,6 +30,10 @@ void fault_names(std::FILE* f, std::uint32_t bits) {
       std::fprintf(f, "bit%u", i);
     }
   }
+}
+
+void fault_name(std::FILE* f, std::uint8_t id) {
+  if (id < safety::kFaultCount) std::fputs(safety::kFaultInfo[id].name, f);  // empty cell: none
 }
 
 struct Column {
@@ -73,6 +78,23 @@ constexpr std::array kColumns{
            }},
     Column{"late_us", [](std::FILE* f, const CycleRecord& r) { real(f, r.late_us); }},
     Column{"busy_us", [](std::FILE* f, const CycleRecord& r) { real(f, r.busy_us); }},
+    // Safety (issue 7): names, not numbers. cause/cause_fault/rejected are this cycle's (none on
+    // the cycles where nothing changed); mode changes are rows whose mode differs from the row
+    // before.
+    Column{"degraded", [](std::FILE* f, const CycleRecord& r) { integer(f, r.degraded ? 1U : 0U); }},
+    Column{"cause", [](std::FILE* f, const CycleRecord& r) {
+             std::fputs(autopilot::to_string(static_cast<autopilot::TransitionCause>(r.cause)), f);
+           }},
+    Column{"cause_fault", [](std::FILE* f, const CycleRecord& r) { fault_name(f, r.cause_fault); }},
+    Column{"rejected", [](std::FILE* f, const CycleRecord& r) {
+             std::fputs(autopilot::to_string(static_cast<autopilot::RejectReason>(r.rejected)), f);
+           }},
+    Column{"rejected_request", [](std::FILE* f, const CycleRecord& r) {
+             std::fputs(autopilot::to_string(static_cast<autopilot::ModeRequest>(r.rejected_request)), f);
+           }},
+    Column{"mission_leg", [](std::FILE* f, const CycleRecord& r) { integer(f, r.mission_leg); }},
+    Column{"max_depth_limit_m", [](std::FILE* f, const CycleRecord& r) { real(f, r.max_depth_limit_m); }},
+    Column{"depth_rate_m_s", [](std::FILE* f, const CycleRecord& r) { real(f, r.depth_rate_m_s); }},
 };
 
 }  // namespace

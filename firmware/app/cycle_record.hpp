@@ -3,10 +3,12 @@
 // lock-free ring and the logging thread formats (app/csv_log.hpp). Numbers only: formatting mode
 // and fault names is the logging thread's work, never the cycle's.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
 #include "app/spsc_ring.hpp"
+#include "safety/fault_id.hpp"
 
 namespace divepilot::app {
 
@@ -15,6 +17,20 @@ struct CycleRecord {
   std::uint32_t cycle{0};
   std::uint8_t mode{0};      // autopilot::Mode by value
   std::uint32_t faults{0};   // safety::FaultSet (safety/fault_id.hpp)
+  // Safety: what changed this cycle, by value (the logging thread names them and writes the
+  // human-readable lines from these; see app/event_log.hpp).
+  bool degraded{false};
+  std::uint8_t previous_mode{0};     // != mode: the mode changed this cycle
+  std::uint8_t cause{0};             // autopilot::TransitionCause
+  std::uint8_t cause_fault{static_cast<std::uint8_t>(safety::FaultId::count)};  // when cause = fault
+  std::uint8_t rejected{0};          // autopilot::RejectReason of this cycle's refused request
+  std::uint8_t rejected_request{0};  // autopilot::ModeRequest
+  std::uint8_t mission_leg{0};
+  std::uint32_t faults_raised{0};
+  std::uint32_t faults_cleared{0};
+  std::array<std::uint16_t, safety::kFaultCount> times_raised{};  // per fault, so far (EMCY count)
+  double max_depth_limit_m{0.0};
+  double depth_rate_m_s{0.0};
   std::uint8_t bus_state{0}; // hal::BusState by value
   bool overrun{false};       // this cycle started late or finished after its slot
   std::uint8_t missed_frames{0};  // devices that did not answer this cycle's SYNC by the deadline

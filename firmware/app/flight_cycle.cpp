@@ -102,13 +102,33 @@ void FlightCycle::send_outputs(const autopilot::Outputs& out) noexcept {
   } else {
     ++stats_.encode_failures;
   }
+  if (dev_.health.encode(health_.report(), f).ok()) {
+    send(f);
+  } else {
+    ++stats_.encode_failures;
+  }
+}
+
+void FlightCycle::send_emergencies() noexcept {
+  EmcyScheduler::Frames due{};
+  const std::size_t n = emcy_.schedule(outputs_, due);
+  hal::CanFrame f{};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (dev_.emergency.encode(due[i], f).ok()) {
+      send(f);
+      ++stats_.emergencies;
+    } else {
+      ++stats_.encode_failures;
+    }
+  }
 }
 
 const CycleRecord& FlightCycle::finish() noexcept {
   collect();
   const std::uint32_t missing = dev_.missing_this_cycle();
   bus_state_ = port_.state();
-  const CycleContext ctx{cycle_, slot_, epoch_, bus_state_, missing};
+  const auto overruns_before = static_cast<std::uint32_t>(stats_.overruns > 0xFFFF'FFFFU ? 0xFFFF'FFFFU : stats_.overruns);
+  const CycleContext ctx{cycle_, slot_, epoch_, bus_state_, missing, overruns_before};
   inputs_ = map_inputs(dev_, ctx);
 
   // The mission computer has alive counters: after a silence longer than the staleness limit its
@@ -119,7 +139,9 @@ const CycleRecord& FlightCycle::finish() noexcept {
   }
 
   outputs_ = autopilot_.step(inputs_);
+  health_.update(outputs_);
   send_outputs(outputs_);
+  send_emergencies();
   if (cycle_ % heartbeat_every_ == 0U) {
     send(drivers::heartbeat_frame(hal::can::Node::kAutopilot, drivers::NmtState::kOperational));
     ++stats_.heartbeats;
@@ -154,6 +176,18 @@ void FlightCycle::fill_record(bool overrun) noexcept {
   r.cycle = in.cycle;
   r.mode = static_cast<std::uint8_t>(out.mode);
   r.faults = out.faults;
+  r.degraded = out.degraded;
+  r.previous_mode = static_cast<std::uint8_t>(out.previous_mode);
+  r.cause = static_cast<std::uint8_t>(out.cause);
+  r.cause_fault = static_cast<std::uint8_t>(out.cause_fault);
+  r.rejected = static_cast<std::uint8_t>(out.rejected);
+  r.rejected_request = static_cast<std::uint8_t>(out.rejected_request);
+  r.mission_leg = out.mission_leg;
+  r.faults_raised = out.faults_raised;
+  r.faults_cleared = out.faults_cleared;
+  r.times_raised = emcy_.counts();
+  r.max_depth_limit_m = out.max_depth_limit_m;
+  r.depth_rate_m_s = out.depth_rate_m_s;
   r.bus_state = static_cast<std::uint8_t>(bus_state_);
   r.overrun = overrun;
   r.missing_mask = in.bus.missing_frames;

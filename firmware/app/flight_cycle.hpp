@@ -7,8 +7,9 @@
 //   begin():  wait for the slot start (absolute), drain frames that came between cycles, send
 //             SYNC, open the collection;
 //   finish(): collect until every device answered or the deadline, map to Inputs, step the core,
-//             send plane command, thruster command, AUTOPILOT_STATUS (and the 1 Hz heartbeat),
-//             push one CycleRecord into the log ring.
+//             send plane command, thruster command, AUTOPILOT_STATUS, AUTOPILOT_HEALTH, the
+//             EMCYs due (at most EmcyScheduler::kMaxPerCycle), the 1 Hz heartbeat, and push one
+//             CycleRecord into the log ring.
 // run_one() is both. A single-threaded simulator answers SYNC between begin() and finish() on its
 // own port of the same MemoryBus; a simulator in another thread just lets run_one() wait.
 //
@@ -20,8 +21,10 @@
 #include <cstdint>
 
 #include "app/cycle_record.hpp"
+#include "app/emcy_scheduler.hpp"
 #include "app/flight_statistics.hpp"
 #include "app/flight_timing.hpp"
+#include "app/health_report.hpp"
 #include "autopilot/autopilot.hpp"
 #include "autopilot/autopilot_io.hpp"
 #include "divepilot/hal/can_port.hpp"
@@ -60,6 +63,8 @@ class FlightCycle {
   [[nodiscard]] const autopilot::Outputs& last_outputs() const noexcept { return outputs_; }
   [[nodiscard]] const CycleRecord& last_record() const noexcept { return record_; }
   [[nodiscard]] const FlightTiming& timing() const noexcept { return timing_; }
+  /// The EMCY bookkeeping: times each fault was raised, frames sent, what waits.
+  [[nodiscard]] const EmcyScheduler& emergencies() const noexcept { return emcy_; }
   /// Flight time (s) of the next slot: what a duration limit compares against.
   [[nodiscard]] double next_slot_s() const noexcept;
   /// Cycles between two heartbeats (1 Hz).
@@ -70,6 +75,7 @@ class FlightCycle {
   void drain_between_cycles() noexcept;
   void collect() noexcept;
   void send_outputs(const autopilot::Outputs& out) noexcept;
+  void send_emergencies() noexcept;
   void fill_record(bool overrun) noexcept;
 
   hal::CanPort& port_;
@@ -91,6 +97,8 @@ class FlightCycle {
   autopilot::Outputs outputs_{};
   CycleRecord record_{};
   FlightStatistics stats_{};
+  HealthLatch health_{};
+  EmcyScheduler emcy_{};
 };
 
 }  // namespace divepilot::app

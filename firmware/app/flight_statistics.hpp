@@ -18,6 +18,7 @@ struct FlightStatistics {
   std::uint64_t send_failures{0};   // CAN sends that did not return kSent
   std::uint64_t encode_failures{0}; // frames the codec refused (should stay 0: values are fitted)
   std::uint64_t heartbeats{0};
+  std::uint64_t emergencies{0};     // EMCY_AUTOPILOT frames sent (faults and error resets)
 };
 
 }  // namespace divepilot::app

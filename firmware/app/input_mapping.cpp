@@ -1,6 +1,8 @@
 #include "app/input_mapping.hpp"
 
+#include <array>
 #include <chrono>
+#include <utility>
 
 namespace divepilot::app {
 namespace {
@@ -10,6 +12,24 @@ double stamp_s(bool has_value, hal::Nanoseconds stamp, hal::Nanoseconds epoch) n
   // to the core: conservative, it cannot make an old frame look fresh.
   return has_value ? flight_seconds(stamp, epoch) : -1.0;
 }
+
+// NodeMonitor watches the nodes in the order of the core's NodeSlot.
+constexpr bool node_order_matches() noexcept {
+  using hal::can::Node;
+  using autopilot::NodeSlot;
+  constexpr std::array<std::pair<NodeSlot, Node>, autopilot::kNodeSlots> expected{{
+      {NodeSlot::pressure, Node::kPressureSensor}, {NodeSlot::attitude, Node::kAttitudeSensor},
+      {NodeSlot::servo, Node::kSternServo},        {NodeSlot::thruster, Node::kThruster},
+      {NodeSlot::echo_forward, Node::kEchoSounderForward}, {NodeSlot::echo_aft, Node::kEchoSounderAft},
+      {NodeSlot::mission, Node::kMissionComputer},
+  }};
+  if (hal::drivers::NodeMonitor::kNodeCount != autopilot::kNodeSlots) return false;
+  for (const auto& [slot, node] : expected) {
+    if (hal::drivers::NodeMonitor::kWatched[static_cast<std::size_t>(slot)] != node) return false;
+  }
+  return true;
+}
+static_assert(node_order_matches(), "NodeMonitor::kWatched must follow autopilot::NodeSlot");
 
 autopilot::ModeRequest request_of(hal::ModeRequestCode m) noexcept {
   // Same numbering on the bus and in the core (autopilot/mode.hpp); the codec range-checks 0..8.
@@ -54,6 +74,19 @@ autopilot::Inputs map_inputs(const hal::drivers::AutopilotDevices& dev, const Cy
   in.bus.bus_off = ctx.bus == hal::BusState::kBusOff || ctx.bus == hal::BusState::kLinkDown;
   in.bus.error_passive = ctx.bus == hal::BusState::kErrorPassive;
   in.bus.missing_frames = ctx.missing_mask;
+  in.bus.overruns = ctx.overruns;
+
+  for (std::size_t i = 0; i < autopilot::kNodeSlots; ++i) {
+    const hal::NodeStatus& n = dev.nodes.status(i);
+    in.nodes[i] = {stamp_s(n.has_heartbeat, n.heartbeat_stamp, e), n.nmt_state, n.emcy_code,
+                   stamp_s(n.has_emcy, n.emcy_stamp, e)};
+  }
+
+  in.frame_errors.pressure = dev.pressure.statistics().rejected();
+  in.frame_errors.attitude = dev.attitude.statistics().rejected();
+  in.frame_errors.servo = dev.stern_servo.statistics().rejected();
+  in.frame_errors.thruster = dev.thruster.statistics().rejected();
+  in.frame_errors.mission = dev.mission.setpoint_statistics().rejected() + dev.mission.mode_statistics().rejected();
   return in;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Drivers -> autopilot::Inputs: the latest accepted value of every device, with its receive time
-// in seconds on the flight clock (stamp_s = -1 while nothing was ever accepted), and the bus
-// health of this cycle. Pure copying: no judgement of staleness, which is the core's.
+// in seconds on the flight clock (stamp_s = -1 while nothing was ever accepted), the heartbeat
+// and EMCY of every watched node, each driver's rejected-frame count, and the bus health of this
+// cycle. Pure copying: no judgement of staleness or of counts, which is the core's.
 
 #include <cstdint>
 
@@ -21,6 +22,7 @@ struct CycleContext {
   hal::Nanoseconds epoch{0};
   hal::BusState bus{hal::BusState::kErrorActive};
   std::uint32_t missing_mask{0};  // AutopilotDevices::missing_this_cycle()
+  std::uint32_t overruns{0};      // FlightStatistics::overruns before this cycle (saturating)
 };
 
 /// Link down counts as bus-off for the core: either way no frame gets through.

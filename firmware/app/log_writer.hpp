@@ -1,7 +1,8 @@
 #pragma once
-// The low-priority logging thread: drains the cycle's SpscRing into a CSV file. The cycle only
-// ever calls ring.push(); file I/O, formatting and flushing happen here, off the cycle thread.
-// Start it before the cycle thread enters SCHED_FIFO so that it keeps normal scheduling.
+// The low-priority logging thread: drains the cycle's SpscRing into a CSV file and, optionally,
+// the human-readable event lines of each record into a second stream (stderr in divepilot). The
+// cycle only ever calls ring.push(); file I/O, formatting and flushing happen here, off the cycle
+// thread. Start it before the cycle thread enters SCHED_FIFO so that it keeps normal scheduling.
 
 #include <atomic>
 #include <chrono>
@@ -21,10 +22,16 @@ class LogWriter {
   using FormatRow = void (*)(std::FILE*, const Record&);
 
   /// `out` stays owned by the caller and must outlive stop(). The header line is written at once.
-  LogWriter(Ring& ring, std::FILE* out, const char* header, FormatRow format)
-      : ring_(ring), out_(out), format_(format) {
-    std::fputs(header, out_);
-    std::fputc('\n', out_);
+  /// A null `out` writes no CSV (events only). `events`/`format_events`, when both set, get every
+  /// record too (each record's event lines; most records have none), flushed after each drain.
+  LogWriter(Ring& ring, std::FILE* out, const char* header, FormatRow format, std::FILE* events = nullptr,
+            FormatRow format_events = nullptr)
+      : ring_(ring), out_(out), format_(format), events_(format_events != nullptr ? events : nullptr),
+        format_events_(format_events) {
+    if (out_ != nullptr) {
+      std::fputs(header, out_);
+      std::fputc('\n', out_);
+    }
   }
   LogWriter(const LogWriter&) = delete;
   LogWriter& operator=(const LogWriter&) = delete;
@@ -42,9 +49,10 @@ class LogWriter {
       thread_.join();
     }
     drain();
-    std::fflush(out_);
+    if (out_ != nullptr) std::fflush(out_);
   }
 
+  /// Records drained (CSV rows when there is a CSV).
   [[nodiscard]] std::uint64_t rows_written() const noexcept {
     return written_.load(std::memory_order_relaxed);
   }
@@ -62,16 +70,22 @@ class LogWriter {
     std::size_t n = 0;
     Record r;
     while (ring_.pop(r)) {
-      format_(out_, r);
+      if (out_ != nullptr) format_(out_, r);
+      if (events_ != nullptr) format_events_(events_, r);
       ++n;
     }
-    if (n != 0) written_.fetch_add(n, std::memory_order_relaxed);
+    if (n != 0) {
+      written_.fetch_add(n, std::memory_order_relaxed);
+      if (events_ != nullptr) std::fflush(events_);
+    }
     return n;
   }
 
   Ring& ring_;
   std::FILE* out_;
   FormatRow format_;
+  std::FILE* events_;
+  FormatRow format_events_;
   std::atomic<bool> running_{false};
   std::atomic<std::uint64_t> written_{0};
   std::thread thread_;

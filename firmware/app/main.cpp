@@ -21,6 +21,7 @@
 #include "app/core_config.hpp"
 #include "app/csv_log.hpp"
 #include "app/cycle_record.hpp"
+#include "app/event_log.hpp"
 #include "app/flight_cycle.hpp"
 #include "app/flight_loop.hpp"
 #include "app/log_writer.hpp"
@@ -29,6 +30,7 @@
 #include "autopilot/autopilot.hpp"
 #include "divepilot/hal/clock.hpp"
 #include "divepilot/hal/memory/lockstep_clock.hpp"
+#include "divepilot/hal/memory/memory_can_port.hpp"
 #include "divepilot/hal/posix/monotonic_clock.hpp"
 #include "divepilot/hal/socketcan/socketcan_port.hpp"
 
@@ -36,6 +38,11 @@ namespace {
 
 using namespace divepilot;
 using app::FlightCycle;
+
+// Both back ends refuse a filter list they cannot hold; the autopilot's must fit both.
+static_assert(FlightCycle::can_filters().size() <= hal::socketcan::SocketCanPort::kMaxFilters &&
+                  FlightCycle::can_filters().size() <= hal::memory::MemoryCanPort::kMaxFilters,
+              "the autopilot's CAN filters do not fit the ports");
 
 constexpr int kExitOk = 0;
 constexpr int kExitSystem = 1;
@@ -105,9 +112,14 @@ int fly(const Options& opt) {
     const std::string path = opt.log_dir + "/firmware.csv";
     log_file = std::fopen(path.c_str(), "w");
     if (log_file == nullptr) return fail(kExitSystem, "cannot write " + path + ": " + std::strerror(errno));
+  }
+  // The logging thread also writes the event lines (transitions, faults, rejections) on stderr,
+  // so it runs without a log file too unless --quiet.
+  if (log_file != nullptr || !opt.quiet) {
     ring = std::make_unique<app::LogRing>();
-    writer = std::make_unique<app::LogWriter<app::CycleRecord, app::kLogRingCapacity>>(*ring, log_file, header.c_str(),
-                                                                                         &app::write_csv_row);
+    writer = std::make_unique<app::LogWriter<app::CycleRecord, app::kLogRingCapacity>>(
+        *ring, log_file, header.c_str(), &app::write_csv_row, opt.quiet ? nullptr : stderr,
+        opt.quiet ? nullptr : &app::write_event_lines);
     writer->start();  // before SCHED_FIFO: the logging thread keeps normal scheduling
   }
 
@@ -131,7 +143,7 @@ int fly(const Options& opt) {
   std::uint64_t rows = 0;
   if (writer) {
     writer->stop();  // drains the ring and flushes
-    rows = writer->rows_written();
+    rows = log_file != nullptr ? writer->rows_written() : 0;
     writer.reset();  // before fclose: its destructor flushes the file once more
   }
   if (log_file != nullptr && std::fclose(log_file) != 0) {
@@ -142,7 +154,8 @@ int fly(const Options& opt) {
   if (!opt.quiet) {
     std::fprintf(stderr,
                  "divepilot: stopped (%s): %llu cycles, %llu overruns (%llu late starts, %llu late finishes, "
-                 "%llu skipped slots), %llu missed frames in %llu cycles, %llu rows logged, %llu log drops, %llu send failures\n",
+                 "%llu skipped slots), %llu missed frames in %llu cycles, %llu rows logged, %llu log drops, %llu send failures, "
+                 "%llu EMCY sent\n",
                  why == app::StopReason::kRequested && app::shutdown_signal() != 0
                      ? (app::shutdown_signal() == SIGINT ? "SIGINT" : "SIGTERM")
                      : app::to_string(why),
@@ -151,7 +164,7 @@ int fly(const Options& opt) {
                  static_cast<unsigned long long>(s.skipped_slots), static_cast<unsigned long long>(s.missed_frames),
                  static_cast<unsigned long long>(s.incomplete_cycles), static_cast<unsigned long long>(rows),
                  static_cast<unsigned long long>(s.log_drops),
-                 static_cast<unsigned long long>(s.send_failures));
+                 static_cast<unsigned long long>(s.send_failures), static_cast<unsigned long long>(s.emergencies));
   }
   return kExitOk;
 }
@@ -181,7 +194,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->type_name("S");
   cli.add_option("--cycles", opt.cycles, "Stop after N cycles")->check(CLI::PositiveNumber)->type_name("N");
-  cli.add_flag("--quiet", opt.quiet, "No start-up and summary lines (errors and warnings still go to stderr)");
+  cli.add_flag("--quiet", opt.quiet,
+               "No start-up, event (mode changes, faults, rejected requests) and summary lines on stderr "
+               "(errors and warnings still go there)");
   cli.add_option("--law", opt.law, "Control law instead of the config's autopilot.law")
       ->check(CLI::IsMember({"smc", "adaptive_smc", "self_tuning_smc"}))
       ->type_name("NAME");

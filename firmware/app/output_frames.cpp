@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string_view>
 
+#include "app/fault_summary.hpp"
 #include "divepilot/hal/can/message_set.hpp"
 #include "divepilot/hal/drivers/frame_channel.hpp"
 
@@ -35,7 +36,7 @@ hal::ThrusterCommand thruster_command(const autopilot::Outputs& out) noexcept {
 hal::AutopilotStatus status_report(const autopilot::Outputs& out, std::uint32_t cycle) noexcept {
   hal::AutopilotStatus s;
   s.mode = static_cast<hal::AutopilotMode>(static_cast<std::uint8_t>(out.mode));
-  s.faults = static_cast<std::uint16_t>(out.faults & 0x0FFFU);  // 12 bits on the bus
+  s.faults = fault_summary(out.faults);  // 12 group bits; every fault is in AUTOPILOT_HEALTH
   s.cycle_counter = static_cast<std::uint8_t>(cycle & 0xFFU);
   s.depth_m = fit<can::kAutopilotStatus, hal::drivers::signal_index<can::kAutopilotStatus>("depth")>(out.depth_m, 0.0);
   s.pitch_rad = fit<can::kAutopilotStatus, hal::drivers::signal_index<can::kAutopilotStatus>("pitch")>(out.pitch_rad, 0.0);

@@ -13,7 +13,8 @@ namespace divepilot::app {
 
 [[nodiscard]] hal::SternServoCommand plane_command(const autopilot::Outputs& out) noexcept;
 [[nodiscard]] hal::ThrusterCommand thruster_command(const autopilot::Outputs& out) noexcept;
-/// Status as reported on the bus: depth below 0 (above the surface) reads 0, and so on.
+/// Status as reported on the bus: faults as the 12-group summary (app/fault_summary.hpp), depth
+/// below 0 (above the surface) reads 0, and so on.
 [[nodiscard]] hal::AutopilotStatus status_report(const autopilot::Outputs& out, std::uint32_t cycle) noexcept;
 
 }  // namespace divepilot::app

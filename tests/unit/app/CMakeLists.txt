@@ -8,6 +8,8 @@ divepilot_add_cpputest(test_app_support
 divepilot_add_cpputest(test_app_flight
   SOURCES
     flight_cycle_test.cpp
+    flight_safety_test.cpp
+    safety_reports_test.cpp
     output_frames_test.cpp
     csv_log_test.cpp
     app_settings_test.cpp

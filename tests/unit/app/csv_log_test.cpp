@@ -7,6 +7,7 @@
 #include "app/csv_log.hpp"
 #include "safety/fault_id.hpp"
 #include "autopilot/mode.hpp"
+#include "autopilot/transition.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -98,6 +99,54 @@ TEST(CsvLog, ARowParsesBackUnderItsHeader) {
   DOUBLES_EQUAL(-0.75, num("sigma"), 0.0);
   DOUBLES_EQUAL(3, num("log_drops"), 0.0);
   STRCMP_EQUAL("error-active", text("bus_state").c_str());
+}
+
+// Issue 7: the safety columns come after every older column (which keep their order), by name.
+TEST(CsvLog, SafetyColumnsAreAppendedAndWrittenAsNames) {
+  const std::vector<std::string> h = split(app::csv_header());
+  const std::vector<std::string> appended{"degraded", "cause", "cause_fault", "rejected", "rejected_request",
+                                          "mission_leg", "max_depth_limit_m", "depth_rate_m_s"};
+  CHECK(h.size() >= appended.size());
+  const std::size_t first = h.size() - appended.size();
+  STRCMP_EQUAL("busy_us", h[first - 1].c_str());  // the last column before issue 7
+  for (std::size_t i = 0; i < appended.size(); ++i) STRCMP_EQUAL(appended[i].c_str(), h[first + i].c_str());
+
+  app::CycleRecord r;
+  r.mode = static_cast<std::uint8_t>(autopilot::Mode::abort);
+  r.previous_mode = static_cast<std::uint8_t>(autopilot::Mode::depth);
+  r.degraded = true;
+  r.cause = static_cast<std::uint8_t>(autopilot::TransitionCause::fault);
+  r.cause_fault = static_cast<std::uint8_t>(safety::FaultId::max_depth);
+  r.rejected = static_cast<std::uint8_t>(autopilot::RejectReason::not_armed);
+  r.rejected_request = static_cast<std::uint8_t>(autopilot::ModeRequest::start_mission);
+  r.mission_leg = 3;
+  r.max_depth_limit_m = 80.0;
+  r.depth_rate_m_s = 0.375;
+  const std::string row = row_of(r);
+  const std::vector<std::string> v = split(row.substr(0, row.size() - 1));
+  auto text = [&](const char* name) { return v.at(static_cast<std::size_t>(index_of(h, name))); };
+  STRCMP_EQUAL("1", text("degraded").c_str());
+  STRCMP_EQUAL("fault", text("cause").c_str());
+  STRCMP_EQUAL("max_depth", text("cause_fault").c_str());
+  STRCMP_EQUAL("not_armed", text("rejected").c_str());
+  STRCMP_EQUAL("start_mission", text("rejected_request").c_str());
+  STRCMP_EQUAL("3", text("mission_leg").c_str());
+  STRCMP_EQUAL("80", text("max_depth_limit_m").c_str());
+  STRCMP_EQUAL("0.375", text("depth_rate_m_s").c_str());
+  STRCMP_EQUAL("ABORT", text("mode").c_str());
+}
+
+TEST(CsvLog, QuietCycleSafetyCellsSayNone) {
+  app::CycleRecord r;
+  const std::vector<std::string> h = split(app::csv_header());
+  const std::string row = row_of(r);
+  const std::vector<std::string> v = split(row.substr(0, row.size() - 1));
+  auto text = [&](const char* name) { return v.at(static_cast<std::size_t>(index_of(h, name))); };
+  STRCMP_EQUAL("0", text("degraded").c_str());
+  STRCMP_EQUAL("none", text("cause").c_str());
+  STRCMP_EQUAL("", text("cause_fault").c_str());
+  STRCMP_EQUAL("none", text("rejected").c_str());
+  STRCMP_EQUAL("none", text("rejected_request").c_str());
 }
 
 TEST(CsvLog, NoFaultsIsAnEmptyCell) {

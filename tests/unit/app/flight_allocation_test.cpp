@@ -1,6 +1,9 @@
 // Issue 5, item 7: after start-up the whole cycle -- HAL drivers, codecs, Autopilot::step, the
 // frames out and the log push -- allocates nothing, over 10^4 cycles on the memory bus against a
 // scripted device side that answers every SYNC and decodes every command.
+// Issue 7: the window also covers the nodes' heartbeats and EMCYs coming in, AUTOPILOT_HEALTH
+// every cycle, and the autopilot's own EMCYs: the gyro falls silent for 15 cycles every 500, so
+// attitude_stale is raised and cleared 20 times (20 fault EMCYs and 20 error resets).
 //
 // Two counters: CppUTest's new-allocator hook (Debian's libCppUTest defines the global operator
 // new itself and routes it through the current allocator, so a replacement operator new of ours
@@ -17,6 +20,7 @@
 
 #include "app/spsc_ring.hpp"
 #include "flight_rig.hpp"
+#include "safety/fault_id.hpp"
 
 #include "allocation_scope.hpp"
 
@@ -70,7 +74,15 @@ TEST(FlightCycleAllocation, TenThousandCyclesAllocateNothing) {
 
   Counters counters;
   counters.start();
+  constexpr int kEvery = 500;
+  constexpr int kSilent = 15;  // 0.3 s: three times the 0.1 s staleness limit
   for (int k = 0; k < kCycles; ++k) {
+    rig.devices.answering = (k % kEvery) >= 100 && (k % kEvery) < 100 + kSilent ? (0x3FU & ~0x02U) : 0x3FU;
+    if (k % 1000 == 7) {  // an echo sounder's error reset: decoded and stamped, no fault
+      rig.devices.emcy_pending = true;
+      rig.devices.emcy_slot = 5;
+      rig.devices.emcy_code = 0;
+    }
     (void)rig.step();
     // The logging thread's side, minus the file: keeps the ring from filling, so every push stores.
     while (rig.ring->pop(popped)) ++records;
@@ -86,7 +98,15 @@ TEST(FlightCycleAllocation, TenThousandCyclesAllocateNothing) {
   UNSIGNED_LONGS_EQUAL(kCycles, s.cycles);
   UNSIGNED_LONGS_EQUAL(kCycles, records);
   UNSIGNED_LONGS_EQUAL(0, s.log_drops);
-  UNSIGNED_LONGS_EQUAL(0, s.missed_frames);
+  constexpr int kEpisodes = kCycles / kEvery;
+  UNSIGNED_LONGS_EQUAL(kEpisodes * kSilent, s.missed_frames);
+  UNSIGNED_LONGS_EQUAL(kEpisodes, rig.cycle->emergencies().times_raised(safety::FaultId::attitude_stale));
+  UNSIGNED_LONGS_EQUAL(kEpisodes, rig.devices.emcy_resets);
+  UNSIGNED_LONGS_EQUAL(2 * kEpisodes, rig.devices.emcy_frames);
+  UNSIGNED_LONGS_EQUAL(s.emergencies, rig.devices.emcy_frames);
+  UNSIGNED_LONGS_EQUAL(kCycles + 1, rig.devices.health.statistics().valid);
+  CHECK(rig.devices.heartbeats_sent >= 7 * (kCycles / 50) - 7 * kEpisodes);  // every node, 1 Hz
+  DOUBLES_EQUAL(0.02 * 9007, rig.cycle->last_inputs().nodes[5].emcy_stamp_s, 1e-9);
   UNSIGNED_LONGS_EQUAL(kCycles, rig.devices.syncs);
   UNSIGNED_LONGS_EQUAL(kCycles + 1, rig.devices.servo_commands.statistics().valid);
   UNSIGNED_LONGS_EQUAL(kCycles + 1, rig.devices.thruster_commands.statistics().valid);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "app/fault_summary.hpp"
 #include "app/flight_loop.hpp"
 #include "safety/fault_id.hpp"
 #include "divepilot/hal/can/error_frame.hpp"
@@ -88,7 +89,7 @@ TEST(FlightCycleMapping, EveryDriverReadingReachesInputsWithItsStamp) {
 
 TEST(FlightCycleMapping, NeverReceivedDevicesHaveStampMinusOne) {
   rig->devices.answering = 0x01;  // pressure only
-  const CycleRecord& r = rig->step();
+  const CycleRecord r = rig->step();
   const autopilot::Inputs& in = rig->cycle->last_inputs();
   DOUBLES_EQUAL(0.0, in.pressure.stamp_s, 1e-12);
   for (double s : {in.attitude.stamp_s, in.servo.stamp_s, in.thruster.stamp_s, in.echo_forward.stamp_s,
@@ -98,8 +99,11 @@ TEST(FlightCycleMapping, NeverReceivedDevicesHaveStampMinusOne) {
   UNSIGNED_LONGS_EQUAL(0x3E, in.bus.missing_frames);
   UNSIGNED_LONGS_EQUAL(0x3E, r.missing_mask);
   UNSIGNED_LONGS_EQUAL(5, r.missed_frames);
-  // The core sees the gyro as stale from the start.
-  CHECK((r.faults & safety::bit(safety::FaultId::attitude_stale)) != 0U);
+  // The core sees the gyro as stale: within the staleness limit (0.1 s = 5 cycles) plus its
+  // latch, well inside 10 cycles.
+  bool stale = false;
+  for (int k = 0; k < 10 && !stale; ++k) stale = (rig->step().faults & safety::bit(safety::FaultId::attitude_stale)) != 0U;
+  CHECK(stale);
 }
 
 TEST(FlightCycleMapping, OutputsReachTheirFramesAsTheDevicesDecodeThem) {
@@ -112,7 +116,9 @@ TEST(FlightCycleMapping, OutputsReachTheirFramesAsTheDevicesDecodeThem) {
   DOUBLES_EQUAL(r.rpm_cmd, d.thruster_commands.latest().speed_rpm, 0.5);
   const hal::AutopilotStatus& s = d.status.latest();
   CHECK(s.mode == hal::AutopilotMode::kDepth);
-  UNSIGNED_LONGS_EQUAL(r.faults, s.faults);
+  UNSIGNED_LONGS_EQUAL(app::fault_summary(r.faults), s.faults);  // the 12-group summary
+  UNSIGNED_LONGS_EQUAL(r.faults, d.health.latest().faults);     // every fault
+  CHECK(d.health.latest().degraded == r.degraded);
   UNSIGNED_LONGS_EQUAL(19, s.cycle_counter);
   DOUBLES_EQUAL(r.depth_m, s.depth_m, 0.005);
   DOUBLES_EQUAL(12.0, s.depth_m, 0.01);
@@ -122,8 +128,10 @@ TEST(FlightCycleMapping, OutputsReachTheirFramesAsTheDevicesDecodeThem) {
   UNSIGNED_LONGS_EQUAL(20, d.servo_commands.statistics().valid);
   UNSIGNED_LONGS_EQUAL(20, d.thruster_commands.statistics().valid);
   UNSIGNED_LONGS_EQUAL(20, d.status.statistics().valid);
+  UNSIGNED_LONGS_EQUAL(20, d.health.statistics().valid);
+  UNSIGNED_LONGS_EQUAL(20, d.health_after_status);  // AUTOPILOT_HEALTH right after AUTOPILOT_STATUS
   UNSIGNED_LONGS_EQUAL(0, d.servo_commands.statistics().rejected() + d.thruster_commands.statistics().rejected() +
-                              d.status.statistics().rejected());
+                              d.status.statistics().rejected() + d.health.statistics().rejected());
   UNSIGNED_LONGS_EQUAL(20, d.syncs);
   UNSIGNED_LONGS_EQUAL(0, rig->cycle->statistics().send_failures + rig->cycle->statistics().encode_failures);
 }
@@ -157,12 +165,15 @@ TEST(FlightCycleMapping, ALateAnswerIsDecodedButDoesNotAnswerTheNextSync) {
 TEST(FlightCycleMapping, LinkDownIsBusOffForTheCoreAndSendsAreCounted) {
   (void)rig->step();
   rig->bus.set_link_up(false);
-  const CycleRecord& r = rig->step();
+  const std::uint64_t emcy_before = rig->cycle->statistics().emergencies;
+  CycleRecord r = rig->step();
   CHECK(rig->cycle->last_inputs().bus.bus_off);
-  CHECK((r.faults & safety::bit(safety::FaultId::bus_off)) != 0U);
   UNSIGNED_LONGS_EQUAL(static_cast<unsigned>(hal::BusState::kLinkDown), r.bus_state);
-  // SYNC, plane, thruster, status: all refused.
-  UNSIGNED_LONGS_EQUAL(4, rig->cycle->statistics().send_failures);
+  // SYNC, plane, thruster, status, health and any EMCY of this cycle: all refused.
+  const std::uint64_t emcy = rig->cycle->statistics().emergencies - emcy_before;
+  UNSIGNED_LONGS_EQUAL(5 + emcy, rig->cycle->statistics().send_failures);
+  for (int k = 0; k < 10 && (r.faults & safety::bit(safety::FaultId::bus_off)) == 0U; ++k) r = rig->step();
+  CHECK((r.faults & safety::bit(safety::FaultId::bus_off)) != 0U);
 }
 
 TEST(FlightCycleMapping, ErrorPassiveAndBusOffReachTheCore) {
@@ -173,11 +184,13 @@ TEST(FlightCycleMapping, ErrorPassiveAndBusOffReachTheCore) {
   CycleRecord r = rig->step();
   CHECK(rig->cycle->last_inputs().bus.error_passive);
   CHECK_FALSE(rig->cycle->last_inputs().bus.bus_off);
+  for (int k = 0; k < 10 && (r.faults & safety::bit(safety::FaultId::bus_error_passive)) == 0U; ++k) r = rig->step();
   CHECK((r.faults & safety::bit(safety::FaultId::bus_error_passive)) != 0U);
   d[1] = 0;
   rig->ap_port.inject_error_frame(ef::kBusOff, d);
   r = rig->step();
   CHECK(rig->cycle->last_inputs().bus.bus_off);
+  for (int k = 0; k < 10 && (r.faults & safety::bit(safety::FaultId::bus_off)) == 0U; ++k) r = rig->step();
   CHECK((r.faults & safety::bit(safety::FaultId::bus_off)) != 0U);
   UNSIGNED_LONGS_EQUAL(static_cast<unsigned>(hal::BusState::kBusOff), r.bus_state);
 }
@@ -187,6 +200,7 @@ TEST(FlightCycleMapping, HeartbeatAtOneHertz) {
   for (int k = 0; k < 101; ++k) (void)rig->step();
   UNSIGNED_LONGS_EQUAL(3, rig->devices.heartbeats);  // cycles 0, 50, 100
   UNSIGNED_LONGS_EQUAL(5, rig->devices.last_heartbeat_state);  // operational
+  UNSIGNED_LONGS_EQUAL(101, rig->devices.health_frames);
   UNSIGNED_LONGS_EQUAL(0, rig->devices.other_frames);
 }
 
@@ -268,6 +282,8 @@ TEST(FlightCycleOverrun, LateStartsLateFinishesAndSkippedSlotsAreCounted) {
   overrun[4] = r4.overrun;
   DOUBLES_EQUAL(0.12, r4.time_s, 1e-12);  // re-aligned to the current slot, 5 ms late
   DOUBLES_EQUAL(5000.0, r4.late_us, 1e-6);
+  // The core sees the overruns of the cycles before this one (1, 2 and 3), not this cycle's own.
+  UNSIGNED_LONGS_EQUAL(3, rig.cycle->last_inputs().bus.overruns);
 
   const app::FlightStatistics& s = rig.cycle->statistics();
   UNSIGNED_LONGS_EQUAL(5, s.cycles);

@@ -2,11 +2,18 @@
 // FlightCycle on the memory bus in one thread, the way divepilot-sim --bus memory runs it:
 // begin() sends SYNC, the scripted devices answer on their own port, finish() collects, steps and
 // sends; the devices then read the commands.
+//
+// Modes (issue 7): the core starts in BOOT and leaves it for the configured start mode once it is
+// ready; from IDLE a mission mode needs ARM first. leave_boot(), request() and fly_mode() script
+// that the way a mission computer does, so a test states "after arm and depth the vehicle is in
+// DEPTH" and holds under the final mode manager as under the interim one.
 
 #include <array>
 #include <chrono>
 #include <memory>
 
+#include "autopilot/mode.hpp"
+#include "divepilot/hal/autopilot_mode.hpp"
 #include "app/cycle_record.hpp"
 #include "app/flight_cycle.hpp"
 #include "autopilot/autopilot.hpp"
@@ -58,6 +65,31 @@ struct FlightRig {
     const app::CycleRecord& r = cycle->finish();
     devices.service(device_port);
     return r;
+  }
+
+  [[nodiscard]] autopilot::Mode mode() const { return cycle->last_outputs().mode; }
+
+  /// Cycles until the core has left BOOT (at most max_cycles); the mode it is in then.
+  autopilot::Mode leave_boot(int max_cycles = 50) {
+    for (int k = 0; k < max_cycles && (cycle->statistics().cycles == 0 || mode() == autopilot::Mode::boot); ++k) {
+      (void)step();
+    }
+    return mode();
+  }
+
+  /// One MISSION_MODE frame with the next SYNC answer, then that cycle.
+  const app::CycleRecord& request(hal::ModeRequestCode code, double pitch_rad = 0.0) {
+    devices.request(code, pitch_rad);
+    return step();
+  }
+
+  /// Out of BOOT, then, as a mission computer does: ARM when disarmed, then `code` once armed
+  /// (nothing when already there). True when the mode is `expect` afterwards.
+  bool fly_mode(hal::ModeRequestCode code, autopilot::Mode expect, double pitch_rad = 0.0) {
+    (void)leave_boot();
+    if (mode() == autopilot::Mode::idle) (void)request(hal::ModeRequestCode::kArm);
+    if (mode() != expect) (void)request(code, pitch_rad);
+    return mode() == expect;
   }
 
   hal::Clock& clock;

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "app/output_frames.hpp"
+#include "safety/fault_id.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -34,13 +35,15 @@ TEST(OutputFrames, CommandsAreClampedToTheFrameRangeAndNanIsNeutral) {
 TEST(OutputFrames, StatusCarriesModeFaultsCycleAndFittedMeasurements) {
   autopilot::Outputs o;
   o.mode = autopilot::Mode::surface;
-  o.faults = 0xF0A5;  // only 12 bits go on the bus
+  // Groups on the bus: depth (bit 0), servo (bit 2), bus (bit 7); the faults are in AUTOPILOT_HEALTH.
+  o.faults = safety::bit(safety::FaultId::depth_stale) | safety::bit(safety::FaultId::depth_jump) |
+             safety::bit(safety::FaultId::servo_jammed) | safety::bit(safety::FaultId::bus_off);
   o.depth_m = -0.4;   // above the surface: reported as 0
   o.pitch_rad = 0.25;
   o.altitude_m = 300.0;  // beyond the 127.5 m of the signal
   const hal::AutopilotStatus s = app::status_report(o, 0x1234);
   CHECK(s.mode == hal::AutopilotMode::kSurface);
-  UNSIGNED_LONGS_EQUAL(0x0A5, s.faults);
+  UNSIGNED_LONGS_EQUAL(0x085, s.faults);
   UNSIGNED_LONGS_EQUAL(0x34, s.cycle_counter);
   DOUBLES_EQUAL(0.0, s.depth_m, 0.0);
   DOUBLES_EQUAL(0.25, s.pitch_rad, 0.0);
