@@ -1,8 +1,11 @@
 """tools/metrics on a synthetic run directory whose figures are known in closed form.
 
-Depth legs 2 -> 10 -> 25 m, each a first-order response with tau = 5 s (2 % settling at
-tau ln 50 = 19.56 s, 10-90 % rise tau ln 9 = 10.99 s, no overshoot); the plane command is a
-0.2 rad, 0.25 Hz sine (total variation 4 A f = 0.2 rad/s); two modes and one fault onset."""
+The autopilot boots into IDLE, is armed at 1 s and flies DEPTH from 2 s: depth legs 2 -> 10 -> 25 m
+(at 2 s and 150 s), each a first-order response with tau = 5 s (2 % settling at tau ln 50 =
+19.56 s, 10-90 % rise tau ln 9 = 10.99 s, no overshoot); the rows before DEPTH are no leg. The
+plane command is a 0.2 rad, 0.25 Hz sine (total variation 4 A f = 0.2 rad/s). attitude_stale is
+raised twice (200-210 s, 220-230 s); depth_stale at 250 s aborts the flight (ABORT to the end,
+set point 0, so no third leg) and stays active. Max depth 25 m against a 30 m limit."""
 import json
 import math
 import os
@@ -17,29 +20,51 @@ HERE = os.path.dirname(os.path.realpath(__file__))
 TOOLS = os.path.join(HERE, "..", "..", "tools")
 sys.path.insert(0, os.path.join(TOOLS, "lib"))
 from divepilot_tools.run_directory import load_run  # noqa: E402
-from divepilot_tools.run_metrics import LEG_KEYS, compute  # noqa: E402
+from divepilot_tools.run_metrics import LEG_KEYS, compute, format_table  # noqa: E402
 
 TAU, DT = 5.0, 0.02
-LEGS = [(0.0, 10.0), (150.0, 25.0)]  # (start time, set point); start depth 2 m
+T_DEPTH, T_ABORT = 2.0, 250.0
+LEGS = [(T_DEPTH, 10.0), (150.0, 25.0)]  # (start time, set point); start depth 2 m
 
 
-def write_run(d: str) -> None:
+def _mode(x: float) -> str:
+    return "IDLE" if x < 1.0 else "ARMED" if x < T_DEPTH else "DEPTH" if x < T_ABORT else "ABORT"
+
+
+def write_run(d: str, safety_columns: bool = True) -> None:
     t = np.arange(0.0, 300.0, DT)
     sp = np.where(t < 150.0, 10.0, 25.0)
-    depth = np.empty_like(t)
-    z0 = 2.0
+    sp = np.where(t >= T_ABORT, 0.0, sp)
+    depth = np.full_like(t, 2.0)
     for (t0, target), nxt in zip(LEGS, [150.0, 1e9]):
         m = (t >= t0) & (t < nxt)
-        start = z0 if t0 == 0.0 else depth[np.argmax(t >= t0) - 1]
+        start = 2.0 if t0 == T_DEPTH else depth[np.argmax(t >= t0) - 1]
         depth[m] = target + (start - target) * np.exp(-(t[m] - t0) / TAU)
     plane = 0.2 * np.sin(2 * math.pi * 0.25 * t)
-    mode = ["IDLE" if x < 1.0 else "MISSION" for x in t]
-    faults = ["gyro_stale" if 200.0 <= x < 210.0 else "" for x in t]
+    mode = [_mode(x) for x in t]
+    faults = []
+    for x in t:
+        names = []
+        if 200.0 <= x < 210.0 or 220.0 <= x < 230.0:
+            names.append("attitude_stale")
+        if x >= T_ABORT:
+            names.insert(0, "depth_stale")
+        faults.append("|".join(names))
+    cause = ["none"] * len(t)
+    cause_fault = [""] * len(t)
+    cause[0] = "boot_complete"
+    for i in range(1, len(t)):
+        if mode[i] != mode[i - 1]:
+            cause[i] = "fault" if mode[i] == "ABORT" else "request"
+            cause_fault[i] = "depth_stale" if mode[i] == "ABORT" else ""
     with open(os.path.join(d, "firmware.csv"), "w") as f:
-        f.write("time_s,cycle,mode,faults,depth_m,pitch_rad,depth_setpoint_m,plane_cmd_rad,overrun,missed_frames\n")
+        extra = ",cause,cause_fault,max_depth_limit_m" if safety_columns else ""
+        f.write("time_s,cycle,mode,faults,depth_m,pitch_rad,depth_setpoint_m,plane_cmd_rad,overrun,missed_frames"
+                f"{extra}\n")
         for i in range(len(t)):
+            extra = f",{cause[i]},{cause_fault[i]},30" if safety_columns else ""
             f.write(f"{t[i]:.3f},{i},{mode[i]},{faults[i]},{depth[i] + 0.01:.6f},0.0,{sp[i]:.3f},"
-                    f"{plane[i]:.9f},{1 if i == 100 else 0},{2 if i == 7 else 0}\n")
+                    f"{plane[i]:.9f},{1 if i == 100 else 0},{2 if i == 7 else 0}{extra}\n")
     with open(os.path.join(d, "truth.csv"), "w") as f:
         f.write("time_s,depth_m,pitch_rad,plane_rad\n")
         for i in range(len(t)):
@@ -61,6 +86,12 @@ class RunMetrics(unittest.TestCase):
             for k in LEG_KEYS:
                 self.assertIn(k, leg)
 
+    def test_legs_start_when_depth_mode_starts_and_end_at_the_abort(self):
+        legs = self.m["legs"]
+        self.assertAlmostEqual(legs[0]["start_time_s"], T_DEPTH, delta=1e-9)
+        self.assertAlmostEqual(legs[1]["start_time_s"], 150.0, delta=1e-9)
+        self.assertAlmostEqual(legs[1]["end_time_s"], T_ABORT - DT, delta=1e-9)
+
     def test_first_order_legs_match_closed_form(self):
         for leg in self.m["legs"]:
             self.assertAlmostEqual(leg["settling_time_s"], TAU * math.log(50), delta=DT)
@@ -80,14 +111,39 @@ class RunMetrics(unittest.TestCase):
         self.assertAlmostEqual(o["max_abs_plane_rad"], 0.2, delta=1e-6)
         self.assertAlmostEqual(o["max_abs_pitch_rad"], 0.1, delta=1e-4)
 
-    def test_counts_events_and_speed(self):
+    def test_counts_and_speed(self):
         self.assertEqual(self.m["cycles"], 15000)
         self.assertEqual(self.m["overruns"], 1)
         self.assertEqual(self.m["missed_sensor_frames"], 2)
         self.assertAlmostEqual(self.m["sim_speed_x"], (300.0 - DT) / 3.0, delta=1e-6)
-        self.assertEqual([c["mode"] for c in self.m["mode_changes"]], ["IDLE", "MISSION"])
-        self.assertAlmostEqual(self.m["mode_changes"][1]["time_s"], 1.0, delta=DT)
-        self.assertEqual(self.m["faults"], [{"name": "gyro_stale", "time_s": 200.0}])
+
+    def test_mode_changes_have_time_from_to_and_cause(self):
+        self.assertEqual(self.m["mode_changes"], [
+            {"t_s": 0.0, "from": "BOOT", "to": "IDLE", "cause": "boot_complete", "cause_fault": None},
+            {"t_s": 1.0, "from": "IDLE", "to": "ARMED", "cause": "request", "cause_fault": None},
+            {"t_s": 2.0, "from": "ARMED", "to": "DEPTH", "cause": "request", "cause_fault": None},
+            {"t_s": 250.0, "from": "DEPTH", "to": "ABORT", "cause": "fault", "cause_fault": "depth_stale"},
+        ])
+
+    def test_faults_have_first_raise_last_clear_and_count(self):
+        self.assertEqual(self.m["faults"], [
+            {"name": "attitude_stale", "first_raised_s": 200.0, "cleared_s": 230.0, "times_raised": 2},
+            {"name": "depth_stale", "first_raised_s": 250.0, "cleared_s": None, "times_raised": 1},
+        ])
+
+    def test_max_depth_limit_from_the_log_beside_the_truth(self):
+        self.assertAlmostEqual(self.m["max_depth_m"], 25.0, delta=1e-6)
+        self.assertEqual(self.m["max_depth_limit_m"], 30.0)
+        self.assertAlmostEqual(self.m["max_depth_margin_m"], 5.0, delta=1e-6)
+        self.assertEqual(self.m["overall"]["max_depth_limit_m"], 30.0)
+
+    def test_table_lists_the_limit_the_changes_and_the_faults(self):
+        table = format_table(self.m)
+        self.assertIn("max depth 25.00 m of limit 30.00 m (margin 5.00 m)", table)
+        self.assertIn("mode DEPTH -> ABORT (fault depth_stale)", table)
+        self.assertIn("fault attitude_stale", table)
+        self.assertIn("raised 2x, cleared 230.00 s", table)
+        self.assertIn("still active", table)
 
     def test_cli_writes_metrics_json_and_prints_table(self):
         r = subprocess.run([sys.executable, os.path.join(TOOLS, "metrics"), self.dir],
@@ -96,6 +152,19 @@ class RunMetrics(unittest.TestCase):
         self.assertIn("overall", r.stdout)
         with open(os.path.join(self.dir, "metrics.json")) as f:
             self.assertEqual(json.load(f)["cycles"], 15000)
+
+    def test_an_old_log_takes_the_limit_from_the_runs_autopilot_toml(self):
+        d = tempfile.mkdtemp()
+        write_run(d, safety_columns=False)
+        with open(os.path.join(d, "autopilot.toml"), "w") as f:
+            f.write("[envelope]\nmax_depth_m = 40.0\n")
+        m = compute(load_run(d))
+        self.assertEqual(m["max_depth_limit_m"], 40.0)
+        self.assertAlmostEqual(m["max_depth_margin_m"], 15.0, delta=1e-6)
+        self.assertIsNone(m["mode_changes"][0]["cause"])  # no cause column: unknown, not guessed
+        self.assertEqual(m["mode_changes"][0]["from"], "IDLE")  # row 0 is no change without a cause
+        os.remove(os.path.join(d, "autopilot.toml"))
+        self.assertIsNone(compute(load_run(d))["max_depth_limit_m"])
 
     def test_cli_names_a_directory_that_is_not_a_run(self):
         r = subprocess.run([sys.executable, os.path.join(TOOLS, "metrics"), tempfile.mkdtemp()],

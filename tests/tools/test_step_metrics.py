@@ -7,7 +7,7 @@ import unittest
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "tools", "lib"))
-from divepilot_tools.step_metrics import (legs, saturated_fraction, step_figures,  # noqa: E402
+from divepilot_tools.step_metrics import (depth_legs, legs, saturated_fraction, step_figures,  # noqa: E402
                                           total_variation_per_second)
 
 
@@ -66,6 +66,15 @@ class Legs(unittest.TestCase):
     def test_constant_setpoint_runs(self):
         sp = np.array([10, 10, 10, 25, 25, 15, 15, 15], dtype=float)
         self.assertEqual(legs(np.arange(8.0), sp), [(0, 3), (3, 5), (5, 8)])
+
+    def test_depth_legs_are_only_the_rows_flown_in_depth(self):
+        # IDLE, ARMED before (set point already 10), a PITCH interlude, SURFACE at the end.
+        sp = np.array([10, 10, 10, 10, 10, 10, 25, 25, 25, 25, 0, 0], dtype=float)
+        modes = ["IDLE", "ARMED", "DEPTH", "DEPTH", "PITCH", "DEPTH", "DEPTH", "DEPTH", "DEPTH", "DEPTH",
+                 "SURFACE", "SURFACE"]
+        # (2, 4) before the PITCH row; the single DEPTH row at 5 is too short to be a leg.
+        self.assertEqual(depth_legs(np.arange(12.0), sp, modes), [(2, 4), (6, 10)])
+        self.assertEqual(depth_legs(np.arange(12.0), sp, None), legs(np.arange(12.0), sp))
 
 
 if __name__ == "__main__":

@@ -56,12 +56,16 @@ def scenario_info(path: str) -> dict:
                        "scenario is flown with, relative to the scenario)")
     config = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(path)), ap["config"]))
     limit = 0.4
+    max_depth = 100.0  # AutopilotConfig's default envelope
     try:
         with open(config, "rb") as f:
-            limit = float(tomllib.load(f).get("smc", {}).get("plane_limit_rad", 0.4))
+            cfg = tomllib.load(f)
+        limit = float(cfg.get("smc", {}).get("plane_limit_rad", 0.4))
+        max_depth = float(cfg.get("envelope", {}).get("max_depth_m", max_depth))
     except (OSError, tomllib.TOMLDecodeError, ValueError):
         pass  # divepilot --check reports the file properly
     return {"name": sc.get("name", os.path.splitext(os.path.basename(path))[0]), "plane_limit_rad": limit,
+            "max_depth_limit_m": max_depth,
             "duration_s": float(sc.get("duration_s", 60.0)), "autopilot_config": config,
             "law": ap.get("law"), "description": first_comment(path)}
 
@@ -177,7 +181,8 @@ def main() -> int:
                 "autopilot_config": os.path.relpath(info["autopilot_config"], ROOT),
                 "controller": law or "(from the autopilot config)", "seed": args.seed,
                 "bus": args.bus, "clock": "realtime" if args.realtime else "lockstep",
-                "duration_s": duration, "plane_limit_rad": info["plane_limit_rad"], "started": stamp}
+                "duration_s": duration, "plane_limit_rad": info["plane_limit_rad"],
+                "max_depth_limit_m": info["max_depth_limit_m"], "started": stamp}
 
     sim_args = ["--scenario", scenario, "--out", run_dir, "--duration", str(duration)]
     if args.seed is not None:

@@ -15,7 +15,8 @@ BUILD, BUS = sys.argv[1], sys.argv[2]
 LEG_KEYS = ["settling_time_s", "settling_time_0p1m_s", "overshoot_pct", "rise_time_s", "rms_depth_error_m",
             "max_depth_m", "max_abs_pitch_rad", "max_abs_plane_rad", "plane_total_variation_rad_per_s",
             "plane_saturated_fraction"]
-TOP_KEYS = ["legs", "overall", "cycles", "overruns", "missed_sensor_frames", "sim_speed_x", "faults", "mode_changes"]
+TOP_KEYS = ["legs", "overall", "cycles", "overruns", "missed_sensor_frames", "sim_speed_x", "faults", "mode_changes",
+            "max_depth_m", "max_depth_limit_m", "max_depth_margin_m"]
 
 
 def sil(*args):
@@ -60,7 +61,14 @@ class SilCommand(unittest.TestCase):
         self.assertEqual(m["cycles"], 5000)
         self.assertEqual(m["missed_sensor_frames"], 0)
         self.assertGreater(m["sim_speed_x"], 1.0)
-        self.assertEqual(m["mode_changes"][-1]["mode"], "DEPTH")
+        # The scenario's config starts IDLE; the mission computer's request makes it DEPTH.
+        self.assertEqual(m["mode_changes"][-1]["to"], "DEPTH")
+        for c in m["mode_changes"]:
+            self.assertEqual(set(c), {"t_s", "from", "to", "cause", "cause_fault"})
+        self.assertEqual(m["max_depth_limit_m"], 100.0)  # the config's [envelope] max_depth_m
+        self.assertAlmostEqual(m["max_depth_margin_m"], 100.0 - m["max_depth_m"], places=9)
+        for f in m["faults"]:
+            self.assertEqual(set(f), {"name", "first_raised_s", "cleared_s", "times_raised"})
         if BUS == "can":
             with open(os.path.join(self.out, "bus.log")) as f:
                 head = f.readline()

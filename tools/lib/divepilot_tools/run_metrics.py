@@ -2,17 +2,31 @@
 
 Depth, pitch and plane angle come from the simulator's truth when there is one (what the vehicle
 did, not what the noisy sensors said); set points, commands, modes, faults and cycle counts come
-from the autopilot's log. Leg i spans a constant depth set point; its step is measured from the
+from the autopilot's log. Leg i spans a constant depth set point while the autopilot flies DEPTH
+(BOOT/IDLE/ARMED before and SURFACE/ABORT after are not steps); its step is measured from the
 depth at the leg's start to the set point.
+
+Safety keys (issue 7):
+  faults        one entry per fault that was ever active: name, first_raised_s, cleared_s (the
+                time of its last clear, null while it is still active at the end), times_raised
+  mode_changes  t_s, from, to, cause (firmware.csv's cause column; null in old logs) and
+                cause_fault (the fault behind cause "fault", else null)
+  max_depth_m, max_depth_limit_m, max_depth_margin_m
+                the deepest the vehicle went (truth), the configured limit (the log's
+                max_depth_limit_m column, else run.json's, else the run's autopilot.toml
+                [envelope] max_depth_m, else null) and limit - deepest (negative: the limit was
+                broken)
 """
 from __future__ import annotations
 
 import math
+import os
+import tomllib
 
 import numpy as np
 
 from .run_directory import Run
-from .step_metrics import legs, saturated_fraction, step_figures, total_variation_per_second
+from .step_metrics import depth_legs, saturated_fraction, step_figures, total_variation_per_second
 
 # Keys of each leg and of "overall", in the order the table prints them.
 LEG_KEYS = ("settling_time_s", "settling_time_0p1m_s", "overshoot_pct", "rise_time_s",
@@ -35,23 +49,62 @@ def _truth_on(run: Run, name: str, fw_time: np.ndarray, fallback: str) -> np.nda
     return run.firmware.column(fallback)
 
 
-def _mode_changes(times: np.ndarray, modes: list[str]) -> list[dict]:
-    out, previous = [], None
-    for t, mode in zip(times, modes):
-        if mode != previous:
-            out.append({"mode": mode, "time_s": float(t)})
-            previous = mode
+def _none_if_empty(v: str | None) -> str | None:
+    return v if v not in (None, "", "none") else None
+
+
+def _mode_changes(times: np.ndarray, modes: list[str], causes: list[str] | None,
+                  cause_faults: list[str] | None) -> list[dict]:
+    """Every row whose mode differs from the row before. Row 0 is a change only when the log says
+    it was one (a cause other than none): the core starts in BOOT, so it came from BOOT."""
+    out = []
+    for i, mode in enumerate(modes):
+        if i == 0:
+            if causes is None or _none_if_empty(causes[0]) is None:
+                continue
+            previous = "BOOT"
+        else:
+            previous = modes[i - 1]
+            if mode == previous:
+                continue
+        out.append({"t_s": float(times[i]), "from": previous, "to": mode,
+                    "cause": _none_if_empty(causes[i]) if causes is not None else None,
+                    "cause_fault": _none_if_empty(cause_faults[i]) if cause_faults is not None else None})
     return out
 
 
-def _fault_onsets(times: np.ndarray, labels: list[str]) -> list[dict]:
-    out, active = [], set()
+def _faults(times: np.ndarray, labels: list[str]) -> list[dict]:
+    """Per fault name, in the order first raised: onsets from the '|'-joined faults column."""
+    out: dict[str, dict] = {}
+    active: set[str] = set()
     for t, label in zip(times, labels):
         now = {n for n in label.split("|") if n}
         for name in sorted(now - active):
-            out.append({"name": name, "time_s": float(t)})
+            f = out.setdefault(name, {"name": name, "first_raised_s": float(t), "cleared_s": None,
+                                      "times_raised": 0})
+            f["times_raised"] += 1
+            f["cleared_s"] = None
+        for name in sorted(active - now):
+            out[name]["cleared_s"] = float(t)
         active = now
-    return out
+    return list(out.values())
+
+
+def _max_depth_limit(run: Run) -> float | None:
+    fw = run.firmware
+    if fw.has("max_depth_limit_m"):
+        col = fw.column("max_depth_limit_m")
+        if len(col) and np.any(col > 0.0):
+            return float(np.max(col))
+    if run.info.get("max_depth_limit_m") is not None:
+        return float(run.info["max_depth_limit_m"])
+    config = os.path.join(run.path, "autopilot.toml")  # tools/sil copies the config it flew with
+    try:
+        with open(config, "rb") as f:
+            value = tomllib.load(f).get("envelope", {}).get("max_depth_m")
+        return float(value) if value is not None else None
+    except (OSError, tomllib.TOMLDecodeError, ValueError, TypeError):
+        return None
 
 
 def compute(run: Run, plane_limit_rad: float | None = None) -> dict:
@@ -83,11 +136,15 @@ def compute(run: Run, plane_limit_rad: float | None = None) -> dict:
             "plane_saturated_fraction": saturated_fraction(plane_cmd[i0:i1], limit) if limit else None,
         }
 
+    modes = fw.text.get("mode")
     leg_list = []
-    for i0, i1 in legs(t, setpoint):
+    for i0, i1 in depth_legs(t, setpoint, modes):
         leg_list.append(block(i0, i1, depth[i0], setpoint[i0]))
+    max_depth = float(np.max(depth))
+    limit_m = _max_depth_limit(run)
     overall = {
-        "max_depth_m": float(np.max(depth)),
+        "max_depth_m": max_depth,
+        "max_depth_limit_m": limit_m,
         "max_abs_pitch_rad": float(np.max(np.abs(pitch))),
         "max_abs_plane_rad": float(np.max(np.abs(plane_cmd))),
         "plane_total_variation_rad_per_s": total_variation_per_second(t, plane_cmd),
@@ -106,8 +163,12 @@ def compute(run: Run, plane_limit_rad: float | None = None) -> dict:
         "overruns": int(np.sum(fw.column("overrun"))) if fw.has("overrun") else 0,
         "missed_sensor_frames": int(np.sum(fw.column("missed_frames"))) if fw.has("missed_frames") else 0,
         "sim_speed_x": _clean(duration / wall) if wall else None,
-        "faults": _fault_onsets(t, fw.text.get("faults", [""] * len(t))),
-        "mode_changes": _mode_changes(t, fw.text["mode"]) if "mode" in fw.text else [],
+        "max_depth_m": max_depth,
+        "max_depth_limit_m": limit_m,
+        "max_depth_margin_m": limit_m - max_depth if limit_m is not None else None,
+        "faults": _faults(t, fw.text.get("faults", [""] * len(t))),
+        "mode_changes": _mode_changes(t, modes, fw.text.get("cause"), fw.text.get("cause_fault"))
+        if modes is not None else [],
     }
     return {"run": run.name, "legs": leg_list, "overall": overall, **counts}
 
@@ -148,4 +209,16 @@ def format_table(metrics: dict) -> str:
     lines.append(f"cycles {metrics['cycles']}, overruns {metrics['overruns']}, missed sensor frames "
                  f"{metrics['missed_sensor_frames']}, speed {cell(speed, fmt='{:.0f}')}x real time, "
                  f"faults {len(metrics['faults'])}, mode changes {len(metrics['mode_changes'])}")
+    limit = metrics.get("max_depth_limit_m")
+    if limit is not None:
+        lines.append(f"max depth {metrics['max_depth_m']:.2f} m of limit {limit:.2f} m "
+                     f"(margin {metrics['max_depth_margin_m']:.2f} m)")
+    for c in metrics["mode_changes"]:
+        why = c["cause"] or "?"
+        if c.get("cause_fault"):
+            why += f" {c['cause_fault']}"
+        lines.append(f"  t={c['t_s']:8.2f} s  mode {c['from']} -> {c['to']} ({why})")
+    for f in metrics["faults"]:
+        cleared = "still active" if f["cleared_s"] is None else f"cleared {f['cleared_s']:.2f} s"
+        lines.append(f"  fault {f['name']:<22} first {f['first_raised_s']:8.2f} s, raised {f['times_raised']}x, {cleared}")
     return "\n".join(lines)

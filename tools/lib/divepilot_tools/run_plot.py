@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .run_directory import Run  # noqa: E402
-from .step_metrics import legs  # noqa: E402
+from .step_metrics import depth_legs  # noqa: E402
 
 DEG = 180.0 / math.pi
 
@@ -60,9 +60,23 @@ def plot_runs(runs: list[Run], out_path: str, title: str | None = None) -> None:
             ax_rpm.plot(t, fw.column("rpm_cmd"), color=color, linestyle="--", linewidth=1.0,
                         label=f"{label}command")
         if single:
-            for i0, _ in legs(t, fw.column("depth_setpoint_m"))[1:]:
+            for i0, _ in depth_legs(t, fw.column("depth_setpoint_m"), fw.text.get("mode"))[1:]:
                 for ax in axes:
                     ax.axvline(t[i0], color="0.6", linestyle=":", linewidth=0.8)
+            # Mode changes (a failsafe, the end of the mission) as labelled lines on the depth axis.
+            modes = fw.text.get("mode")
+            if modes:
+                for i in range(1, len(modes)):
+                    if modes[i] != modes[i - 1]:
+                        for ax in axes:
+                            ax.axvline(t[i], color="C3", linestyle="-", linewidth=0.6, alpha=0.6)
+                        ax_depth.annotate(modes[i], (t[i], 1.0), xycoords=("data", "axes fraction"),
+                                          fontsize=7, color="C3", rotation=90, va="top", ha="right")
+            if fw.has("max_depth_limit_m"):
+                limit = fw.column("max_depth_limit_m")
+                if len(limit) and np.max(limit) > 0.0:
+                    ax_depth.axhline(float(np.max(limit)), color="C3", linestyle="--", linewidth=0.8,
+                                     label="max depth limit")
     ax_depth.invert_yaxis()  # depth positive down, drawn down
     ax_depth.set_ylabel("depth (m)")
     ax_pitch.set_ylabel("pitch (deg)")

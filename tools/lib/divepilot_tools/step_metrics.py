@@ -98,3 +98,28 @@ def legs(t: np.ndarray, setpoint: np.ndarray) -> list[tuple[int, int]]:
     change = np.nonzero(np.diff(setpoint) != 0.0)[0] + 1
     bounds = [0, *change.tolist(), len(t)]
     return [(bounds[i], bounds[i + 1]) for i in range(len(bounds) - 1) if bounds[i + 1] - bounds[i] >= 2]
+
+
+# The modes whose rows are depth legs; BOOT, IDLE, ARMED (holding still), SURFACE and ABORT (the
+# failsafe rises) and the other mission modes are not depth steps.
+DEPTH_LEG_MODES = frozenset({"DEPTH"})
+
+
+def depth_legs(t: np.ndarray, setpoint: np.ndarray, modes: list[str] | None) -> list[tuple[int, int]]:
+    """legs() restricted to the rows flown in DEPTH: a leg is a run of constant set point inside
+    one stretch of DEPTH rows. Without a mode column (an old log) every row counts."""
+    if modes is None:
+        return legs(t, setpoint)
+    flying = np.array([m in DEPTH_LEG_MODES for m in modes], dtype=bool)
+    out = []
+    i, n = 0, len(t)
+    while i < n:
+        if not flying[i]:
+            i += 1
+            continue
+        j = i
+        while j < n and flying[j]:
+            j += 1
+        out += [(i + a, i + b) for a, b in legs(t[i:j], setpoint[i:j])]
+        i = j
+    return out
