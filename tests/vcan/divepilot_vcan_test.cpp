@@ -41,8 +41,9 @@ class Responder {
   bool start() {
     const std::array<hal::CanFilter, 1> everything{{{0, 0}}};
     if (port_.open(kIface, everything) != hal::socketcan::OpenStatus::kOk) return false;
-    devices.send_setpoint = true;  // depth 15 m, mode DEPTH: the law flies
+    devices.send_setpoint = true;  // depth 15 m, arm, then mode DEPTH: the law flies
     devices.send_mode = true;
+    devices.arm_syncs = 10;
     thread_ = std::thread([this] {
       while (!stop_.load()) {
         hal::CanFrame f{};
@@ -208,6 +209,7 @@ TEST(DivepilotLockstepOverVcan, ThreeHundredCyclesOneSyncAndOneOfEachCommandPerC
   LONGS_EQUAL(kCycles + 1, count[0x220]);
   LONGS_EQUAL(kCycles + 1, count[0x221]);
   LONGS_EQUAL(kCycles + 1, count[0x181]);
+  LONGS_EQUAL(kCycles + 1, count[0x281]);  // AUTOPILOT_HEALTH after every status
   int syncs = 0;
   std::map<std::uint32_t, int> in_cycle;
   for (const auto& f : frames) {
@@ -216,6 +218,7 @@ TEST(DivepilotLockstepOverVcan, ThreeHundredCyclesOneSyncAndOneOfEachCommandPerC
         LONGS_EQUAL(1, in_cycle[0x220]);
         LONGS_EQUAL(1, in_cycle[0x221]);
         LONGS_EQUAL(1, in_cycle[0x181]);
+        LONGS_EQUAL(1, in_cycle[0x281]);
       }
       in_cycle.clear();
       ++syncs;

@@ -85,7 +85,15 @@ void check_closed_loop(const std::string& out, const PairResult& p) {
   double missed = 0.0;
   for (double m : fw.column("missed_frames")) missed += m;
   DOUBLES_EQUAL(0.0, missed, 0.0);
-  for (const std::string& mode : fw.text("mode")) STRCMP_EQUAL("DEPTH", mode.c_str());
+  // DEPTH throughout, after at most a few BOOT rows (the core leaves BOOT once it has a depth).
+  std::size_t booting = 0;
+  for (const std::string& mode : fw.text("mode")) {
+    if (mode == "BOOT" && booting < 5) {
+      ++booting;
+      continue;
+    }
+    STRCMP_EQUAL("DEPTH", mode.c_str());
+  }
 }
 
 }  // namespace
@@ -189,6 +197,7 @@ TEST(BusTrafficVcan, CandumpSeesTheExpectedIdsAtTheExpectedRates) {
   LONGS_EQUAL(n + 1, count[0x220]);  // commands every cycle, plus the stop command (plane neutral)
   LONGS_EQUAL(n + 1, count[0x221]);
   LONGS_EQUAL(n + 1, count[0x181]);  // AUTOPILOT_STATUS, plus the last one (mode idle)
+  LONGS_EQUAL(n + 1, count[0x281]);  // AUTOPILOT_HEALTH after each status
   LONGS_EQUAL(n / 5, count[0x201]);  // MISSION_SETPOINT at 10 Hz
   LONGS_EQUAL(n / 5, count[0x301]);  // MISSION_MODE at 10 Hz
   for (std::uint32_t id : {0x710U, 0x711U, 0x720U, 0x721U, 0x730U, 0x731U, 0x740U}) LONGS_EQUAL(n / 50, count[id]);

@@ -37,6 +37,10 @@ struct ScriptedDevices {
   hal::MissionSetpoints setpoint{{}, 15.0, 10.0, 1.5};
   bool send_mode{false};
   hal::MissionModeRequest mode{{}, hal::ModeRequestCode::kDepth, 0.0};
+  // A streaming mission computer that arms first: for the first arm_syncs SYNCs the stream asks
+  // for arm (from IDLE -> ARMED; in ARMED a no-op), then for `mode`. Under the mode manager a
+  // mission mode is refused (not_armed) until the vehicle is armed.
+  std::uint32_t arm_syncs{0};
   // One request frame with the next SYNC answer (then nothing), as an operator's command.
   bool one_shot_pending{false};
   hal::MissionModeRequest one_shot{{}, hal::ModeRequestCode::kNone, 0.0};
@@ -102,7 +106,9 @@ struct ScriptedDevices {
   void answer_sync(hal::CanPort& port) noexcept {
     ++syncs;
     if (send_setpoint) put(port, setpoint_tx, setpoint);
-    if (send_mode) put(port, mode_tx, mode);
+    if (send_mode) {
+      put(port, mode_tx, syncs <= arm_syncs ? hal::MissionModeRequest{{}, hal::ModeRequestCode::kArm, 0.0} : mode);
+    }
     if (one_shot_pending) {
       put(port, mode_tx, one_shot);
       one_shot_pending = false;
