@@ -78,10 +78,11 @@ constexpr std::array kColumns{
            }},
     Column{"late_us", [](std::FILE* f, const CycleRecord& r) { real(f, r.late_us); }},
     Column{"busy_us", [](std::FILE* f, const CycleRecord& r) { real(f, r.busy_us); }},
-    // Safety (issue 7): names, not numbers. cause/cause_fault/rejected are this cycle's (none on
-    // the cycles where nothing changed); mode changes are rows whose mode differs from the row
-    // before.
+    // Safety (issue 7): names, not numbers. previous_mode/cause/cause_fault/rejected are this
+    // cycle's: a mode change is a row whose previous_mode differs from its mode (row 0 included,
+    // which has no row before it); cause is none on the cycles where nothing changed.
     Column{"degraded", [](std::FILE* f, const CycleRecord& r) { integer(f, r.degraded ? 1U : 0U); }},
+    Column{"previous_mode", [](std::FILE* f, const CycleRecord& r) { mode_name(f, r.previous_mode); }},
     Column{"cause", [](std::FILE* f, const CycleRecord& r) {
              std::fputs(autopilot::to_string(static_cast<autopilot::TransitionCause>(r.cause)), f);
            }},

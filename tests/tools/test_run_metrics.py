@@ -52,17 +52,19 @@ def write_run(d: str, safety_columns: bool = True) -> None:
         faults.append("|".join(names))
     cause = ["none"] * len(t)
     cause_fault = [""] * len(t)
+    previous = [mode[0]] + mode[:-1]
+    previous[0] = "BOOT"  # the core boots into IDLE in cycle 0
     cause[0] = "boot_complete"
     for i in range(1, len(t)):
         if mode[i] != mode[i - 1]:
             cause[i] = "fault" if mode[i] == "ABORT" else "request"
             cause_fault[i] = "depth_stale" if mode[i] == "ABORT" else ""
     with open(os.path.join(d, "firmware.csv"), "w") as f:
-        extra = ",cause,cause_fault,max_depth_limit_m" if safety_columns else ""
+        extra = ",previous_mode,cause,cause_fault,max_depth_limit_m" if safety_columns else ""
         f.write("time_s,cycle,mode,faults,depth_m,pitch_rad,depth_setpoint_m,plane_cmd_rad,overrun,missed_frames"
                 f"{extra}\n")
         for i in range(len(t)):
-            extra = f",{cause[i]},{cause_fault[i]},30" if safety_columns else ""
+            extra = f",{previous[i]},{cause[i]},{cause_fault[i]},30" if safety_columns else ""
             f.write(f"{t[i]:.3f},{i},{mode[i]},{faults[i]},{depth[i] + 0.01:.6f},0.0,{sp[i]:.3f},"
                     f"{plane[i]:.9f},{1 if i == 100 else 0},{2 if i == 7 else 0}{extra}\n")
     with open(os.path.join(d, "truth.csv"), "w") as f:
@@ -162,7 +164,7 @@ class RunMetrics(unittest.TestCase):
         self.assertEqual(m["max_depth_limit_m"], 40.0)
         self.assertAlmostEqual(m["max_depth_margin_m"], 15.0, delta=1e-6)
         self.assertIsNone(m["mode_changes"][0]["cause"])  # no cause column: unknown, not guessed
-        self.assertEqual(m["mode_changes"][0]["from"], "IDLE")  # row 0 is no change without a cause
+        self.assertEqual(m["mode_changes"][0]["from"], "IDLE")  # row 0: no row before, no previous_mode
         os.remove(os.path.join(d, "autopilot.toml"))
         self.assertIsNone(compute(load_run(d))["max_depth_limit_m"])
 

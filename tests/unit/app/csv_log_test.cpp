@@ -104,7 +104,7 @@ TEST(CsvLog, ARowParsesBackUnderItsHeader) {
 // Issue 7: the safety columns come after every older column (which keep their order), by name.
 TEST(CsvLog, SafetyColumnsAreAppendedAndWrittenAsNames) {
   const std::vector<std::string> h = split(app::csv_header());
-  const std::vector<std::string> appended{"degraded", "cause", "cause_fault", "rejected", "rejected_request",
+  const std::vector<std::string> appended{"degraded", "previous_mode", "cause", "cause_fault", "rejected", "rejected_request",
                                           "mission_leg", "max_depth_limit_m", "depth_rate_m_s"};
   CHECK(h.size() >= appended.size());
   const std::size_t first = h.size() - appended.size();
@@ -134,6 +134,7 @@ TEST(CsvLog, SafetyColumnsAreAppendedAndWrittenAsNames) {
   STRCMP_EQUAL("80", text("max_depth_limit_m").c_str());
   STRCMP_EQUAL("0.375", text("depth_rate_m_s").c_str());
   STRCMP_EQUAL("ABORT", text("mode").c_str());
+  STRCMP_EQUAL("DEPTH", text("previous_mode").c_str());
 }
 
 TEST(CsvLog, QuietCycleSafetyCellsSayNone) {

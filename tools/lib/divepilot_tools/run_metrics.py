@@ -9,8 +9,9 @@ depth at the leg's start to the set point.
 Safety keys (issue 7):
   faults        one entry per fault that was ever active: name, first_raised_s, cleared_s (the
                 time of its last clear, null while it is still active at the end), times_raised
-  mode_changes  t_s, from, to, cause (firmware.csv's cause column; null in old logs) and
-                cause_fault (the fault behind cause "fault", else null)
+  mode_changes  t_s, from, to, cause (firmware.csv's previous_mode and cause columns; in old
+                logs from the row before and null) and cause_fault (the fault behind cause
+                "fault", else null)
   max_depth_m, max_depth_limit_m, max_depth_margin_m
                 the deepest the vehicle went (truth), the configured limit (the log's
                 max_depth_limit_m column, else run.json's, else the run's autopilot.toml
@@ -53,21 +54,21 @@ def _none_if_empty(v: str | None) -> str | None:
     return v if v not in (None, "", "none") else None
 
 
-def _mode_changes(times: np.ndarray, modes: list[str], causes: list[str] | None,
+def _mode_changes(times: np.ndarray, modes: list[str], previous: list[str] | None, causes: list[str] | None,
                   cause_faults: list[str] | None) -> list[dict]:
-    """Every row whose mode differs from the row before. Row 0 is a change only when the log says
-    it was one (a cause other than none): the core starts in BOOT, so it came from BOOT."""
+    """Every row on which the mode changed: its previous_mode differs from its mode (a log with
+    that column, row 0 included) or, in an older log, its mode differs from the row before."""
     out = []
     for i, mode in enumerate(modes):
-        if i == 0:
-            if causes is None or _none_if_empty(causes[0]) is None:
-                continue
-            previous = "BOOT"
+        if previous is not None:
+            before = previous[i]
+        elif i > 0:
+            before = modes[i - 1]
         else:
-            previous = modes[i - 1]
-            if mode == previous:
-                continue
-        out.append({"t_s": float(times[i]), "from": previous, "to": mode,
+            continue
+        if before == mode:
+            continue
+        out.append({"t_s": float(times[i]), "from": before, "to": mode,
                     "cause": _none_if_empty(causes[i]) if causes is not None else None,
                     "cause_fault": _none_if_empty(cause_faults[i]) if cause_faults is not None else None})
     return out
@@ -167,7 +168,8 @@ def compute(run: Run, plane_limit_rad: float | None = None) -> dict:
         "max_depth_limit_m": limit_m,
         "max_depth_margin_m": limit_m - max_depth if limit_m is not None else None,
         "faults": _faults(t, fw.text.get("faults", [""] * len(t))),
-        "mode_changes": _mode_changes(t, modes, fw.text.get("cause"), fw.text.get("cause_fault"))
+        "mode_changes": _mode_changes(t, modes, fw.text.get("previous_mode"), fw.text.get("cause"),
+                                      fw.text.get("cause_fault"))
         if modes is not None else [],
     }
     return {"run": run.name, "legs": leg_list, "overall": overall, **counts}
