@@ -37,6 +37,10 @@ inline autopilot::AutopilotConfig flying_config() {
   c.start.mode = autopilot::Mode::depth;
   c.start.depth_setpoint_m = 20.0;
   c.start.cruise_rpm = 500.0;
+  // The scripted devices send constant, noiseless values: a stuck-value check would be right to
+  // fire after 10 s, so the rig turns it off (the monitors' own tests cover it).
+  c.health.depth_stuck_s = 0.0;
+  c.health.attitude_stuck_s = 0.0;
   return c;
 }
 

@@ -228,7 +228,7 @@ TEST(FlightModeRequests, FlyModeReachesDepthFromAnyStartMode) {
 // mode, so from IDLE it flies DEPTH. Turn IGNORE_TEST into TEST when autopilot.cpp runs the mode
 // manager: a depth request from IDLE is refused with not_armed, the vehicle stays disarmed, and
 // the refusal is in the record, in AUTOPILOT_HEALTH (held) and in the event lines.
-IGNORE_TEST(FlightModeRequests, DepthFromIdleIsRejectedNotArmedAndReported) {
+TEST(FlightModeRequests, DepthFromIdleIsRejectedNotArmedAndReported) {
   hal::memory::LockstepClock clock;
   FlightRig rig{clock, test::lockstep_timing(), idle_start_config()};
   CHECK(rig.ok);
@@ -253,7 +253,7 @@ IGNORE_TEST(FlightModeRequests, DepthFromIdleIsRejectedNotArmedAndReported) {
 
 // NEEDS THE MODE MANAGER: in DEPTH an arm request is an illegal transition; the vehicle keeps
 // flying DEPTH.
-IGNORE_TEST(FlightModeRequests, ArmWhileFlyingIsAnIllegalTransition) {
+TEST(FlightModeRequests, ArmWhileFlyingIsAnIllegalTransition) {
   hal::memory::LockstepClock clock;
   FlightRig rig{clock};
   CHECK(rig.fly_mode(hal::ModeRequestCode::kDepth, autopilot::Mode::depth));

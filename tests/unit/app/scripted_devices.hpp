@@ -27,6 +27,7 @@ struct ScriptedDevices {
   hal::PressureReading pressure{{}, 101'325.0 + 1025.0 * 9.80665 * 12.0, 11.5, 0};
   hal::AttitudeReading attitude{{}, 0.0125, -0.05, 0.002, 0};
   hal::SternServoFeedback servo{{}, 0.031, 1.25, 0};
+  bool servo_follows_command{true};
   hal::ThrusterFeedback thruster{{}, 1180.0, 7.5, 0};
   hal::EchoSounderReading echo_forward{{}, 18.5, 90.0, 0};
   hal::EchoSounderReading echo_aft{{}, 19.25, 85.0, 0};
@@ -150,6 +151,9 @@ struct ScriptedDevices {
         answer_sync(port);
       } else if (servo_commands.handle(in) != hal::drivers::FrameStatus::kNotMine) {
         ++servo_frames;
+        // An ideal servo: the next feedback reports the commanded angle, so the autopilot's
+        // jammed/slow-plane monitors see a healthy fin.
+        if (servo_follows_command) servo.angle_rad = servo_commands.latest().angle_rad;
       } else if (thruster_commands.handle(in) != hal::drivers::FrameStatus::kNotMine) {
         ++thruster_frames;
       } else if (status.handle(in) != hal::drivers::FrameStatus::kNotMine) {
