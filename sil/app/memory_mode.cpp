@@ -130,7 +130,11 @@ int run_memory_mode(const SimOptions& o) {
   const auto sim_filters = devices::BusDevices::filters();
   hal::memory::MemoryCanPort sim_port(bus, wall, sim_filters);
 
-  const divepilot::app::FlightTiming timing = divepilot::app::flight_timing(core.cycle_period_s, settings, true);
+  divepilot::app::FlightTiming timing = divepilot::app::flight_timing(core.cycle_period_s, settings, true);
+  // One thread: the simulator has queued every frame of the cycle before the autopilot collects,
+  // so a frame not there will never come (a dropout, a silent node). Waiting app.lockstep_wait_s
+  // for it would only cost wall time, cycle after cycle of a fault.
+  timing.lockstep_wait = hal::Nanoseconds{0};
   divepilot::app::FlightCycle cycle(flight_port, flight_clock, *autopilot, timing, firmware_log.ring());
 
   Simulation sim(in.scenario);

@@ -35,6 +35,18 @@ int load_session_inputs(const SimOptions& o, SessionInputs& in) {
     }
     in.devices.remove(*d);
   }
+  // A fault on a node another program plays cannot be injected: the run would not test what the
+  // scenario says, so it is refused rather than silently skipped.
+  for (const FaultSpec& f : in.scenario.faults) {
+    if (f.node == FaultNode::none || f.physical()) continue;
+    const auto d = static_cast<devices::Device>(f.node);
+    if (!in.devices.has(d)) {
+      std::cerr << "divepilot-sim: " << f.where << ": fault \"" << fault_kind_name(f.kind) << "\" on '"
+                << devices::device_name(d) << "', which --no-device " << devices::device_name(d)
+                << " leaves to another node: the simulator cannot inject it\n";
+      return kExitBadInput;
+    }
+  }
   in.duration_s = o.duration_s.value_or(in.scenario.duration_s);
   in.steps = std::lround(in.duration_s * in.scenario.control_rate_hz);
   return kExitOk;
@@ -98,8 +110,34 @@ void json_counters(std::FILE* f, const RunSummary& s) {
   }
   std::fprintf(f,
                "    \"saturated_pressure\": %u, \"saturated_attitude\": %u, \"saturated_servo\": %u, "
-               "\"saturated_thruster\": %u, \"saturated_echo\": %u\n  }\n",
+               "\"saturated_thruster\": %u, \"saturated_echo\": %u,\n",
                sat.pressure, sat.attitude, sat.servo, sat.thruster, sat.echo);
+  const devices::FaultCounters& fc = s.devices->faults().counters();
+  std::fprintf(f,
+               "    \"fault_frames_suppressed\": %u, \"fault_heartbeats_suppressed\": %u, \"fault_nan_frames\": %u,\n"
+               "    \"fault_crc_corrupted\": %u, \"fault_crc_discarded\": %u, \"fault_emcy_frames\": %u,\n"
+               "    \"fault_flood_frames\": %llu, \"plane_commands_unheard\": %u, \"rpm_commands_unheard\": %u\n  }",
+               fc.frames_suppressed, fc.heartbeats_suppressed, fc.nan_frames, fc.crc_corrupted, fc.crc_discarded,
+               fc.emcy_frames, static_cast<unsigned long long>(fc.flood_frames), c.plane_unheard, c.rpm_unheard);
+}
+
+// The scheduled faults as the simulator applied them (tools/metrics lists them beside the
+// autopilot's detections).
+void json_faults(std::FILE* f, const Scenario& sc) {
+  std::fputs(",\n  \"faults\": [", f);
+  for (std::size_t i = 0; i < sc.faults.size(); ++i) {
+    const FaultSpec& x = sc.faults[i];
+    std::fprintf(f, "%s\n    {\"kind\": \"%s\", \"start_s\": %.6f, ", i == 0 ? "" : ",", fault_kind_name(x.kind), x.start_s);
+    if (std::isfinite(x.end_s)) {
+      std::fprintf(f, "\"end_s\": %.6f", x.end_s);
+    } else {
+      std::fputs("\"end_s\": null", f);
+    }
+    if (x.node != FaultNode::none) std::fprintf(f, ", \"node\": \"%s\"", devices::device_name(static_cast<devices::Device>(x.node)));
+    if (x.channel != FaultChannel::none) std::fprintf(f, ", \"channel\": \"%s\"", fault_channel_name(x.channel));
+    std::fputs("}", f);
+  }
+  std::fputs(sc.faults.empty() ? "]\n" : "\n  ]\n", f);
 }
 
 std::string json_string(const std::string& s) {
@@ -126,6 +164,7 @@ void report(const SessionInputs& in, const RunSummary& s, const RunDirectory& di
                    static_cast<unsigned long long>(in.scenario.seed), json_string(s.mode).c_str(),
                    json_string(s.end).c_str(), static_cast<long long>(s.steps), s.simulated_s, s.wall_s, speed);
       json_counters(f, s);
+      json_faults(f, in.scenario);
       std::fputs("}\n", f);
       std::fclose(f);
     } else {

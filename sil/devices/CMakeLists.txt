@@ -6,6 +6,7 @@
 add_library(divepilot_sim_devices STATIC
   device_readings.cpp
   bus_devices.cpp
+  bus_faults.cpp
   actuator_commands.cpp
   mission_player.cpp
   emulated_devices.cpp

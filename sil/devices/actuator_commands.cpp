@@ -5,6 +5,16 @@ namespace divepilot::sil::devices {
 using hal::drivers::FrameStatus;
 
 bool ActuatorCommands::handle(const hal::CanFrame& frame) noexcept {
+  if (frame.id == PlaneReceiver::kId && plane_deaf_) {
+    arrived_ |= kPlane;
+    ++counters_.plane_unheard;
+    return true;
+  }
+  if (frame.id == RpmReceiver::kId && rpm_deaf_) {
+    arrived_ |= kRpm;
+    ++counters_.rpm_unheard;
+    return true;
+  }
   FrameStatus s = plane_.handle(frame);
   if (s != FrameStatus::kNotMine) {
     arrived_ |= kPlane;

@@ -21,6 +21,8 @@ struct CommandCounters {
   std::uint32_t rpm_missing{0};
   std::uint32_t plane_rejected{0};   // frames refused by the receiver (CRC, counter, range)
   std::uint32_t rpm_rejected{0};
+  std::uint32_t plane_unheard{0};    // frames a bus-off servo never received (fault bus_off)
+  std::uint32_t rpm_unheard{0};
 };
 
 class ActuatorCommands {
@@ -32,6 +34,12 @@ class ActuatorCommands {
   static constexpr hal::CanFilter rpm_filter() noexcept { return RpmReceiver::filter(); }
 
   void begin_cycle() noexcept { arrived_ = 0; }
+  // A bus-off node receives nothing: its command frames still end the cycle's wait (the
+  // autopilot did send them) but are neither checked nor applied; the last command holds.
+  void set_deaf(bool plane, bool rpm) noexcept {
+    plane_deaf_ = plane;
+    rpm_deaf_ = rpm;
+  }
   // True if the frame was one of the two command frames (valid or not).
   bool handle(const hal::CanFrame& frame) noexcept;
   // Both command frames of this cycle arrived (a rejected frame counts: the autopilot did answer).
@@ -55,6 +63,8 @@ class ActuatorCommands {
   RpmReceiver rpm_{};
   Commands commands_;
   std::uint32_t arrived_{0};
+  bool plane_deaf_{false};
+  bool rpm_deaf_{false};
   CommandCounters counters_{};
 };
 

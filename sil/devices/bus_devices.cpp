@@ -25,6 +25,8 @@ double clip(std::string_view signal, double v) noexcept {
 BusDevices::BusDevices(const Scenario& scenario, DeviceSet devices)
     : devices_(devices),
       readings_(scenario),
+      faults_(scenario),
+      period_s_(1.0 / scenario.control_rate_hz),
       commands_(Commands{scenario.initial_plane_rad, scenario.initial_rpm}),
       mission_(scenario.mission, scenario.initial_state[state_index::z]),
       mission_every_(steps_per_period(scenario.control_rate_hz, 10.0)),
@@ -36,6 +38,25 @@ std::array<hal::CanFilter, BusDevices::kFilterCount> BusDevices::filters() noexc
           hal::CanFilter{kAutopilotHeartbeatId, hal::CanFrame::kStandardIdMask}};
 }
 
+void BusDevices::sample(const Simulation& sim) noexcept {
+  readings_.sample(sim);
+  faults_.update(sim.time_s());
+  values_.pressure = readings_.pressure();
+  values_.attitude = readings_.attitude();
+  values_.servo = readings_.servo();
+  values_.thruster = readings_.thruster();
+  values_.echo[0] = readings_.echo(0);
+  values_.echo[1] = readings_.echo(1);
+  faults_.apply(values_);
+  // A bus-off actuator does not hear its commands over this step: it holds the last one.
+  commands_.set_deaf(faults_.deaf(Device::kSternServo), faults_.deaf(Device::kThruster));
+}
+
+std::optional<hal::AutopilotMode> BusDevices::reported_mode() const noexcept {
+  if (!status_.has_value()) return std::nullopt;
+  return status_.latest().mode;
+}
+
 void BusDevices::send(const hal::CanFrame& f, hal::CanPort& port) noexcept {
   if (port.send(f) == hal::SendStatus::kSent) {
     ++counters_.frames_sent;
@@ -45,13 +66,17 @@ void BusDevices::send(const hal::CanFrame& f, hal::CanPort& port) noexcept {
 }
 
 template <typename Sender, typename Value>
-void BusDevices::encode_and_send(Sender& sender, const Value& v, hal::CanPort& port) noexcept {
-  hal::CanFrame f{};
-  if (sender.encode(v, f).ok()) {
-    send(f, port);
-  } else {
-    ++counters_.send_failures;  // cannot happen after the readings' saturation; counted anyway
+void BusDevices::device_frame(Device d, Sender& sender, const Value& v, hal::CanPort& port) noexcept {
+  if (faults_.frames_stopped(d)) {
+    faults_.count_suppressed_frame();
+    return;
   }
+  hal::CanFrame f{};
+  if (!sender.encode(v, f).ok()) {
+    ++counters_.send_failures;  // cannot happen after the readings' saturation; counted anyway
+    return;
+  }
+  if (faults_.corrupt(d, Sender::kMessage, f)) send(f, port);
 }
 
 void BusDevices::send_step_frames(std::int64_t step, double t_s, hal::CanPort& port) noexcept {
@@ -66,28 +91,40 @@ void BusDevices::send_periodic_frames(std::int64_t step, double t_s, hal::CanPor
     sp.depth_m = clip<can::kMissionSetpoint>("depth_setpoint", m.depth_m);
     sp.altitude_m = clip<can::kMissionSetpoint>("altitude_setpoint", m.altitude_m);
     sp.speed_m_s = clip<can::kMissionSetpoint>("speed_setpoint", m.speed_m_s);
-    encode_and_send(setpoint_, sp, port);
-    hal::MissionModeRequest mr{};
-    mr.mode = m.mode;
-    mr.pitch_rad = clip<can::kMissionMode>("pitch_setpoint", m.pitch_rad);
-    encode_and_send(mode_, mr, port);
+    device_frame(Device::kMission, setpoint_, sp, port);
+    // A silent mission computer makes no decision either: the request is asked for only when
+    // the frame goes out, so its stand-down logic sees the frames the autopilot saw.
+    if (!faults_.frames_stopped(Device::kMission)) {
+      hal::MissionModeRequest mr{};
+      mr.mode = mission_.request(reported_mode());
+      mr.pitch_rad = clip<can::kMissionMode>("pitch_setpoint", m.pitch_rad);
+      device_frame(Device::kMission, mode_, mr, port);
+    } else {
+      faults_.count_suppressed_frame();
+    }
   }
   if (step % heartbeat_every_ == 0) {
     for (unsigned i = 0; i < static_cast<unsigned>(Device::kCount); ++i) {
       const auto d = static_cast<Device>(i);
-      if (devices_.has(d)) send(drivers::heartbeat_frame(device_node(d), drivers::NmtState::kOperational), port);
+      if (!devices_.has(d)) continue;
+      if (faults_.heartbeat_stopped(d)) {
+        faults_.count_suppressed_heartbeat();
+      } else {
+        send(drivers::heartbeat_frame(device_node(d), drivers::NmtState::kOperational), port);
+      }
     }
   }
+  faults_.event_frames(t_s, period_s_, [&](const hal::CanFrame& f) { send(f, port); });
 }
 
 void BusDevices::send_sensor_frames(hal::CanPort& port) noexcept {
-  if (devices_.has(Device::kPressure)) encode_and_send(pressure_, readings_.pressure(), port);
-  if (devices_.has(Device::kAttitude)) encode_and_send(attitude_, readings_.attitude(), port);
+  if (devices_.has(Device::kPressure)) device_frame(Device::kPressure, pressure_, values_.pressure, port);
+  if (devices_.has(Device::kAttitude)) device_frame(Device::kAttitude, attitude_, values_.attitude, port);
   // The actuators always answer: they are the simulation's inputs (see emulated_devices.hpp).
-  encode_and_send(servo_, readings_.servo(), port);
-  encode_and_send(thruster_, readings_.thruster(), port);
-  if (devices_.has(Device::kEchoForward)) encode_and_send(echo_forward_, readings_.echo(0), port);
-  if (devices_.has(Device::kEchoAft)) encode_and_send(echo_aft_, readings_.echo(1), port);
+  device_frame(Device::kSternServo, servo_, values_.servo, port);
+  device_frame(Device::kThruster, thruster_, values_.thruster, port);
+  if (devices_.has(Device::kEchoForward)) device_frame(Device::kEchoForward, echo_forward_, values_.echo[0], port);
+  if (devices_.has(Device::kEchoAft)) device_frame(Device::kEchoAft, echo_aft_, values_.echo[1], port);
 }
 
 Incoming BusDevices::handle(const hal::CanFrame& frame) noexcept {

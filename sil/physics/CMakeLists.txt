@@ -3,6 +3,8 @@
 add_library(divepilot_sim_physics STATIC
   linear_vehicle.cpp
   current.cpp
+  fault_loader.cpp
+  actuator_faults.cpp
   linearise.cpp
   open_loop.cpp
   scenario_loader.cpp

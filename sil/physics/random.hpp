@@ -16,6 +16,9 @@ class Random {
  public:
   explicit Random(std::uint64_t seed) : engine_(seed) {}
 
+  // 64 raw bits (the engine's next output): bytes of junk frames, indices into a list.
+  std::uint64_t bits() noexcept { return engine_(); }
+
   // Uniform on [0, 1) from the top 53 bits.
   double uniform() noexcept { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "physics/current.hpp"
+#include "physics/fault_schedule.hpp"
 #include "physics/seabed.hpp"
 #include "physics/sensor_suite.hpp"
 #include "physics/stern_plane_servo.hpp"
@@ -19,6 +20,10 @@
 
 namespace divepilot::sil {
 
+// The mode a mission entry asks for. Without `mode` an entry with pitch_rad asks for pitch, one
+// with altitude_m and no depth_m for altitude, one with depth_m for depth; otherwise the mode stays.
+enum class MissionMode : std::uint8_t { depth, altitude, pitch, surface, abort };
+
 // A set point change at t_s; absent fields keep their previous value.
 struct MissionSetpoint {
   double t_s = 0.0;
@@ -27,6 +32,7 @@ struct MissionSetpoint {
   std::optional<double> pitch_rad;
   std::optional<double> speed_m_s;
   std::optional<double> rpm;
+  std::optional<MissionMode> mode;
 };
 
 struct Scenario {
@@ -54,6 +60,7 @@ struct Scenario {
   SensorSuiteConfig sensors;
 
   std::vector<MissionSetpoint> mission;
+  FaultSchedule faults;  // [[fault]] tables, in file order
 
   std::string autopilot_config;  // [autopilot] config, resolved; empty if the table is absent
   std::string autopilot_law;     // [autopilot] law; empty: the configuration's own

@@ -3,6 +3,7 @@
 #include <limits>
 #include <numbers>
 
+#include "physics/fault_loader.hpp"
 #include "physics/scenario.hpp"
 #include "physics/toml_reader.hpp"
 
@@ -281,11 +282,20 @@ Scenario load_scenario(const std::string& path, std::optional<std::uint64_t> see
       p.pitch_rad = opt("pitch_rad", -1.0, 1.0);
       p.speed_m_s = opt("speed_m_s", 0.0, 20.0);
       p.rpm = opt("rpm", -1e5, 1e5);
+      if (sp.has("mode")) {
+        const std::string mode = sp.choice("mode", {"depth", "altitude", "pitch", "surface", "abort"});
+        p.mode = mode == "depth"      ? MissionMode::depth
+                 : mode == "altitude" ? MissionMode::altitude
+                 : mode == "pitch"    ? MissionMode::pitch
+                 : mode == "surface"  ? MissionMode::surface
+                                      : MissionMode::abort;
+      }
       sp.finish();
       s.mission.push_back(p);
     }
     m->finish();
   }
+  s.faults = read_faults(root, s.duration_s, s.seed);
   // Which autopilot configuration (and optionally which law) the scenario is flown with. Read
   // by tools/sil and by divepilot-sim --bus memory; the simulator itself does not use it.
   if (auto a = root.optional_table("autopilot")) {

@@ -19,6 +19,7 @@ Simulation::Simulation(const Scenario& s)
     : vehicle_(make_vehicle(s.vehicle)),
       servo_(s.servo, s.initial_plane_rad),
       thruster_(s.thruster, s.initial_rpm),
+      actuator_faults_(s.faults),
       waves_(s.waves, wave_hull_of(s.vehicle)),
       wave_phasors_(waves_.make_phasors()),
       current_(s.current),
@@ -43,6 +44,7 @@ SensorTruth Simulation::sensor_truth() const noexcept {
 void Simulation::step(const Commands& cmd) noexcept {
   using namespace state_index;
   const double t0 = t_;
+  actuator_faults_.apply(t0, servo_, thruster_);
   current_.step(dt_);
   // Waves once per control step with a first-order hold: the encounter periods (> 1.3 s) are
   // long against 20 ms, so the hold error is ≲ (ω_e·dt)²/2 = 0.3 % at ω_e = 4 rad/s.

@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "physics/actuator_faults.hpp"
 #include "physics/current.hpp"
 #include "physics/scenario.hpp"
 #include "physics/sensor_suite.hpp"
@@ -33,6 +34,8 @@ class Simulation {
   [[nodiscard]] VehicleOutputs truth() const noexcept { return vehicle_->output(state_); }
   [[nodiscard]] double plane_rad() const noexcept { return servo_.angle_rad(); }
   [[nodiscard]] double rpm() const noexcept { return thruster_.rpm(); }
+  [[nodiscard]] const SternPlaneServo& servo() const noexcept { return servo_; }
+  [[nodiscard]] const Thruster& thruster() const noexcept { return thruster_; }
   [[nodiscard]] const SensorSuite& sensors() const noexcept { return sensors_; }
   [[nodiscard]] const Seabed& seabed() const noexcept { return seabed_; }
   [[nodiscard]] const WaveField& waves() const noexcept { return waves_; }
@@ -47,6 +50,7 @@ class Simulation {
   std::unique_ptr<VehicleModel> vehicle_;
   SternPlaneServo servo_;
   Thruster thruster_;
+  ActuatorFaults actuator_faults_;
   WaveField waves_;
   WavePhasors wave_phasors_;
   Current current_;

@@ -26,9 +26,18 @@ class SternPlaneServo {
   void step(double command_rad, double h) noexcept;
   [[nodiscard]] double angle_rad() const noexcept { return angle_; }
 
+  // Faults (physics/actuator_faults.hpp): a jammed servo does not move whatever the command; a
+  // slow one has its rate limit divided by `divisor` (>= 1; 1 is the healthy servo).
+  void set_jammed(bool jammed) noexcept { jammed_ = jammed; }
+  void set_rate_divisor(double divisor) noexcept { rate_divisor_ = divisor >= 1.0 ? divisor : 1.0; }
+  [[nodiscard]] bool jammed() const noexcept { return jammed_; }
+  [[nodiscard]] double rate_limit_rad_s() const noexcept { return c_.rate_limit_rad_s / rate_divisor_; }
+
  private:
   SternPlaneServoConfig c_;
   double angle_;
+  bool jammed_ = false;
+  double rate_divisor_ = 1.0;
 };
 
 }  // namespace divepilot::sil

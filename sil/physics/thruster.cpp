@@ -11,7 +11,7 @@ Thruster::Thruster(const ThrusterConfig& c, double initial_rpm) noexcept
 
 void Thruster::step(double command_rpm, double h) noexcept {
   const double cmd = std::isfinite(command_rpm) ? command_rpm : rpm_;
-  const double target = c_.gain * std::clamp(cmd, -c_.rpm_max, c_.rpm_max);
+  const double target = lost_ ? 0.0 : c_.gain * std::clamp(cmd, -c_.rpm_max, c_.rpm_max);
   rpm_ = c_.time_constant_s > 0.0 ? target + (rpm_ - target) * std::exp(-h / c_.time_constant_s) : target;
   rpm_ = std::clamp(rpm_, -c_.rpm_max, c_.rpm_max);
 }

@@ -20,9 +20,15 @@ class Thruster {
   [[nodiscard]] double rpm() const noexcept { return rpm_; }
   [[nodiscard]] double shaft_speed_rad_s() const noexcept;
 
+  // Fault (physics/actuator_faults.hpp): a lost motor makes no torque, so the shaft runs down
+  // through the same lag towards 0 whatever the command.
+  void set_lost(bool lost) noexcept { lost_ = lost; }
+  [[nodiscard]] bool lost() const noexcept { return lost_; }
+
  private:
   ThrusterConfig c_;
   double rpm_;
+  bool lost_ = false;
 };
 
 }  // namespace divepilot::sil
