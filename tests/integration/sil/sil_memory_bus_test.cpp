@@ -1,3 +1,4 @@
+#include <filesystem>
 #include <string>
 
 #include "run_command.hpp"
@@ -123,4 +124,54 @@ TEST(SimCommandLine, ACanInterfaceThatDoesNotExistExitsOneNamingIt) {
   const CommandResult r = sim("--scenario " + shell_quote(kScenario) + " --can nosuchcan7");
   LONGS_EQUAL(1, r.exit_status);
   CHECK_TEXT(r.err.find("nosuchcan7") != std::string::npos, r.err.c_str());
+}
+
+TEST_GROUP(SimFaults) {
+  std::string dir;
+  void setup() override { dir = make_temp_dir(); }
+  void teardown() override { remove_tree(dir); }
+};
+
+// Issue 7's campaign: divepilot-sim --check accepts every file of sil/scenarios/faults/ (what
+// tools/sil runs first).
+TEST(SimFaults, EveryCampaignScenarioPassesTheCheck) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(kSource + "/sil/scenarios/faults")) {
+    if (e.path().extension() != ".toml") continue;
+    const CommandResult r = sim("--scenario " + shell_quote(e.path().string()) + " --check");
+    LONGS_EQUAL_TEXT(0, r.exit_status, (e.path().string() + ": " + r.err).c_str());
+    CHECK(r.out.find("scenario valid") != std::string::npos);
+    ++n;
+  }
+  LONGS_EQUAL(19, n);
+}
+
+TEST(SimFaults, AFaultOnADeviceLeftToAnotherNodeIsRefused) {
+  const std::string f = kSource + "/sil/scenarios/faults/depth-dropout.toml";
+  const CommandResult r = sim("--scenario " + shell_quote(f) + " --bus memory --no-device pressure --duration 1");
+  LONGS_EQUAL(2, r.exit_status);
+  CHECK_TEXT(r.err.find("depth-dropout.toml:") != std::string::npos && r.err.find("sensor_dropout") != std::string::npos &&
+                 r.err.find("--no-device pressure") != std::string::npos,
+             r.err.c_str());
+}
+
+// A fault scenario flies on the memory bus (the dropout costs no wall time there), lists its
+// faults in sim.json, and repeats bit for bit.
+TEST(SimFaults, AFaultRunIsReproducibleAndListsItsFaults) {
+  const std::string f = kSource + "/sil/scenarios/faults/depth-nan.toml";
+  const std::string base = "--scenario " + shell_quote(f) + " --bus memory --duration 95 --quiet --out ";
+  LONGS_EQUAL(0, sim(base + shell_quote(dir + "/a")).exit_status);
+  LONGS_EQUAL(0, sim(base + shell_quote(dir + "/b")).exit_status);
+  CHECK(file_bytes(dir + "/a/firmware.csv") == file_bytes(dir + "/b/firmware.csv"));
+  CHECK(file_bytes(dir + "/a/truth.csv") == file_bytes(dir + "/b/truth.csv"));
+  const std::string json = file_bytes(dir + "/a/sim.json");
+  CHECK_TEXT(json.find("{\"kind\": \"nan_payload\", \"start_s\": 90.000000, \"end_s\": null, \"node\": \"pressure\", "
+                       "\"channel\": \"depth\"}") != std::string::npos,
+             json.c_str());
+  CHECK(json.find("\"fault_nan_frames\": 250,") != std::string::npos);  // 90 s to 95 s at 50 Hz
+  // The mission computer armed the autopilot, then asked for depth: the log starts ARMED.
+  const CsvTable fw = read_csv(dir + "/a/firmware.csv");
+  const std::size_t mode = fw.index("mode");
+  STRCMP_EQUAL("ARMED", fw.rows.front()[mode].c_str());
+  STRCMP_EQUAL("DEPTH", fw.rows[5][mode].c_str());  // cycle 5: the second MISSION_MODE frame
 }

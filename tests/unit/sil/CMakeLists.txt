@@ -7,6 +7,8 @@ divepilot_add_cpputest(test_sil_physics
     linearise_test.cpp
     actuators_test.cpp
     scenario_loader_test.cpp
+    fault_loader_test.cpp
+    actuator_faults_test.cpp
     linear_vehicle_test.cpp
     sensors_test.cpp
     seabed_test.cpp
@@ -27,6 +29,7 @@ divepilot_add_cpputest(test_sil_devices
     device_emulator_test.cpp
     device_readings_test.cpp
     mission_player_test.cpp
+    bus_faults_test.cpp
     emulator_allocation_test.cpp
     realtime_emulator_test.cpp
   LIBRARIES divepilot_sim_devices divepilot_hal_memory divepilot_hal_posix

@@ -175,7 +175,9 @@ TEST(MissionComputerEmulator, PlaysTheScenarioSetpointsAtTenHertz) {
   }
   DOUBLES_EQUAL(1.5, b.ap.mission.setpoints().speed_m_s, 1e-9);
   CHECK(b.ap.mission.has_mode_request());
-  CHECK(b.ap.mission.mode_request().mode == hal::ModeRequestCode::kDepth);
+  // This scripted autopilot never sends AUTOPILOT_STATUS: the mission computer keeps asking to arm
+  // (bus_faults_test.cpp has the whole arming exchange).
+  CHECK(b.ap.mission.mode_request().mode == hal::ModeRequestCode::kArm);
   LONGS_EQUAL(60, b.ap.mission.mode_statistics().valid);
   LONGS_EQUAL(0, b.ap.mission.setpoint_statistics().rejected());  // alive counter + CRC right
 }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include "devices/bus_devices.hpp"
 #include "devices/lockstep_emulator.hpp"
@@ -25,7 +26,10 @@ inline constexpr const char* kClosedLoopScenario = "scenarios/remus100-5-to-15m.
 struct EmulatorBench {
   explicit EmulatorBench(const std::string& scenario_rel = kClosedLoopScenario,
                          devices::DeviceSet set = devices::DeviceSet::all())
-      : scenario(load_scenario(sil_path(scenario_rel))),
+      : EmulatorBench(load_scenario(sil_path(scenario_rel)), set) {}
+  // A scenario built by the test (e.g. the closed-loop one with faults added).
+  explicit EmulatorBench(Scenario s, devices::DeviceSet set = devices::DeviceSet::all())
+      : scenario(std::move(s)),
         sim(scenario),
         sim_filters(devices::BusDevices::filters()),
         sim_port(bus, wall, sim_filters),

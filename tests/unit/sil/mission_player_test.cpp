@@ -1,3 +1,4 @@
+#include <optional>
 #include <vector>
 
 #include "devices/emulated_devices.hpp"
@@ -56,4 +57,84 @@ TEST(EmulatedDevices, NamesRoundTrip) {
   s.remove(Device::kPressure);
   CHECK_FALSE(s.has(Device::kPressure));
   CHECK(s.has(Device::kAttitude));
+}
+
+TEST_GROUP(MissionComputerArming){};
+
+using hal::AutopilotMode;
+using hal::ModeRequestCode;
+
+// BOOT / IDLE / nothing heard yet: ARM. ARMED or flying: the leg's mode, as the legs change.
+TEST(MissionComputerArming, ArmsFirstThenAsksForTheLegsMode) {
+  std::vector<MissionSetpoint> m(3);
+  m[0].t_s = 0.0;
+  m[0].depth_m = 10.0;
+  m[1].t_s = 10.0;
+  m[1].altitude_m = 8.0;  // an altitude and no depth: altitude mode
+  m[2].t_s = 20.0;
+  m[2].pitch_rad = 0.1;
+  MissionPlayer p(m, 2.0);
+  p.at(0.0);
+  CHECK(p.request(std::nullopt) == ModeRequestCode::kArm);
+  CHECK(p.request(AutopilotMode::kBoot) == ModeRequestCode::kArm);
+  CHECK(p.request(AutopilotMode::kIdle) == ModeRequestCode::kArm);
+  CHECK(p.request(AutopilotMode::kArmed) == ModeRequestCode::kDepth);
+  CHECK(p.request(AutopilotMode::kDepth) == ModeRequestCode::kDepth);
+  p.at(10.0);
+  CHECK(p.request(AutopilotMode::kDepth) == ModeRequestCode::kAltitude);
+  CHECK(p.request(AutopilotMode::kAltitude) == ModeRequestCode::kAltitude);
+  p.at(20.0);
+  CHECK(p.request(AutopilotMode::kAltitude) == ModeRequestCode::kPitch);
+  CHECK_FALSE(p.stood_down());
+}
+
+// The autopilot aborted on its own: the mission computer sends kNone from then on, even when the
+// autopilot later reports IDLE (it never re-arms) or a new leg starts.
+TEST(MissionComputerArming, RespectsAnAbortItDidNotAskForForTheRestOfTheRun) {
+  std::vector<MissionSetpoint> m(2);
+  m[0].t_s = 0.0;
+  m[0].depth_m = 10.0;
+  m[1].t_s = 50.0;
+  m[1].depth_m = 20.0;
+  MissionPlayer p(m, 2.0);
+  p.at(0.0);
+  CHECK(p.request(AutopilotMode::kArmed) == ModeRequestCode::kDepth);
+  CHECK(p.request(AutopilotMode::kAbort) == ModeRequestCode::kNone);
+  CHECK(p.stood_down());
+  CHECK(p.request(AutopilotMode::kIdle) == ModeRequestCode::kNone);
+  p.at(50.0);
+  CHECK(p.request(AutopilotMode::kArmed) == ModeRequestCode::kNone);
+  // Same for a SURFACE it did not ask for (e.g. the mission-silence failsafe).
+  MissionPlayer q(m, 2.0);
+  q.at(0.0);
+  CHECK(q.request(AutopilotMode::kDepth) == ModeRequestCode::kDepth);
+  CHECK(q.request(AutopilotMode::kSurface) == ModeRequestCode::kNone);
+  CHECK(q.stood_down());
+}
+
+// Its own surface / abort legs are asked for whatever the state, and its own SURFACE is no
+// reason to stand down: the next leg is asked for.
+TEST(MissionComputerArming, ItsOwnSurfaceAndAbortLegsAreNotATakeOver) {
+  std::vector<MissionSetpoint> m(4);
+  m[0].t_s = 0.0;
+  m[0].depth_m = 10.0;
+  m[1].t_s = 10.0;
+  m[1].mode = MissionMode::surface;
+  m[2].t_s = 20.0;
+  m[2].depth_m = 5.0;
+  m[3].t_s = 30.0;
+  m[3].mode = MissionMode::abort;
+  MissionPlayer p(m, 2.0);
+  p.at(0.0);
+  CHECK(p.request(AutopilotMode::kArmed) == ModeRequestCode::kDepth);
+  p.at(10.0);
+  CHECK(p.request(AutopilotMode::kDepth) == ModeRequestCode::kSurface);
+  CHECK(p.request(AutopilotMode::kSurface) == ModeRequestCode::kSurface);
+  p.at(20.0);
+  CHECK(p.request(AutopilotMode::kSurface) == ModeRequestCode::kDepth);
+  CHECK(p.request(AutopilotMode::kDepth) == ModeRequestCode::kDepth);
+  p.at(30.0);
+  CHECK(p.request(AutopilotMode::kIdle) == ModeRequestCode::kAbort);
+  CHECK(p.request(AutopilotMode::kAbort) == ModeRequestCode::kAbort);
+  CHECK_FALSE(p.stood_down());
 }
