@@ -24,8 +24,9 @@ int main(int argc, char** argv) {
   CLI::App cli{
       "divepilot-sim: simulated AUV (vehicle, actuators, environment, sensors) driven by a scenario file, answering\n"
       "on the CAN bus as every device node: pressure sensor, attitude sensor, stern-plane servo, thruster, both echo\n"
-      "sounders and the mission computer (which plays the scenario's [mission] set points at 10 Hz and asks for\n"
-      "depth mode), with 1 Hz heartbeats from each. Start it first, then `divepilot --lockstep` on the same bus.\n"
+      "sounders and the mission computer (which plays the scenario's [mission] set points at 10 Hz, arms the\n"
+      "autopilot, then asks for each leg's mode), with 1 Hz heartbeats from each. The scenario's [[fault]] tables\n"
+      "inject faults (sil/scenarios/faults/README.md). Start it first, then `divepilot --lockstep` on the same bus.\n"
       "Lockstep (default): each SYNC is answered with the sensor frames for t_k, that cycle's commands are awaited\n"
       "(--command-wait; a missing one holds the last command and is counted), then the simulation integrates to\n"
       "t_k+1. Real time (--realtime): the simulation integrates on the wall clock and SYNC only triggers the sensor\n"
