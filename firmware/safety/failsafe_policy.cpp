@@ -66,10 +66,10 @@ FailsafeActions decide(const PolicyInput& in, const FailsafeConfig& config) noex
   } else if (has(in.active, FaultId::servo_jammed)) {
     a.thrust = AbortThrust::jammed;
   }
-  // Without the gyro the law still has the depth-only observer's pitch; only with the depth gone
-  // too is there nothing to close a loop on.
-  if ((in.active & info(FailsafeRule::attitude_lost).faults) != 0U &&
-      (in.active & info(FailsafeRule::depth_lost).faults) != 0U) {
+  // Without the gyro the law still has the depth-only observer's pitch (unless the configuration
+  // distrusts it); only with the depth gone too is there nothing to close a loop on.
+  const bool gyro_lost = (in.active & info(FailsafeRule::attitude_lost).faults) != 0U;
+  if (gyro_lost && (config.fixed_plane_without_gyro || (in.active & info(FailsafeRule::depth_lost).faults) != 0U)) {
     a.plane = AbortPlane::fixed;
   }
 

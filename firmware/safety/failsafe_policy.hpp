@@ -93,6 +93,10 @@ struct FailsafeConfig {
   // A leg in flight when the mission computer falls silent is finished this long after the
   // mission_silent fault is raised (which itself takes safety.mission_silent_s of silence).
   double mission_silent_continue_s{60.0};
+  // ABORT without the gyro: the law at the rise pitch on the depth-only observer (false), or the
+  // fixed nose-up plane (true) for a vehicle whose observer cannot be trusted in closed loop (the
+  // REMUS configs: the reduced pitch model ignores heave, and SMC on its estimate diverges there).
+  bool fixed_plane_without_gyro{false};
 
   [[nodiscard]] constexpr Reaction of(FailsafeRule r) const noexcept {
     return reaction[static_cast<std::size_t>(r)];

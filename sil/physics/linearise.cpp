@@ -127,6 +127,7 @@ Linearisation linearise(const Remus100Vehicle& vehicle, double speed_m_s) {
   auto level_point = [&](double th) {
     StateVector s = StateVector::Zero();
     s[u] = speed_m_s;
+    s[z] = 100.0;  // deep: the free surface (free_surface.hpp) is no part of a design model
     s[theta] = th;
     s[w] = speed_m_s * std::tan(th);  // ż = 0
     return s;

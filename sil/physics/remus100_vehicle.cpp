@@ -3,6 +3,8 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "physics/free_surface.hpp"
+
 namespace divepilot::sil {
 
 Remus100Vehicle::Remus100Vehicle(const Remus100Parameters& p) : p_(p) {
@@ -31,7 +33,7 @@ GeneralisedForces Remus100Vehicle::forces(const StateVector& s, const ActuatorOu
   const double wr = w - (env.water_x_m_s * sn + env.water_z_m_s * c);
   const double m = p_.mass_kg;
   const double W = p_.weight_N;
-  const double B = p_.buoyancy_N;
+  const double B = p_.buoyancy_N * submerged_fraction(s[state_index::z], p_.diameter_m);
   const double d = act.plane_rad;
   const double n = act.shaft_speed_rad_s;
 

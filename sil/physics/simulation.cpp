@@ -1,7 +1,9 @@
 #include "physics/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "physics/free_surface.hpp"
 #include "physics/rk4.hpp"
 
 namespace divepilot::sil {
@@ -22,6 +24,7 @@ Simulation::Simulation(const Scenario& s)
       actuator_faults_(s.faults),
       waves_(s.waves, wave_hull_of(s.vehicle)),
       wave_phasors_(waves_.make_phasors()),
+      hull_diameter_m_(s.vehicle.kind == "remus100" ? s.vehicle.remus100.diameter_m : 0.0),
       current_(s.current),
       seabed_(s.seabed),
       sensors_(s.sensors),
@@ -51,7 +54,18 @@ void Simulation::step(const Commands& cmd) noexcept {
   if (waves_.active()) {
     const VehicleOutputs o = vehicle_->output(state_);
     const double xr = state_[u] * std::cos(state_[theta]) + state_[w] * std::sin(state_[theta]);
-    wave_ = waves_.loads(wave_phasors_, t0, state_[x], state_[z], state_[theta], xr, o.depth_rate_m_s);
+    // Linear wave kinematics hold below the surface only (e^{−kz} grows above it); a hull breaking
+    // the surface feels the loads in proportion to what is still submerged (free_surface.hpp).
+    wave_ = waves_.loads(wave_phasors_, t0, state_[x], std::max(state_[z], 0.0), state_[theta], xr, o.depth_rate_m_s);
+    const double f = submerged_fraction(state_[z], hull_diameter_m_);
+    if (f < 1.0) {
+      for (EnvironmentLoads* l : {&wave_.value, &wave_.rate}) {
+        l->heave_force_N *= f;
+        l->pitch_moment_Nm *= f;
+        l->water_x_m_s *= f;
+        l->water_z_m_s *= f;
+      }
+    }
   }
   const double h = dt_ / substeps_;
   for (int k = 0; k < substeps_; ++k) {

@@ -53,6 +53,7 @@ class Simulation {
   ActuatorFaults actuator_faults_;
   WaveField waves_;
   WavePhasors wave_phasors_;
+  double hull_diameter_m_;  // 0: no free surface (the linear model)
   Current current_;
   Seabed seabed_;
   SensorSuite sensors_;

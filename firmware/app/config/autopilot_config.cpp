@@ -285,6 +285,8 @@ void read_abort_and_surface(Reader& r, AutopilotConfig& c) {
     r.fail("abort.fallback_plane_deg", "beyond smc.plane_limit_rad (" + std::to_string(limit_deg) + " deg)",
            "0.1 .. smc.plane_limit_rad in deg");
   }
+  r.choice("abort.plane_without_gyro", c.failsafe.fixed_plane_without_gyro,
+           std::array<std::pair<const char*, bool>, 2>{{{"observer", false}, {"fixed", true}}});
   r.number("surface.depth_m", c.surface.depth_m, 0.01, 100.0, "0.01 .. 100 m");
   r.number("surface.hold_s", c.surface.hold_s, 0.0, 3600.0, "0 .. 3600 s");
   r.boolean("surface.then_idle", c.surface.then_idle);

@@ -143,7 +143,7 @@ TEST(SimFaults, EveryCampaignScenarioPassesTheCheck) {
     CHECK(r.out.find("scenario valid") != std::string::npos);
     ++n;
   }
-  LONGS_EQUAL(19, n);
+  LONGS_EQUAL(20, n);
 }
 
 TEST(SimFaults, AFaultOnADeviceLeftToAnotherNodeIsRefused) {
@@ -169,9 +169,11 @@ TEST(SimFaults, AFaultRunIsReproducibleAndListsItsFaults) {
                        "\"channel\": \"depth\"}") != std::string::npos,
              json.c_str());
   CHECK(json.find("\"fault_nan_frames\": 250,") != std::string::npos);  // 90 s to 95 s at 50 Hz
-  // The mission computer armed the autopilot, then asked for depth: the log starts ARMED.
+  // BOOT ends disarmed (start.mode idle); the mission computer's first MISSION_MODE (cycle 0)
+  // arms, its second (cycle 5) asks for depth.
   const CsvTable fw = read_csv(dir + "/a/firmware.csv");
   const std::size_t mode = fw.index("mode");
-  STRCMP_EQUAL("ARMED", fw.rows.front()[mode].c_str());
-  STRCMP_EQUAL("DEPTH", fw.rows[5][mode].c_str());  // cycle 5: the second MISSION_MODE frame
+  STRCMP_EQUAL("IDLE", fw.rows.front()[mode].c_str());
+  STRCMP_EQUAL("ARMED", fw.rows[1][mode].c_str());
+  STRCMP_EQUAL("DEPTH", fw.rows[5][mode].c_str());
 }

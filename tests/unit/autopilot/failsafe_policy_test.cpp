@@ -57,6 +57,17 @@ TEST(FailsafePolicy, GyroAndDepthBothLostFixTheAbortPlane) {
   CHECK(a.abort && a.plane == AbortPlane::fixed);
 }
 
+// abort.plane_without_gyro = "fixed": the gyro alone lost fixes the plane, the depth alone does not.
+TEST(FailsafePolicy, AConfigurationThatDistrustsItsObserverFixesThePlaneWithoutTheGyro) {
+  FailsafeConfig c;
+  c.set(FailsafeRule::attitude_lost, Reaction::abort);
+  c.fixed_plane_without_gyro = true;
+  const auto gyro = decide(in(Mode::depth, bit(FaultId::attitude_stale)), c);
+  CHECK(gyro.abort && gyro.plane == AbortPlane::fixed);
+  const auto depth = decide(in(Mode::depth, bit(FaultId::depth_stale)), c);
+  CHECK(depth.abort && depth.plane == AbortPlane::pitch_law);
+}
+
 TEST(FailsafePolicy, DepthLostOrImplausibleAborts) {
   for (FaultId f : {FaultId::depth_stale, FaultId::depth_frame_errors, FaultId::depth_out_of_range,
                     FaultId::depth_jump, FaultId::depth_stuck, FaultId::pressure_node_silent}) {

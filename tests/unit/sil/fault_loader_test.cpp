@@ -174,12 +174,13 @@ TEST(FaultLoader, EveryFaultCampaignFileLoads) {
     ++files;
     const std::string stem = entry.path().stem().string();
     CHECK_TEXT(s.faults.size() >= 1 || stem.rfind("max-depth", 0) == 0 || stem == "min-altitude", path.c_str());
-    CHECK_TEXT(s.autopilot_config == std::filesystem::path(sil_path("scenarios/remus100-default.autopilot.toml"))
-                                         .lexically_normal()
-                                         .string(),
-               path.c_str());
-    CHECK_TEXT(s.duration_s >= 90.0 && s.duration_s <= 180.0, path.c_str());
+    // The REMUS campaign flies the default configuration; the gyro loss on seed 1's linear
+    // vehicle (where the depth-only observer holds, unlike on REMUS) flies that paper's Fig. 3.
+    const bool linear = stem == "gyro-dropout-linear";
+    const char* config = linear ? "scenarios/cristi1990-fig3.autopilot.toml" : "scenarios/remus100-default.autopilot.toml";
+    CHECK_TEXT(s.autopilot_config == std::filesystem::path(sil_path(config)).lexically_normal().string(), path.c_str());
+    CHECK_TEXT(s.duration_s >= 90.0 && s.duration_s <= (linear ? 260.0 : 180.0), path.c_str());
     for (const FaultSpec& f : s.faults) CHECK_TEXT(f.start_s >= 60.0, path.c_str());  // after the first leg settled
   }
-  LONGS_EQUAL(19, files);
+  LONGS_EQUAL(20, files);
 }

@@ -79,6 +79,9 @@ TEST(Linearise, SmallPlaneStepResponseMatchesTheJacobianWithinTwoPercentOverTwoS
   const LinearVehicle lv(lin.model);
   StateVector a = StateVector::Zero(), b = StateVector::Zero();
   a[state_index::u] = b[state_index::u] = U;
+  // Deep, as the linearisation assumes (free_surface.hpp); z is compared as the change from there.
+  constexpr double kDepth = 50.0;
+  a[state_index::z] = kDepth;
   ActuatorOutputs act;
   act.shaft_speed_rad_s = n;
   act.plane_rad = 0.01 * 3.141592653589793 / 180.0;
@@ -90,8 +93,9 @@ TEST(Linearise, SmallPlaneStepResponseMatchesTheJacobianWithinTwoPercentOverTwoS
     rk4_step(a, k * h, h, [&](double, const StateVector& x) { return nl.derivative(x, act, calm); });
     rk4_step(b, k * h, h, [&](double, const StateVector& x) { return lv.derivative(x, act, calm); });
     for (int i = 0; i < 4; ++i) {
+      const double an = a[idx[i]] - (idx[i] == state_index::z ? kDepth : 0.0);
       peak[i] = std::max(peak[i], std::abs(b[idx[i]]));
-      err[i] = std::max(err[i], std::abs(a[idx[i]] - b[idx[i]]));
+      err[i] = std::max(err[i], std::abs(an - b[idx[i]]));
     }
   }
   for (int i = 0; i < 4; ++i) {
