@@ -74,7 +74,11 @@ void FlightCycle::drain_between_cycles() noexcept {
 void FlightCycle::collect() noexcept {
   const Nanoseconds deadline = timing_.lockstep ? clock_.now() + timing_.lockstep_wait : slot_ + timing_.collect_window;
   hal::CanFrame f{};
-  while (!dev_.cycle_complete() && port_.receive(f, deadline) == hal::ReceiveStatus::kFrame) {
+  // In lockstep the simulator's marker says a device that has not answered will not (a dropout
+  // or a silent node); without it such a cycle would wait out lockstep_wait.
+  const std::uint8_t sync = dev_.sync.last();
+  while (!dev_.cycle_complete() && !(timing_.lockstep && dev_.marker_closes(sync)) &&
+         port_.receive(f, deadline) == hal::ReceiveStatus::kFrame) {
     (void)dev_.handle(f);
   }
   // Set points and mode requests are not per-cycle answers, so they do not end the collection;

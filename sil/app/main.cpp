@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
   cli.add_option("--start-wait", o.start_wait_s, "wall seconds to wait for the autopilot's first SYNC")
       ->check(CLI::Range(0.001, 3600.0))
       ->capture_default_str();
-  cli.add_flag("--quiet", o.quiet, "no progress line and no summary (errors still go to stderr)");
+  cli.add_flag("--quiet", o.quiet, "no progress line, summary or autopilot event lines (errors still go to stderr)");
   cli.add_flag("--open-loop", open_loop,
                "no bus, no autopilot: fly with fixed commands (--plane, --rpm) and write open_loop.csv to --out");
   sil_app::add_open_loop_options(cli, open_loop_options);

@@ -12,6 +12,7 @@
 #include "app/core_config.hpp"
 #include "app/csv_log.hpp"
 #include "app/cycle_record.hpp"
+#include "app/event_log.hpp"
 #include "app/flight_cycle.hpp"
 #include "autopilot/autopilot.hpp"
 #include "devices/bus_devices.hpp"
@@ -48,10 +49,15 @@ class FirmwareLog {
     return true;
   }
   [[nodiscard]] divepilot::app::LogRing* ring() noexcept { return ring_.get(); }
+  // The mode, fault and rejection lines divepilot's logging thread prints (unless --quiet).
+  void print_events(bool on) noexcept { events_ = on; }
   void drain() noexcept {
     if (!ring_) return;
     divepilot::app::CycleRecord r;
-    while (ring_->pop(r)) divepilot::app::write_csv_row(file_, r);
+    while (ring_->pop(r)) {
+      divepilot::app::write_csv_row(file_, r);
+      if (events_) divepilot::app::write_event_lines(stderr, r);
+    }
   }
   bool close() {
     drain();
@@ -65,6 +71,7 @@ class FirmwareLog {
  private:
   std::FILE* file_{nullptr};
   std::unique_ptr<divepilot::app::LogRing> ring_;
+  bool events_{false};
 };
 
 }  // namespace
@@ -116,6 +123,7 @@ int run_memory_mode(const SimOptions& o) {
 
   RunDirectory dir;
   FirmwareLog firmware_log;
+  firmware_log.print_events(!o.quiet);
   std::string error;
   if (!o.out_dir.empty() && (!dir.open(o.out_dir, error) || !firmware_log.open(o.out_dir, error))) {
     std::fprintf(stderr, "divepilot-sim: %s\n", error.c_str());

@@ -1,5 +1,7 @@
 #include "devices/lockstep_emulator.hpp"
 
+#include "divepilot/hal/drivers/lockstep_marker.hpp"
+
 namespace divepilot::sil::devices {
 
 const char* to_string(SyncWait w) noexcept {
@@ -39,6 +41,9 @@ SyncWait LockstepEmulator::answer_sync(hal::Nanoseconds wait) noexcept {
   pending_sync_ = false;
   devices_.commands().begin_cycle();
   devices_.send_step_frames(counters_.cycles, sim_.time_s(), port_);
+  // Everything for this SYNC is out: a device the scenario silenced will not answer, and the
+  // autopilot need not wait for it (hal/drivers/lockstep_marker.hpp).
+  if (const auto sync = devices_.last_sync()) (void)port_.send(hal::drivers::lockstep_marker(*sync));
   return SyncWait::kAnswered;
 }
 

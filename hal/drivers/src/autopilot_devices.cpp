@@ -30,6 +30,10 @@ FrameStatus AutopilotDevices::handle(const CanFrame& frame) noexcept {
   }
   if ((s = mission.handle(frame)) != FrameStatus::kNotMine) return s;
   if ((s = nodes.handle(frame)) != FrameStatus::kNotMine) return s;
+  if (const auto closes = lockstep_marker_counter(frame)) {
+    marker_ = closes;
+    return FrameStatus::kValid;
+  }
   ++unknown_frames_;
   return FrameStatus::kNotMine;
 }

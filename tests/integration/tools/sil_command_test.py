@@ -7,6 +7,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__)))))
@@ -113,6 +114,25 @@ class SilCommand(unittest.TestCase):
         self.assertEqual(statuses["divepilot"], 5)
         self.assertNotEqual(statuses["divepilot-sim"], 0)  # stopped, not completed
         self.assertTrue(os.path.exists(os.path.join(out, "run.json")))  # logs kept
+
+    def test_a_silenced_sensor_aborts_without_stalling_the_lockstep(self):
+        # The pressure sensor stops at 90 s: ten simulated seconds (500 cycles) with a device that
+        # never answers. Over CAN, without the simulator's lockstep marker, divepilot would wait
+        # app.lockstep_wait_s (2 s) each cycle, 1000 s in all; with it the run takes seconds.
+        out = os.path.join(tempfile.mkdtemp(), "run")
+        t0 = time.monotonic()
+        r = sil(os.path.join(ROOT, "sil", "scenarios", "faults", "depth-dropout.toml"), "--duration", "100",
+                "--bus", BUS, "--out", out, "--no-plot")
+        wall = time.monotonic() - t0
+        self.assertEqual(r.returncode, 0, r.stderr[-3000:])
+        self.assertLess(wall, 200.0)
+        with open(os.path.join(out, "metrics.json")) as f:
+            m = json.load(f)
+        aborts = [c for c in m["mode_changes"] if c["to"] == "ABORT"]
+        self.assertEqual(len(aborts), 1, m["mode_changes"])
+        self.assertEqual(aborts[0]["cause_fault"], "depth_stale")
+        # The last frame answered SYNC 4499 (89.98 s); stale after 0.2 s, raised one cycle later.
+        self.assertAlmostEqual(aborts[0]["t_s"], 90.22, places=6)
 
     def test_list_names_the_shipped_scenarios_and_laws(self):
         r = sil("--list")

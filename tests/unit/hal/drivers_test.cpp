@@ -280,11 +280,12 @@ TEST(AutopilotDevices, CycleCompletesWhenEverySensorAndActuatorAnswered) {
 TEST(AutopilotDevices, FiltersAreExactlyTheConsumedIds) {
   const auto filters = AutopilotDevices::filters();
   // Six device frames, two mission frames, then the heartbeats (0x700 + id) and EMCYs (0x080 + id)
-  // of the seven watched nodes (0x10, 0x11, 0x20, 0x21, 0x30, 0x31, 0x40).
+  // of the seven watched nodes (0x10, 0x11, 0x20, 0x21, 0x30, 0x31, 0x40), and the SIL harness's
+  // lockstep marker 0x7F0.
   const std::uint32_t expected[] = {0x190, 0x191, 0x1A0, 0x1A1, 0x1B0, 0x1B1, 0x201, 0x301,
                                     0x710, 0x711, 0x720, 0x721, 0x730, 0x731, 0x740,
-                                    0x090, 0x091, 0x0A0, 0x0A1, 0x0B0, 0x0B1, 0x0C0};
-  UNSIGNED_LONGS_EQUAL(22, filters.size());
+                                    0x090, 0x091, 0x0A0, 0x0A1, 0x0B0, 0x0B1, 0x0C0, 0x7F0};
+  UNSIGNED_LONGS_EQUAL(23, filters.size());
   UNSIGNED_LONGS_EQUAL(sizeof expected / sizeof expected[0], filters.size());
   for (std::size_t i = 0; i < filters.size(); ++i) {
     UNSIGNED_LONGS_EQUAL(expected[i], filters[i].id);

@@ -2,10 +2,12 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include "divepilot/hal/can_frame.hpp"
 #include "divepilot/hal/drivers/attitude_sensor.hpp"
 #include "divepilot/hal/drivers/echo_sounder.hpp"
+#include "divepilot/hal/drivers/lockstep_marker.hpp"
 #include "divepilot/hal/drivers/autopilot_reports.hpp"
 #include "divepilot/hal/drivers/mission_link.hpp"
 #include "divepilot/hal/drivers/node_monitor.hpp"
@@ -29,7 +31,8 @@ class AutopilotDevices {
   enum class Device : std::uint8_t { kPressure, kAttitude, kSternServo, kThruster, kEchoForward, kEchoAft, kCount };
   static constexpr std::uint32_t kAllDevices = (1U << static_cast<unsigned>(Device::kCount)) - 1U;
   static constexpr std::size_t kDeviceFilterCount = 8;
-  static constexpr std::size_t kFilterCount = kDeviceFilterCount + NodeMonitor::kFilterCount;  // 22
+  // + the SIL harness's lockstep marker (lockstep_marker.hpp)
+  static constexpr std::size_t kFilterCount = kDeviceFilterCount + NodeMonitor::kFilterCount + 1;  // 23
 
   [[nodiscard]] static constexpr std::array<CanFilter, kFilterCount> filters() noexcept {
     const std::array<CanFilter, kDeviceFilterCount> devices{
@@ -45,10 +48,14 @@ class AutopilotDevices {
     std::array<CanFilter, kFilterCount> all{};
     for (std::size_t i = 0; i < devices.size(); ++i) all[i] = devices[i];
     for (std::size_t i = 0; i < nmt.size(); ++i) all[devices.size() + i] = nmt[i];
+    all[kFilterCount - 1] = CanFilter{kLockstepMarkerId, CanFrame::kStandardIdMask};
     return all;
   }
 
-  void begin_cycle() noexcept { arrived_ = 0; }
+  void begin_cycle() noexcept {
+    arrived_ = 0;
+    marker_ = std::nullopt;
+  }
 
   // A rejected frame still counts as arrived (the device answered; the reading stays old and the
   // driver's counters say why), so a bad frame does not make the cycle wait for the deadline.
@@ -57,6 +64,8 @@ class AutopilotDevices {
   FrameStatus handle(const CanFrame& frame) noexcept;
 
   [[nodiscard]] bool cycle_complete() const noexcept { return arrived_ == kAllDevices; }
+  /// The SIL harness said it sent everything for the SYNC with this counter (lockstep only).
+  [[nodiscard]] bool marker_closes(std::uint8_t sync_counter) const noexcept { return marker_ == sync_counter; }
   [[nodiscard]] std::uint32_t missing_this_cycle() const noexcept { return kAllDevices & ~arrived_; }
   [[nodiscard]] std::uint32_t unknown_frames() const noexcept { return unknown_frames_; }
 
@@ -76,6 +85,7 @@ class AutopilotDevices {
   void mark(Device d) noexcept { arrived_ |= 1U << static_cast<unsigned>(d); }
 
   std::uint32_t arrived_{0};
+  std::optional<std::uint8_t> marker_{};
   std::uint32_t unknown_frames_{0};
 };
 

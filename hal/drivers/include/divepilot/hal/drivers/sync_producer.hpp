@@ -20,12 +20,16 @@ class SyncProducer {
     f.id = can::kSync.cob_id();
     f.dlc = can::kSync.dlc;
     f.data[0] = counter_;
+    last_ = counter_;
     counter_ = counter_ >= kLast ? kFirst : static_cast<std::uint8_t>(counter_ + 1U);
     return f;
   }
+  /// The counter of the last SYNC produced (0 before the first).
+  [[nodiscard]] std::uint8_t last() const noexcept { return last_; }
 
  private:
   std::uint8_t counter_{kFirst};
+  std::uint8_t last_{0};
 };
 
 // Device side: the counter of a SYNC frame, or nothing if the frame is not a well-formed SYNC.
