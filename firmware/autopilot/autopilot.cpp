@@ -104,8 +104,9 @@ double Autopilot::law_step(const model::StateVector& error, double q_measured, b
 double Autopilot::clip_depth(double target_m, bool& clipped) const noexcept {
   const EnvelopeConfig& env = config_.envelope;
   double t = target_m;
-  if (t > env.max_depth_m || t < env.min_depth_m) {
-    t = core::clamp(t, env.min_depth_m, env.max_depth_m);
+  const double deepest = env.max_depth_m - env.setpoint_margin_m;
+  if (t > deepest || t < env.min_depth_m) {
+    t = core::clamp(t, env.min_depth_m, deepest);
     clipped = true;
   }
   // The seabed beats the minimum depth: the ceiling may be shallower than min_depth_m.

@@ -47,6 +47,9 @@ struct EnvelopeConfig {
   double max_depth_m{100.0};         // depth set points beyond are clipped (and flagged); the
                                      // max_depth fault (now or predicted) aborts
   double min_depth_m{0.0};           // mission set points shallower are clipped (SURFACE/ABORT are not)
+  // Set points are clipped this far above max_depth_m, so a vehicle holding the deepest allowed
+  // set point (with its overshoot, waves and sensor noise) does not trip its own max-depth abort.
+  double setpoint_margin_m{2.0};
   double max_pitch_rad{0.5235987755982988};  // 30 deg: pitch set points are limited to +-this
   double min_altitude_m{3.0};        // over the seabed while an echo sounder has lock; <= 0: off
   double min_altitude_margin_m{0.5}; // the depth target stays above z + altitude - min_altitude - margin

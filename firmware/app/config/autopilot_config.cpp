@@ -501,6 +501,12 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
   r.number("water.gravity_m_s2", c.water.gravity_m_s2, 9.7, 9.9, "9.7 .. 9.9 m/s^2");
   r.number("envelope.max_depth_m", c.envelope.max_depth_m, 0.0, 11000.0, "0 .. 11000 m");
   r.number("envelope.min_depth_m", c.envelope.min_depth_m, 0.0, 11000.0, "0 .. 11000 m, < max_depth_m");
+  r.number("envelope.setpoint_margin_m", c.envelope.setpoint_margin_m, 0.0, 11000.0,
+           "0 .. 11000 m, max_depth_m - margin > min_depth_m");
+  if (!r.failed() && !(c.envelope.min_depth_m < c.envelope.max_depth_m - c.envelope.setpoint_margin_m)) {
+    r.fail("envelope.setpoint_margin_m", "leaves no depth between envelope.min_depth_m and max_depth_m - margin",
+           "max_depth_m - setpoint_margin_m > min_depth_m");
+  }
   if (!r.failed() && !(c.envelope.min_depth_m < c.envelope.max_depth_m)) {
     r.fail("envelope.min_depth_m", "not below envelope.max_depth_m", "< envelope.max_depth_m");
   }

@@ -167,13 +167,15 @@ TEST(AutopilotFailsafe, TheObserverSwitchesToItsDepthOnlyTwinAndBack) {
   CHECK(!depth_only.has_depth_only_twin());  // already depth-only
 }
 
-// A set point of 50 m against max_depth 30 m: clipped to 30 m (setpoint_clipped), and the dive
-// towards it is predicted to cross 30 m within the 5 s horizon (z + max(dz/dt, 0) 5 s): ABORT
-// before the vehicle gets there. The vehicle never goes deeper than the limit.
+// A set point of 50 m against max_depth 30 m with no set-point margin: clipped to 30 m
+// (setpoint_clipped), and the dive towards it is predicted to cross 30 m within the 5 s horizon
+// (z + max(dz/dt, 0) 5 s): ABORT before the vehicle gets there. The vehicle never goes deeper
+// than the limit.
 TEST(AutopilotFailsafe, MaxDepthPredictedAbortsBeforeTheLimit) {
   Autopilot ap;
   AutopilotConfig c = seed1_config();
   c.envelope.max_depth_m = 30.0;
+  c.envelope.setpoint_margin_m = 0.0;
   c.start.depth_setpoint_m = 50.0;
   CHECK(ap.init(c).ok());
   LinearPlant p{c.model};
@@ -207,6 +209,33 @@ TEST(AutopilotFailsafe, MaxDepthPredictedAbortsBeforeTheLimit) {
   // itself was still above it.
   CHECK(depth_at_abort < 30.0);
   CHECK(depth_at_abort + 5.0 * rate_at_abort >= 30.0 - 0.05);
+  CHECK(peak < 30.0);
+}
+
+// The same request with the default 2 m set-point margin: clipped to 28 m, which the vehicle
+// holds without a max_depth fault (the prediction sees the approach slow down in time).
+TEST(AutopilotFailsafe, TheSetpointMarginKeepsTheDeepestLegFromAbortingItself) {
+  Autopilot ap;
+  AutopilotConfig c = seed1_config();
+  c.envelope.max_depth_m = 30.0;
+  c.start.depth_setpoint_m = 50.0;
+  CHECK(ap.init(c).ok());
+  LinearPlant p{c.model};
+  p.x(2) = 5.0;
+  double peak = 0.0;
+  bool max_depth_seen = false;
+  Mode last = Mode::boot;
+  (void)fly(
+      ap, p, c, 300 * 50, [](int, Inputs&) {},
+      [&](int, const Outputs& o, const LinearPlant& plant) {
+        max_depth_seen = max_depth_seen || (o.faults & bit(FaultId::max_depth)) != 0U;
+        if (o.mode == Mode::depth) DOUBLES_EQUAL(28.0, o.depth_setpoint_m, 0.0);
+        peak = std::fmax(peak, plant.x(2));
+        last = o.mode;
+      });
+  CHECK(!max_depth_seen);
+  CHECK(last == Mode::depth);
+  DOUBLES_EQUAL(28.0, p.x(2), 0.05);
   CHECK(peak < 30.0);
 }
 

@@ -101,20 +101,20 @@ TEST(Autopilot, IdleCommandsNeutralPlaneAndNoThrust) {
 TEST(Autopilot, DepthSetpointBeyondTheEnvelopeIsClippedAndFlagged) {
   Autopilot ap;
   AutopilotConfig c = seed1_config();
-  c.envelope.max_depth_m = 50.0;
+  c.envelope.max_depth_m = 50.0;  // set points clipped to 50 - setpoint_margin_m (2 m) = 48 m
   CHECK(ap.init(c).ok());
   LinearPlant p{c.model};
   Inputs in = sense(p, c, 0.0, 0);
   in.setpoint = {80.0, 0.0, 1.5, 0.0};
   Outputs out = ap.step(in);
-  DOUBLES_EQUAL(50.0, out.depth_setpoint_m, 0.0);
+  DOUBLES_EQUAL(48.0, out.depth_setpoint_m, 0.0);
   // The monitor learns of the clipping from the core's observations of the cycle before: the
   // fault is in the status one cycle after the set point was clipped.
   CHECK((out.faults & safety::bit(safety::FaultId::setpoint_clipped)) == 0);
   in = sense(p, c, kPeriod, 1, true, &out);
   in.setpoint = {80.0, 0.0, 1.5, kPeriod};
   out = ap.step(in);
-  DOUBLES_EQUAL(50.0, out.depth_setpoint_m, 0.0);
+  DOUBLES_EQUAL(48.0, out.depth_setpoint_m, 0.0);
   CHECK((out.faults & safety::bit(safety::FaultId::setpoint_clipped)) != 0);
   CHECK((out.faults_raised & safety::bit(safety::FaultId::setpoint_clipped)) != 0);
 }
