@@ -2,6 +2,7 @@
 divepilot_add_cpputest(test_alloc
   SOURCES
     allocation_free_test.cpp
+    autopilot_allocation_test.cpp
     allocation_counter.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)

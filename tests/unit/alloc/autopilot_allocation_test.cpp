@@ -1,0 +1,84 @@
+// Proof that Autopilot::step() allocates nothing on every path issue 7 added: 10^5 cycles against
+// seed 1's linear plant that go BOOT -> IDLE -> ARMED -> a configured mission (depth, pitch and
+// until-settled legs) -> DEGRADED on a lost gyro (the depth-only observer twin) -> ABORT on a lost
+// depth sensor -> disarmed at the surface -> armed again, over and over, with the health monitor,
+// the failsafe policy and the self-tuning law's on-line re-design running throughout.
+#include <cstdint>
+
+#include "../autopilot/autopilot_bench.hpp"
+#include "allocation_counter.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace divepilot;
+using autopilot::Mode;
+using autopilot::ModeRequest;
+namespace counter = divepilot::test::allocation_counter;
+
+TEST_GROUP(AutopilotAllocation){};
+
+TEST(AutopilotAllocation, EveryModeAndFailsafeAllocatesNothing) {
+  autopilot::AutopilotConfig c = test::seed1_config();
+  c.law = autopilot::Law::self_tuning_smc;
+  c.measured = control::MeasuredChannels{true, true, true, {1.0, 1.0, 1.0}};  // q, theta, z: a twin is designed
+  c.start.mode = Mode::idle;
+  guidance::MissionLeg dive;
+  dive.target = 20.0;
+  dive.duration_s = 120.0;
+  guidance::MissionLeg pitch;
+  pitch.kind = guidance::LegKind::pitch;
+  pitch.target = 0.05;
+  pitch.duration_s = 20.0;
+  guidance::MissionLeg settle;
+  settle.target = 10.0;
+  settle.end = guidance::LegEnd::until_settled;
+  settle.timeout_s = 100.0;
+  c.mission.legs[0] = dive;
+  c.mission.legs[1] = pitch;
+  c.mission.legs[2] = settle;
+  c.mission.count = 3;
+  autopilot::Autopilot ap;
+  CHECK(ap.init(c).ok());
+  test::LinearPlant p{c.model};
+
+  // One episode of 12 000 cycles (240 s): arm at 1, start the mission at 5 (dive 120 s, pitch
+  // 20 s, then settle at 10 m), gyro silent 2000-2100 (DEGRADED), depth silent 8500-8600 (ABORT),
+  // disarm requested once the rise reaches 0.4 m. The linear plant has no surface, so once
+  // disarmed it is held there, level, as a floating vehicle would be.
+  constexpr int kEpisode = 12000;
+  constexpr int kCycles = 10 * kEpisode;
+  autopilot::Outputs out{};
+  double request_stamp = -1.0;
+  ModeRequest request = ModeRequest::none;
+  int aborts = 0, degraded_cycles = 0, idles = 0, legs_seen = 0;
+  counter::start();
+  for (int k = 0; k < kCycles; ++k) {
+    const int e = k % kEpisode;
+    const double t = k * test::kPeriod;
+    const bool gyro = !(e >= 2000 && e < 2100);
+    autopilot::Inputs in = test::sense(p, c, t, static_cast<std::uint32_t>(k), gyro, k > 0 ? &out : nullptr);
+    if (e >= 8500 && e < 8600) in.pressure.stamp_s = (k - e + 8499) * test::kPeriod;  // the last frame of 8499
+    const ModeRequest wanted = e == 1 ? ModeRequest::arm : e == 5 ? ModeRequest::start_mission
+                               : out.mode == Mode::abort && p.x(2) < 0.4 ? ModeRequest::disarm
+                                                                      : ModeRequest::none;
+    if (wanted != ModeRequest::none) {
+      request = wanted;
+      request_stamp = t;
+    }
+    in.mode_request = {request, 0.0, request_stamp};
+    out = ap.step(in);
+    p.step(out.plane_cmd_rad, test::kPeriod);
+    if (out.mode == Mode::idle) p.x = model::StateVector{0.0, 0.0, p.x(2)};
+    if (out.mode == Mode::abort && out.previous_mode != Mode::abort) ++aborts;
+    if (out.mode == Mode::idle && out.previous_mode != Mode::idle) ++idles;
+    if (out.degraded) ++degraded_cycles;
+    if (out.mission_leg > legs_seen) legs_seen = out.mission_leg;
+  }
+  const long allocations = counter::stop();
+  LONGS_EQUAL(0, allocations);
+  // The paths really ran, every episode.
+  LONGS_EQUAL(kCycles / kEpisode, aborts);
+  CHECK(idles >= kCycles / kEpisode);
+  CHECK(degraded_cycles >= (kCycles / kEpisode) * 100);
+  LONGS_EQUAL(3, legs_seen);
+}
