@@ -35,6 +35,19 @@ struct MissionSetpoint {
   std::optional<MissionMode> mode;
 };
 
+// [expect]: what the fault campaign (tools/fault-campaign) checks after the run. The simulator
+// itself ignores it; the loader only validates it, so a misspelt fault name fails at load time.
+struct ScenarioExpect {
+  bool present = false;                       // the scenario has an [expect] table
+  std::vector<std::string> faults;            // FaultId names (firmware/safety/fault_id.hpp) that must be raised
+  std::optional<bool> no_faults;              // true: no fault at all may be raised
+  std::optional<std::string> mode;            // DEPTH, PITCH, ALTITUDE (stays), SURFACE, ABORT (reached)
+  std::optional<bool> degraded;               // the degraded flag must come up (true) / must not (false)
+  std::optional<long long> detect_within_cycles;  // first of `faults` raised within this many cycles
+  std::optional<double> max_depth_margin_m;   // limit - max truth depth >= this (may be negative)
+  std::optional<double> min_altitude_m;       // truth altitude after the reference time >= this
+};
+
 struct Scenario {
   std::string file;
   std::string name;
@@ -61,6 +74,8 @@ struct Scenario {
 
   std::vector<MissionSetpoint> mission;
   FaultSchedule faults;  // [[fault]] tables, in file order
+
+  ScenarioExpect expect;  // [expect], for tools/fault-campaign
 
   std::string autopilot_config;  // [autopilot] config, resolved; empty if the table is absent
   std::string autopilot_law;     // [autopilot] law; empty: the configuration's own

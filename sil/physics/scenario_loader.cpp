@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -6,6 +7,8 @@
 #include "physics/fault_loader.hpp"
 #include "physics/scenario.hpp"
 #include "physics/toml_reader.hpp"
+// The fault catalogue only (header-only, no firmware library): [expect] faults are its names.
+#include "../../firmware/safety/fault_id.hpp"
 
 namespace divepilot::sil {
 namespace {
@@ -201,6 +204,47 @@ void read_vehicle(TomlReader& root, Scenario& s) {
   v.finish();
 }
 
+// [expect] of the fault campaign: validated here, evaluated by tools/fault-campaign.
+ScenarioExpect read_expect(TomlReader& root) {
+  ScenarioExpect e;
+  std::optional<TomlReader> t = root.optional_table("expect");
+  if (!t) return e;
+  e.present = true;
+  if (t->has("faults")) {
+    const toml::array* a = t->array("faults");
+    std::string names;
+    for (const auto& f : safety::kFaultInfo) names += (names.empty() ? "" : ", ") + std::string(f.name);
+    if (a->empty()) t->fail("faults", "= [] must name at least one fault (use no_faults = true for none)");
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const auto v = a->get(i)->value<std::string>();
+      if (!a->get(i)->is_string() || !v) {
+        t->fail("faults", "element " + std::to_string(i) + " is not a string; allowed values: " + names);
+      }
+      bool known = false;
+      for (const auto& f : safety::kFaultInfo) known = known || *v == f.name;
+      if (!known) t->fail("faults", "element " + std::to_string(i) + " = \"" + *v + "\" is not a fault; allowed values: " + names);
+      if (std::find(e.faults.begin(), e.faults.end(), *v) != e.faults.end()) {
+        t->fail("faults", "element " + std::to_string(i) + " = \"" + *v + "\" is listed twice");
+      }
+      e.faults.push_back(*v);
+    }
+  }
+  if (t->has("no_faults")) {
+    e.no_faults = t->boolean_or("no_faults", false);
+    if (*e.no_faults && !e.faults.empty()) t->fail("no_faults", "= true contradicts faults = [...]: give one of them");
+  }
+  if (t->has("mode")) e.mode = t->choice("mode", {"DEPTH", "PITCH", "ALTITUDE", "SURFACE", "ABORT"});
+  if (t->has("degraded")) e.degraded = t->boolean_or("degraded", false);
+  if (t->has("detect_within_cycles")) {
+    e.detect_within_cycles = t->integer("detect_within_cycles", 0, 1000000);
+    if (e.faults.empty()) t->fail("detect_within_cycles", "needs faults = [...]: it bounds the first expected fault's detection");
+  }
+  if (t->has("max_depth_margin_m")) e.max_depth_margin_m = t->number("max_depth_margin_m", -1000.0, 11000.0);
+  if (t->has("min_altitude_m")) e.min_altitude_m = t->number("min_altitude_m", 0.0, 1000.0);
+  t->finish();
+  return e;
+}
+
 }  // namespace
 
 std::uint64_t derived_seed(std::uint64_t seed, std::uint64_t stream) noexcept {
@@ -296,6 +340,7 @@ Scenario load_scenario(const std::string& path, std::optional<std::uint64_t> see
     m->finish();
   }
   s.faults = read_faults(root, s.duration_s, s.seed);
+  s.expect = read_expect(root);
   // Which autopilot configuration (and optionally which law) the scenario is flown with. Read
   // by tools/sil and by divepilot-sim --bus memory; the simulator itself does not use it.
   if (auto a = root.optional_table("autopilot")) {
