@@ -30,3 +30,12 @@ if(TARGET divepilot AND TARGET divepilot-sim)
     endif()
   endforeach()
 endif()
+
+# The fault campaign (tools/fault-campaign: every sil/scenarios/faults file on the memory bus, each
+# checked against its [expect]) with this build's binaries; it fails if any scenario does.
+if(TARGET divepilot AND TARGET divepilot-sim)
+  add_test(NAME tools.fault_campaign.memory
+    COMMAND "${CMAKE_SOURCE_DIR}/tools/fault-campaign" --bus memory --build-dir "${CMAKE_BINARY_DIR}"
+            --out "${CMAKE_CURRENT_BINARY_DIR}/fault-campaign")
+  set_tests_properties(tools.fault_campaign.memory PROPERTIES LABELS integration TIMEOUT 120)
+endif()

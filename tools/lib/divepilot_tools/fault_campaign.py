@@ -1,0 +1,333 @@
+"""The fault campaign's evaluation: a scenario's [expect] table against what its SIL run measured.
+
+A scenario (sil/scenarios/faults/*.toml) says what the autopilot must do in an [expect] table
+(validated by divepilot-sim's scenario loader; the keys are documented in
+sil/scenarios/faults/README.md). tools/fault-campaign flies each scenario with tools/sil and hands
+the run directory to evaluate(), which reads metrics.json, firmware.csv, truth.csv and returns the
+measured reaction and one check per expectation. No numpy: the CSVs are read with csv.
+
+The reference time t_ref of a scenario is its first [[fault]]'s start_s (the earliest one), or 0
+for a fault-free provocation (max depth, min altitude): detection latency, "after the fault" and
+the mode reached are all counted from t_ref.
+"""
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import tomllib
+from dataclasses import dataclass, field
+
+EXPECT_KEYS = {"faults", "no_faults", "mode", "degraded", "detect_within_cycles", "max_depth_margin_m",
+               "min_altitude_m"}
+MODES = ("DEPTH", "PITCH", "ALTITUDE", "SURFACE", "ABORT")
+FLYING_MODES = ("DEPTH", "PITCH", "ALTITUDE")
+TERMINAL_MODES = ("SURFACE", "ABORT")
+# Fault times are cycle stamps (k * dt printed to 0.01 s): a fault raised "at" t_ref may print a
+# hair below it.
+TIME_SLACK_S = 1e-6
+
+
+class CampaignError(Exception):
+    """A problem with the user's input: one line, exit status 2."""
+
+
+@dataclass
+class ScenarioInfo:
+    path: str
+    name: str                 # the file's stem (the run directory's name)
+    control_rate_hz: float
+    duration_s: float
+    faults: list[dict]        # the [[fault]] tables as written
+    expect: dict              # the [expect] table ({} if absent)
+
+    @property
+    def t_ref(self) -> float:
+        return min((float(f["start_s"]) for f in self.faults), default=0.0)
+
+    @property
+    def first_fault(self) -> dict | None:
+        return min(self.faults, key=lambda f: float(f["start_s"])) if self.faults else None
+
+    @property
+    def period_s(self) -> float:
+        return 1.0 / self.control_rate_hz
+
+
+def read_scenario(path: str) -> ScenarioInfo:
+    """The parts of a scenario the campaign needs; a light check of [expect] (the full validation,
+    with the fault names, is the scenario loader's: tools/sil runs divepilot-sim --check first)."""
+    try:
+        with open(path, "rb") as f:
+            doc = tomllib.load(f)
+    except OSError as e:
+        raise CampaignError(f"{path}: {e.strerror}")
+    except tomllib.TOMLDecodeError as e:
+        raise CampaignError(f"{path}: TOML syntax error: {e}")
+    sc = doc.get("scenario", {})
+    expect = doc.get("expect", {})
+    if not isinstance(expect, dict):
+        raise CampaignError(f"{path}: [expect] must be a table")
+    unknown = sorted(set(expect) - EXPECT_KEYS)
+    if unknown:
+        raise CampaignError(f"{path}: [expect] unknown key(s) {', '.join(unknown)} "
+                            f"(accepted: {', '.join(sorted(EXPECT_KEYS))})")
+    if "mode" in expect and expect["mode"] not in MODES:
+        raise CampaignError(f"{path}: [expect] mode = {expect['mode']!r} (accepted: {', '.join(MODES)})")
+    faults = doc.get("fault", [])
+    return ScenarioInfo(path=path, name=os.path.splitext(os.path.basename(path))[0],
+                        control_rate_hz=float(sc.get("control_rate_hz", 50.0)),
+                        duration_s=float(sc.get("duration_s", 0.0)), faults=faults, expect=expect)
+
+
+# ---- the run's files ------------------------------------------------------------------------
+
+@dataclass
+class Run:
+    metrics: dict
+    # firmware.csv, the columns the campaign uses: time_s, mode, degraded (0/1)
+    fw_time: list[float] = field(default_factory=list)
+    fw_mode: list[str] = field(default_factory=list)
+    fw_degraded: list[int] = field(default_factory=list)
+    # truth.csv: time_s, altitude_m (NaN where there is no seabed)
+    truth_time: list[float] = field(default_factory=list)
+    truth_altitude: list[float] = field(default_factory=list)
+
+
+def _float(s: str) -> float:
+    try:
+        return float(s)
+    except ValueError:
+        return math.nan
+
+
+def load_run(run_dir: str) -> Run:
+    with open(os.path.join(run_dir, "metrics.json")) as f:
+        run = Run(metrics=json.load(f))
+    with open(os.path.join(run_dir, "firmware.csv"), newline="") as f:
+        for row in csv.DictReader(f):
+            run.fw_time.append(float(row["time_s"]))
+            run.fw_mode.append(row["mode"])
+            run.fw_degraded.append(int(_float(row.get("degraded", "0")) or 0))
+    truth = os.path.join(run_dir, "truth.csv")
+    if os.path.exists(truth):
+        with open(truth, newline="") as f:
+            for row in csv.DictReader(f):
+                run.truth_time.append(float(row["time_s"]))
+                run.truth_altitude.append(_float(row.get("altitude_m", "nan")))
+    return run
+
+
+# ---- evaluation -------------------------------------------------------------------------------
+
+def cycles(dt_s: float, period_s: float) -> int:
+    """A latency in control cycles: round(dt / period)."""
+    return int(round(dt_s / period_s))
+
+
+def measure(info: ScenarioInfo, run: Run) -> dict:
+    """What the run did after t_ref: first detection, mode reached, degraded flag, depths, altitude."""
+    t_ref = info.t_ref
+    m = run.metrics
+    faults = [f for f in m.get("faults", []) if f.get("first_raised_s") is not None]
+    after = sorted((f for f in faults if f["first_raised_s"] >= t_ref - TIME_SLACK_S),
+                   key=lambda f: (f["first_raised_s"], f["name"]))
+    first = None
+    if after:
+        f = after[0]
+        first = {"fault": f["name"], "t_s": f["first_raised_s"],
+                 "latency_cycles": cycles(f["first_raised_s"] - t_ref, info.period_s)}
+
+    changes = m.get("mode_changes", [])
+    final_mode = changes[-1]["to"] if changes else (run.fw_mode[-1] if run.fw_mode else None)
+    if run.fw_mode:
+        final_mode = run.fw_mode[-1]
+    terminal = next((c for c in changes if c["t_s"] >= t_ref - TIME_SLACK_S and c["to"] in TERMINAL_MODES), None)
+    if terminal:
+        reached = {"mode": terminal["to"], "t_s": terminal["t_s"], "cause": terminal["cause"],
+                   "cause_fault": terminal["cause_fault"], "kept": False}
+    else:
+        mode_at_ref = None
+        for c in changes:
+            if c["t_s"] <= t_ref + TIME_SLACK_S:
+                mode_at_ref = c["to"]
+        reached = {"mode": final_mode, "t_s": None, "cause": None, "cause_fault": None,
+                   "kept": final_mode == mode_at_ref}
+
+    degraded_t = next((t for t, d in zip(run.fw_time, run.fw_degraded) if d and t >= t_ref - TIME_SLACK_S), None)
+    degraded_before = any(d for t, d in zip(run.fw_time, run.fw_degraded) if t < t_ref - TIME_SLACK_S)
+
+    alts = [(t, a) for t, a in zip(run.truth_time, run.truth_altitude) if t >= t_ref - TIME_SLACK_S and not math.isnan(a)]
+    min_alt = min(alts, key=lambda p: p[1]) if alts else None
+
+    return {
+        "t_ref_s": t_ref,
+        "faults": [{"name": f["name"], "first_raised_s": f["first_raised_s"], "cleared_s": f.get("cleared_s"),
+                    "times_raised": f.get("times_raised"),
+                    "latency_cycles": cycles(f["first_raised_s"] - t_ref, info.period_s)} for f in faults],
+        "first_detection": first,
+        "mode_reached": reached,
+        "final_mode": final_mode,
+        "degraded_s": degraded_t,
+        "degraded_before_ref": degraded_before,
+        "max_depth_m": m.get("max_depth_m"),
+        "max_depth_limit_m": m.get("max_depth_limit_m"),
+        "max_depth_margin_m": m.get("max_depth_margin_m"),
+        "min_altitude_m": None if min_alt is None else min_alt[1],
+        "min_altitude_t_s": None if min_alt is None else min_alt[0],
+    }
+
+
+def check(info: ScenarioInfo, meas: dict) -> list[dict]:
+    """One {name, ok, detail} per [expect] key; detail says what was measured against what."""
+    e = info.expect
+    out: list[dict] = []
+
+    def add(name: str, ok: bool, detail: str) -> None:
+        out.append({"name": name, "ok": bool(ok), "detail": detail})
+
+    raised = {f["name"]: f for f in meas["faults"] if f["first_raised_s"] >= info.t_ref - TIME_SLACK_S}
+    if "faults" in e:
+        missing = [n for n in e["faults"] if n not in raised]
+        add("faults", not missing,
+            f"not raised: {', '.join(missing)}" if missing else f"raised: {', '.join(e['faults'])}")
+    if "no_faults" in e:
+        names = [f["name"] for f in meas["faults"]]
+        if e["no_faults"]:
+            add("no_faults", not names, f"raised: {', '.join(names)}" if names else "none raised")
+        else:
+            add("no_faults", bool(names), "some raised" if names else "none raised (expected some)")
+    if "detect_within_cycles" in e:
+        limit = int(e["detect_within_cycles"])
+        times = [raised[n] for n in e.get("faults", []) if n in raised]
+        if not times:
+            add("detect_within_cycles", False, f"none of {', '.join(e.get('faults', []))} raised")
+        else:
+            first = min(times, key=lambda f: f["first_raised_s"])
+            lat = first["latency_cycles"]
+            add("detect_within_cycles", lat <= limit, f"{first['name']} after {lat} cycles (limit {limit})")
+    if "mode" in e:
+        want = e["mode"]
+        r = meas["mode_reached"]
+        if want in TERMINAL_MODES:
+            ok = r["mode"] == want and meas["final_mode"] == want
+            got = f"{r['mode']}" + (f" at {r['t_s']:.2f} s" if r["t_s"] is not None else "")
+            if meas["final_mode"] != r["mode"]:
+                got += f", ended {meas['final_mode']}"
+        else:
+            # Staying: no SURFACE/ABORT after t_ref and the run ends in it (a mission may change
+            # legs, e.g. PITCH -> DEPTH, without failing this).
+            ok = r["t_s"] is None and meas["final_mode"] == want
+            got = (f"{r['mode']} at {r['t_s']:.2f} s" if r["t_s"] is not None
+                   else f"ended {meas['final_mode']}, no SURFACE/ABORT")
+        add("mode", ok, f"{got} (expected {want})")
+    if "degraded" in e:
+        t = meas["degraded_s"]
+        if e["degraded"]:
+            add("degraded", t is not None, f"up at {t:.2f} s" if t is not None else "never up")
+        else:
+            add("degraded", t is None and not meas["degraded_before_ref"],
+                "never up" if t is None and not meas["degraded_before_ref"]
+                else f"up at {t:.2f} s" if t is not None else "up before the fault")
+    if "max_depth_margin_m" in e:
+        want = float(e["max_depth_margin_m"])
+        got = meas["max_depth_margin_m"]
+        ok = got is not None and got >= want
+        add("max_depth_margin_m", ok,
+            f"margin {got:.3f} m (max {meas['max_depth_m']:.3f} of {meas['max_depth_limit_m']:.1f} m; "
+            f"required >= {want:g} m)" if got is not None else "no max_depth_margin_m in metrics.json")
+    if "min_altitude_m" in e:
+        want = float(e["min_altitude_m"])
+        got = meas["min_altitude_m"]
+        ok = got is not None and got >= want
+        add("min_altitude_m", ok,
+            f"min altitude {got:.3f} m at {meas['min_altitude_t_s']:.2f} s (required >= {want:g} m)"
+            if got is not None else "no truth altitude after the fault (no seabed?)")
+    return out
+
+
+def evaluate(info: ScenarioInfo, run_dir: str, run_status: int = 0) -> dict:
+    """The campaign entry of one scenario: what was scheduled, expected, measured, and the verdict."""
+    ff = info.first_fault
+    entry = {"scenario": info.name, "file": info.path,
+             "fault": None if ff is None else {"kind": ff.get("kind"), "start_s": float(ff["start_s"]),
+                                               "end_s": float(ff["start_s"]) + float(ff["duration_s"])
+                                               if "duration_s" in ff else None},
+             "faults_scheduled": len(info.faults), "expect": info.expect,
+             "run_dir": run_dir, "measured": None, "checks": [], "verdict": "FAIL", "failed": []}
+    if run_status != 0 or not os.path.exists(os.path.join(run_dir, "metrics.json")):
+        entry["checks"] = [{"name": "run", "ok": False, "detail": f"tools/sil exited {run_status}"}]
+        entry["failed"] = ["run"]
+        return entry
+    meas = measure(info, load_run(run_dir))
+    entry["measured"] = meas
+    checks = check(info, meas)
+    if not info.expect:
+        checks.append({"name": "expect", "ok": False, "detail": "no [expect] table: nothing to check"})
+    entry["checks"] = checks
+    entry["failed"] = [c["name"] for c in checks if not c["ok"]]
+    entry["verdict"] = "PASS" if not entry["failed"] else "FAIL"
+    return entry
+
+
+# ---- the report -------------------------------------------------------------------------------
+
+COLUMNS = ["scenario", "fault (kind @ start)", "first detection (fault @ t, cycles)", "mode reached (@ t, cause)",
+           "degraded", "max depth / limit / margin (m)", "verdict"]
+
+
+def _fmt_row(e: dict) -> list[str]:
+    f = e["fault"]
+    fault = "none (provocation)" if f is None else f"{f['kind']} @ {f['start_s']:g} s"
+    m = e["measured"]
+    if m is None:
+        return [e["scenario"], fault, "-", "-", "-", "-", "FAIL: run"]
+    d = m["first_detection"]
+    det = "-" if d is None else f"{d['fault']} @ {d['t_s']:.2f} s, {d['latency_cycles']}"
+    r = m["mode_reached"]
+    if r["t_s"] is not None:
+        mode = f"{r['mode']} @ {r['t_s']:.2f} s, {r['cause_fault'] or r['cause']}"
+    else:
+        mode = f"{r['mode']} (kept)" if r["kept"] else f"{r['mode']} (no SURFACE/ABORT)"
+    deg = "-" if m["degraded_s"] is None else f"{m['degraded_s']:.2f} s"
+    if m["max_depth_m"] is None:
+        depth = "-"
+    else:
+        depth = f"{m['max_depth_m']:.2f} / {m['max_depth_limit_m']:.0f} / {m['max_depth_margin_m']:.2f}"
+    verdict = "PASS" if e["verdict"] == "PASS" else "FAIL: " + ", ".join(
+        f"{c['name']} ({c['detail']})" for c in e["checks"] if not c["ok"])
+    return [e["scenario"], fault, det, mode, deg, depth, verdict]
+
+
+def format_table(entries: list[dict]) -> str:
+    """A Markdown table (readable as plain text: the columns are padded)."""
+    rows = [COLUMNS] + [_fmt_row(e) for e in entries]
+    widths = [max(len(r[i]) for r in rows) for i in range(len(COLUMNS))]
+    line = lambda r: "| " + " | ".join(c.ljust(w) for c, w in zip(r, widths)) + " |"
+    out = [line(rows[0]), "|" + "|".join("-" * (w + 2) for w in widths) + "|"]
+    out += [line(r) for r in rows[1:]]
+    return "\n".join(out)
+
+
+def summary(entries: list[dict]) -> dict:
+    passed = sum(e["verdict"] == "PASS" for e in entries)
+    margins = [(e["measured"]["max_depth_margin_m"], e["scenario"]) for e in entries
+               if e["measured"] and e["measured"]["max_depth_margin_m"] is not None]
+    worst = min(margins) if margins else None
+    return {"scenarios": len(entries), "passed": passed, "failed": len(entries) - passed,
+            "worst_max_depth_margin": None if worst is None else {"scenario": worst[1], "margin_m": worst[0]}}
+
+
+def format_markdown(entries: list[dict], bus: str) -> str:
+    s = summary(entries)
+    text = [f"# Fault campaign ({bus} bus)", "",
+            "Latency: control cycles from the first [[fault]]'s start_s (from the scenario's start for a "
+            "fault-free provocation) to the fault's first raise; mode reached: the first SURFACE/ABORT after "
+            "that time, else the mode kept; margin: configured max depth - max truth depth.", "",
+            format_table(entries), "",
+            f"{s['passed']} of {s['scenarios']} scenarios pass their [expect]."]
+    if s["worst_max_depth_margin"]:
+        w = s["worst_max_depth_margin"]
+        text.append(f"Worst max-depth margin: {w['margin_m']:.3f} m ({w['scenario']}).")
+    return "\n".join(text) + "\n"
