@@ -1,6 +1,7 @@
 """fault-campaign: fly fault scenarios with tools/sil and check each one's [expect] table.
 
-  tools/fault-campaign                    every scenario in sil/scenarios/faults/, memory bus
+  tools/fault-campaign                    every scenario in sil/scenarios/faults/ and its variants/
+                                          folder, memory bus
   tools/fault-campaign FILE... [options]  only these scenario files
 
 Each scenario is flown by tools/sil (--no-plot) into OUT/<scenario>/; its [expect] table (keys in
@@ -50,7 +51,8 @@ def main() -> int:
     ap = argparse.ArgumentParser(prog="tools/fault-campaign", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("files", nargs="*", metavar="FILE",
-                    help="scenario files (default: every *.toml in sil/scenarios/faults, sorted)")
+                    help="scenario files (default: every *.toml in sil/scenarios/faults and "
+                         "sil/scenarios/faults/variants, sorted)")
     ap.add_argument("--bus", choices=["memory", "can"], default="memory",
                     help="memory: one process, no CAN (default, < 1 s a scenario); can: over vcan via "
                          "tools/with-vcan (a fault that stops a per-cycle frame makes each cycle wait "
@@ -61,7 +63,8 @@ def main() -> int:
     ap.add_argument("--timeout", type=int, default=1800, help="wall-clock limit of each run, s (default %(default)s)")
     args = ap.parse_args()
 
-    files = [os.path.abspath(f) for f in args.files] or sorted(glob.glob(os.path.join(FAULTS_DIR, "*.toml")))
+    files = [os.path.abspath(f) for f in args.files] or (sorted(glob.glob(os.path.join(FAULTS_DIR, "*.toml")))
+                                                     + sorted(glob.glob(os.path.join(FAULTS_DIR, "variants", "*.toml"))))
     if not files:
         raise CampaignError(f"no scenario files in {FAULTS_DIR}")
     infos = [read_scenario(f) for f in files]  # every file read before anything flies

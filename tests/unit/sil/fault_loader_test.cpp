@@ -182,5 +182,5 @@ TEST(FaultLoader, EveryFaultCampaignFileLoads) {
     CHECK_TEXT(s.duration_s >= 90.0 && s.duration_s <= (linear ? 260.0 : 180.0), path.c_str());
     for (const FaultSpec& f : s.faults) CHECK_TEXT(f.start_s >= 60.0, path.c_str());  // after the first leg settled
   }
-  LONGS_EQUAL(21, files);  // 20 fault classes + frame-flood-all-ids (junk on real EMCY ids)
+  LONGS_EQUAL(20, files);
 }
