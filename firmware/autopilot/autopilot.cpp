@@ -281,6 +281,11 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
     }
     if (generator_primed_) depth_reference = generator_.step(tg.depth_m).z_m;
   }
+  // The shaped reference must not lag below the min-altitude ceiling: a seabed rising under the
+  // vehicle moves the ceiling as fast as the slope allows, and the generator's dive-rate limit
+  // and 9/lambda settling would let the altitude fall well under the minimum first (measured:
+  // 1.96 m for a 3 m minimum in faults/min-altitude.toml before this).
+  if (tg.depth_style && ceiling_known_ && depth_reference > ceiling_m_) depth_reference = ceiling_m_;
 
   model::StateVector error = x;
   error(model::kPitch) -= tg.pitch_rad;
