@@ -299,7 +299,8 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   if (law_runs(mode)) {
     rpm = tg.rpm;
     if (mode == Mode::abort && act.plane == safety::AbortPlane::fixed) {
-      // Neither gyro nor depth: nose up by the plane's own sign convention (see AbortConfig).
+      // No gyro and no depth, or no gyro on a vehicle whose observer is not trusted
+      // (abort.plane_without_gyro): nose up by the plane's own sign convention (see AbortConfig).
       plane = std::copysign(config_.abort.fallback_plane_rad, config_.model.b);
     } else {
       plane = law_step(error, q, act.plain_smc);

@@ -134,6 +134,20 @@ class SilCommand(unittest.TestCase):
         # The last frame answered SYNC 4499 (89.98 s); stale after 0.2 s, raised one cycle later.
         self.assertAlmostEqual(aborts[0]["t_s"], 90.22, places=6)
 
+    @unittest.skipUnless(BUS == "memory", "30 simulated minutes take seconds on the memory bus only")
+    def test_thirty_minutes_of_the_default_scenario_raise_no_fault(self):
+        # Issue 7: no false alarm on the nominal noisy signals of the default scenario (sensor noise,
+        # gyro bias walk, Hs 0.5 m waves) over a 30-minute lockstep run.
+        out = os.path.join(tempfile.mkdtemp(), "run")
+        r = sil(os.path.join(ROOT, "sil", "scenarios", "default.toml"), "--duration", "1800", "--bus", BUS,
+                "--out", out, "--no-plot")
+        self.assertEqual(r.returncode, 0, r.stderr[-3000:])
+        with open(os.path.join(out, "metrics.json")) as f:
+            m = json.load(f)
+        self.assertEqual(m["cycles"], 90000)
+        self.assertEqual(m["faults"], [])
+        self.assertEqual([c["to"] for c in m["mode_changes"]], ["IDLE", "ARMED", "DEPTH"])
+
     def test_list_names_the_shipped_scenarios_and_laws(self):
         r = sil("--list")
         self.assertEqual(r.returncode, 0)
