@@ -42,8 +42,14 @@ SyncWait LockstepEmulator::answer_sync(hal::Nanoseconds wait) noexcept {
   devices_.commands().begin_cycle();
   devices_.send_step_frames(counters_.cycles, sim_.time_s(), port_);
   // Everything for this SYNC is out: a device the scenario silenced will not answer, and the
-  // autopilot need not wait for it (hal/drivers/lockstep_marker.hpp).
-  if (const auto sync = devices_.last_sync()) (void)port_.send(hal::drivers::lockstep_marker(*sync));
+  // autopilot need not wait for it (hal/drivers/lockstep_marker.hpp). Only when this process
+  // plays every device that answers SYNC: a peer's frame (--no-device) may still be on its way.
+  const DeviceSet d = devices_.devices();
+  const bool every_sensor = d.has(Device::kPressure) && d.has(Device::kAttitude) && d.has(Device::kEchoForward) &&
+                            d.has(Device::kEchoAft);
+  if (const auto sync = devices_.last_sync(); sync && every_sensor) {
+    (void)port_.send(hal::drivers::lockstep_marker(*sync));
+  }
   return SyncWait::kAnswered;
 }
 

@@ -8,7 +8,7 @@
 #include "physics/scenario.hpp"
 #include "physics/toml_reader.hpp"
 // The fault catalogue only (header-only, no firmware library): [expect] faults are its names.
-#include "../../firmware/safety/fault_id.hpp"
+#include "safety/fault_id.hpp"
 
 namespace divepilot::sil {
 namespace {

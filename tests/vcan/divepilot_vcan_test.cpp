@@ -48,15 +48,7 @@ class Responder {
       while (!stop_.load()) {
         hal::CanFrame f{};
         if (port_.receive(f, clock_.now() + 50ms) != hal::ReceiveStatus::kFrame) continue;
-        if (hal::drivers::sync_counter(f)) {
-          devices.answer_sync(port_);
-        } else if (devices.servo_commands.handle(f) != hal::drivers::FrameStatus::kNotMine) {
-          ++devices.servo_frames;
-        } else if (devices.thruster_commands.handle(f) != hal::drivers::FrameStatus::kNotMine) {
-          ++devices.thruster_frames;
-        } else if (devices.status.handle(f) != hal::drivers::FrameStatus::kNotMine) {
-          ++devices.status_frames;
-        }
+        devices.handle(port_, f);
       }
     });
     return true;

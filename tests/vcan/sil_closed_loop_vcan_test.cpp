@@ -85,11 +85,12 @@ void check_closed_loop(const std::string& out, const PairResult& p) {
   double missed = 0.0;
   for (double m : fw.column("missed_frames")) missed += m;
   DOUBLES_EQUAL(0.0, missed, 0.0);
-  // DEPTH throughout, after at most a few BOOT rows (the core leaves BOOT once it has a depth).
-  std::size_t booting = 0;
+  // DEPTH throughout after the start-up handshake: BOOT until a depth, IDLE, then ARMED once the
+  // mission computer's first MISSION_MODE (arm) is in and until its second (depth), 0.1 s later.
+  std::size_t starting = 0;
   for (const std::string& mode : fw.text("mode")) {
-    if (mode == "BOOT" && booting < 5) {
-      ++booting;
+    if ((mode == "BOOT" || mode == "IDLE" || mode == "ARMED") && starting < 10) {
+      ++starting;
       continue;
     }
     STRCMP_EQUAL("DEPTH", mode.c_str());

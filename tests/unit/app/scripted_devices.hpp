@@ -146,33 +146,36 @@ struct ScriptedDevices {
   /// Reads everything queued on `port`; answers each SYNC at once.
   void service(hal::CanPort& port) noexcept {
     hal::CanFrame in{};
-    while (port.receive(in, hal::Nanoseconds{0}) == hal::ReceiveStatus::kFrame) {
-      if (hal::drivers::sync_counter(in)) {
-        answer_sync(port);
-      } else if (servo_commands.handle(in) != hal::drivers::FrameStatus::kNotMine) {
-        ++servo_frames;
-        // An ideal servo: the next feedback reports the commanded angle, so the autopilot's
-        // jammed/slow-plane monitors see a healthy fin.
-        if (servo_follows_command) servo.angle_rad = servo_commands.latest().angle_rad;
-      } else if (thruster_commands.handle(in) != hal::drivers::FrameStatus::kNotMine) {
-        ++thruster_frames;
-      } else if (status.handle(in) != hal::drivers::FrameStatus::kNotMine) {
-        ++status_frames;
-      } else if (health.handle(in) != hal::drivers::FrameStatus::kNotMine) {
-        ++health_frames;
-        if (previous_id == hal::can::kAutopilotStatus.cob_id()) ++health_after_status;
-      } else if (emergency.handle(in) != hal::drivers::FrameStatus::kNotMine) {
-        if (emcy_frames < emcy_log.size()) emcy_log[emcy_frames] = emergency.latest();
-        ++emcy_frames;
-        if (emergency.latest().error_code == 0U) ++emcy_resets;
-      } else if (in.id == 0x701U && in.dlc == 1U) {
-        ++heartbeats;
-        last_heartbeat_state = in.data[0];
-      } else {
-        ++other_frames;
-      }
-      previous_id = in.id;
+    while (port.receive(in, hal::Nanoseconds{0}) == hal::ReceiveStatus::kFrame) handle(port, in);
+  }
+
+  /// One frame from the autopilot: SYNC is answered at once, everything else is counted.
+  void handle(hal::CanPort& port, const hal::CanFrame& in) noexcept {
+    if (hal::drivers::sync_counter(in)) {
+      answer_sync(port);
+    } else if (servo_commands.handle(in) != hal::drivers::FrameStatus::kNotMine) {
+      ++servo_frames;
+      // An ideal servo: the next feedback reports the commanded angle, so the autopilot's
+      // jammed/slow-plane monitors see a healthy fin.
+      if (servo_follows_command) servo.angle_rad = servo_commands.latest().angle_rad;
+    } else if (thruster_commands.handle(in) != hal::drivers::FrameStatus::kNotMine) {
+      ++thruster_frames;
+    } else if (status.handle(in) != hal::drivers::FrameStatus::kNotMine) {
+      ++status_frames;
+    } else if (health.handle(in) != hal::drivers::FrameStatus::kNotMine) {
+      ++health_frames;
+      if (previous_id == hal::can::kAutopilotStatus.cob_id()) ++health_after_status;
+    } else if (emergency.handle(in) != hal::drivers::FrameStatus::kNotMine) {
+      if (emcy_frames < emcy_log.size()) emcy_log[emcy_frames] = emergency.latest();
+      ++emcy_frames;
+      if (emergency.latest().error_code == 0U) ++emcy_resets;
+    } else if (in.id == 0x701U && in.dlc == 1U) {
+      ++heartbeats;
+      last_heartbeat_state = in.data[0];
+    } else {
+      ++other_frames;
     }
+    previous_id = in.id;
   }
 };
 

@@ -5,7 +5,8 @@
 // device that does not answer (a dropout, a silent or bus-off node: the fault campaign's daily
 // bread) would make it wait its whole lockstep_wait_s of wall time every cycle, since it cannot
 // know the frame will not come. The simulator knows: after its answers to SYNC k it sends this
-// frame with SYNC k's counter, and `divepilot --lockstep` ends the collection on it. It is no
+// frame with SYNC k's counter, and `divepilot --lockstep` ends the collection on it (only when
+// it plays every device itself: with a peer on the bus it cannot speak for the peer). It is no
 // part of the vehicle's message set (never on a vehicle bus, not in the DBC); outside lockstep
 // the autopilot ignores it. 0x7F0 lies outside every CiA 301 predefined-connection-set range
 // (NMT error control ends at 0x77F, LSS uses 0x7E4/0x7E5).
