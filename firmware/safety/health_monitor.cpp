@@ -239,7 +239,7 @@ void HealthMonitor::update_actuators(const autopilot::Inputs& in, const CoreObse
 
 void HealthMonitor::update_altitude(const autopilot::Inputs& in, const CoreObservations& obs) noexcept {
   const double now = in.time_s;
-  const double stale_s = config_.sensor_stale_s;
+  const double stale_s = config_.echo_stale_s;
   bool valid = true;
   if (echo_usable(in.echo_forward, now, stale_s)) {
     report_.altitude_m = in.echo_forward.range_m;

@@ -38,9 +38,9 @@ struct LatchConfig {
   return n < 1.0 ? std::uint16_t{1} : static_cast<std::uint16_t>(n);
 }
 
-/// The default hysteresis of every fault (the table in health_monitor.cpp's header comment gives
-/// the reason of each). Durations are in seconds and converted at `period_s`, so a 100 Hz core
-/// gets the same times; the three duration faults take the given times as their raise count.
+/// The default hysteresis of every fault, with the reason of each. Durations are in seconds and
+/// converted at `period_s`, so a 100 Hz core gets the same times; the three duration faults take
+/// the given times as their raise count.
 [[nodiscard]] constexpr std::array<LatchConfig, kFaultCount> default_latches(
     double period_s, double servo_jam_s, double servo_slow_s, double thruster_lost_s) noexcept {
   std::array<LatchConfig, kFaultCount> l{};
@@ -95,6 +95,7 @@ struct LatchConfig {
 struct HealthConfig {
   double period_s{0.02};
   double sensor_stale_s{0.1};           // 5 cycles at 50 Hz (every sensor answers every SYNC)
+  double echo_stale_s{0.1};             // echo sounders: the same unless they answer slower
 
   // Depth (from pressure, m, positive down).
   double depth_min_m{-1.0};             // above the surface by more than waves explain: a bad sensor
@@ -164,7 +165,7 @@ struct HealthReport {
 
 class HealthMonitor {
  public:
-  /// The defaults (the same as HealthConfig{}; the reasons are in health_monitor.cpp).
+  /// The defaults: the same as HealthConfig{} (latch reasons in default_latches()).
   [[nodiscard]] static HealthConfig default_config() noexcept;
 
   /// Depth is (p - surface_pressure) / (density g). Resets every monitor, filter and latch.

@@ -153,6 +153,17 @@ TEST(HealthMonitorAltitude, ForwardFirstThenAft) {
   DOUBLES_EQUAL(21.0, b.report().altitude_m, 0.0);
 }
 
+TEST(HealthMonitorAltitude, StaleSounderIsNoAltitude) {
+  Bench b;
+  b.start();
+  b.run_to(100);
+  b.echo_on = false;  // last frames on cycle 99; echo_stale_s 0.1
+  b.run_to(105);
+  CHECK(b.report().altitude_valid);  // cycle 104: 0.1 s old, not more
+  b.step();
+  CHECK_FALSE(b.report().altitude_valid);
+}
+
 TEST(HealthMonitorAltitude, InvalidOnlyMattersWhenNeeded) {
   Bench b;
   b.start();

@@ -59,7 +59,9 @@ TEST(HealthMonitorNominal, ThirtyMinutesOfTheDefaultScenarioRaiseNothing) {
   double echo_sample = 0.0;
   int invalid_depth = 0;
   int invalid_attitude = 0;
-  double worst_rate_error = 0.0;
+  double worst_rate_error = 0.0;  // 5 s (5 time constants) or more after a change of the rate
+  double last_dz = 0.0;
+  double rate_steady_since = 0.0;
   for (int k = 0; k < 90000; ++k) {
     const double t = t_of(k);
     const double z = profile.depth(t);
@@ -84,7 +86,11 @@ TEST(HealthMonitorNominal, ThirtyMinutesOfTheDefaultScenarioRaiseNothing) {
     const HealthReport& r = b.step();
     if (!r.depth_valid) ++invalid_depth;
     if (!r.attitude_valid) ++invalid_attitude;
-    if (k > 500) worst_rate_error = std::fmax(worst_rate_error, std::fabs(r.depth_rate_m_s - dz));
+    if (std::fabs(dz - last_dz) > 1e-6) rate_steady_since = t;
+    last_dz = dz;
+    if (t - rate_steady_since > 5.0) {
+      worst_rate_error = std::fmax(worst_rate_error, std::fabs(r.depth_rate_m_s - dz));
+    }
   }
   LONGS_EQUAL(0, b.ever_raised);
   LONGS_EQUAL(0, b.report().active);
@@ -93,7 +99,9 @@ TEST(HealthMonitorNominal, ThirtyMinutesOfTheDefaultScenarioRaiseNothing) {
   for (std::size_t i = 0; i < kFaultCount; ++i) {
     LONGS_EQUAL(0, b.hm.latch(static_cast<FaultId>(i)).times_raised());
   }
-  // The rate estimate lags the profile's 0.3 m/s corners by the filter's 1 s; away from them it
-  // is noise (2 cm at 10 Hz through a 1 s filter). Loose bound: it is for the max-depth margin.
-  CHECK(worst_rate_error < 0.35);
+  // Away from the corners the rate error is the depth noise through the filter: the 2 cm, 10 Hz
+  // noise differenced and low-passed with tau = 1 s. This bounds the max-depth prediction's
+  // noise: about 0.03 m/s sd, so 0.1 m/s at worst over 30 min (seen: 0.098), 0.5 m over the 5 s
+  // horizon.
+  CHECK(worst_rate_error < 0.15);
 }

@@ -22,6 +22,10 @@ constexpr bool kRaised = true;
 constexpr bool kCleared = false;
 }  // namespace
 
+// The table is a constant expression: HealthConfig's default member initialiser computes it.
+static_assert(HealthConfig{}.latch[static_cast<std::size_t>(FaultId::servo_jammed)].raise_cycles == 25);
+static_assert(HealthConfig{}.latch[static_cast<std::size_t>(FaultId::max_depth)].clear_cycles == 125);
+
 TEST_GROUP(HealthMonitorConfig){};
 
 TEST(HealthMonitorConfig, DefaultConfigIsTheDefaultMemberInitialiser) {
