@@ -192,6 +192,9 @@ void read_envelope_and_safety(Reader& r, AutopilotConfig& c) {
   }
   r.number("timeouts.sensor_stale_s", h.sensor_stale_s, 0.0, 10.0, "0 .. 10 s");
   r.number("safety.sensor_stale_s", h.sensor_stale_s, 0.0, 10.0, "0 .. 10 s");
+  // The echo sounders follow sensor_stale_s unless given their own limit (slower sounders).
+  h.echo_stale_s = h.sensor_stale_s;
+  r.number("safety.echo_stale_s", h.echo_stale_s, 0.0, 10.0, "0 .. 10 s");
   r.number("safety.depth.min_m", h.depth_min_m, -100.0, 0.0, "-100 .. 0 m (above the surface)");
   r.number("safety.depth.max_m", h.depth_max_m, 1.0, 11000.0, "1 .. 11000 m (the sensor's rating)");
   r.number("safety.depth.max_rate_m_s", h.depth_max_rate_m_s, 0.0, 100.0, "0 .. 100 m/s (0: not checked)");

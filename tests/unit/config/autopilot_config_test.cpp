@@ -175,6 +175,14 @@ TEST(AutopilotConfig, ExampleFileCarriesTheSafetyDefaults) {
   CHECK(c.mission.empty());
 }
 
+TEST(AutopilotConfig, TheEchoSoundersMayHaveTheirOwnStalenessLimit) {
+  AutopilotConfig c;
+  const auto r = parse_autopilot_config("[safety]\nsensor_stale_s = 0.2\necho_stale_s = 0.5\n", "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  DOUBLES_EQUAL(0.2, c.health.sensor_stale_s, 0.0);
+  DOUBLES_EQUAL(0.5, c.health.echo_stale_s, 0.0);
+}
+
 TEST(AutopilotConfig, SafetyKeysReachTheHealthConfig) {
   AutopilotConfig c;
   const auto r = parse_autopilot_config(
@@ -187,6 +195,7 @@ TEST(AutopilotConfig, SafetyKeysReachTheHealthConfig) {
       "inline", c);
   CHECK_TRUE_TEXT(r.ok, r.message.c_str());
   DOUBLES_EQUAL(0.25, c.health.sensor_stale_s, 0.0);
+  DOUBLES_EQUAL(0.25, c.health.echo_stale_s, 0.0);  // follows sensor_stale_s when not given
   DOUBLES_EQUAL(7.0, c.health.mission_silent_s, 0.0);
   DOUBLES_EQUAL(8.0, c.health.max_depth_horizon_s, 0.0);
   DOUBLES_EQUAL(0.0, c.health.depth_stuck_s, 0.0);
