@@ -7,8 +7,8 @@ target_link_libraries(divepilot_test_main PUBLIC CppUTest CppUTestExt)
 target_include_directories(divepilot_test_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
 divepilot_warnings(divepilot_test_main)
 
-# Shared data (seeds, reference vehicles) lives beside the repository; tests may read it.
-set(DIVEPILOT_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The read-only shared/ folder")
+# No test reads anything outside the repository: a user's clone has nothing beside it. Reference
+# values a test compares with are copied into the test, with their source.
 set(DIVEPILOT_WITH_VCAN "${CMAKE_SOURCE_DIR}/tools/with-vcan")
 
 add_subdirectory(unit)

@@ -32,6 +32,7 @@
 #include "divepilot/hal/memory/lockstep_clock.hpp"
 #include "divepilot/hal/memory/memory_can_port.hpp"
 #include "divepilot/hal/posix/monotonic_clock.hpp"
+#include "divepilot/hal/posix/service_notify.hpp"
 #include "divepilot/hal/socketcan/socketcan_port.hpp"
 
 namespace {
@@ -135,10 +136,17 @@ int fly(const Options& opt) {
                  opt.log_dir.empty() ? "off" : (opt.log_dir + "/firmware.csv").c_str());
   }
 
+  // Ready: socket bound with its filters, laws designed, logging thread up. A supervisor (the SIL
+  // harness, or systemd for a Type=notify service) starts what depends on us only now.
+  if (const auto n = hal::posix::notify_service("READY=1"); n.status == hal::posix::NotifyStatus::kFailed) {
+    std::fprintf(stderr, "divepilot: warning: readiness notification: %s\n", n.error_text.c_str());
+  }
+
   // First slot one period from now: the logging thread and the devices get a moment to settle.
   cycle.start_at(clock.now() + timing.period);
   const app::LoopLimits limits{opt.cycles, opt.duration_s, &app::shutdown_requested};
   const app::StopReason why = app::run_flight(cycle, limits);
+  (void)hal::posix::notify_service("STOPPING=1");
 
   std::uint64_t rows = 0;
   if (writer) {
@@ -178,6 +186,8 @@ int main(int argc, char** argv) {
       "frames until all devices answered or the deadline, step the autopilot, send the stern-plane and\n"
       "thruster commands and AUTOPILOT_STATUS, log one row. Stops on SIGINT/SIGTERM (or a limit) with\n"
       "the plane neutral, the thruster at zero and a last status frame (mode idle).\n"
+      "Started with NOTIFY_SOCKET set (systemd Type=notify, the SIL harness), it sends READY=1 there once the\n"
+      "CAN socket is bound with its filters and the laws are designed, and STOPPING=1 when it stops.\n"
       "Exit status: 0 clean stop, 1 CAN interface or log file refused, 2 bad usage or configuration.",
       "divepilot"};
   cli.add_option("--config", opt.config, "TOML configuration: control law ([cycle], [vehicle], [smc], ...) and [app]")

@@ -4,6 +4,7 @@
 add_library(divepilot_sim_app STATIC
   open_loop_mode.cpp
   can_mode.cpp
+  start_wait.cpp
   sim_session.cpp
   progress_line.cpp
   pressure_feed.cpp)

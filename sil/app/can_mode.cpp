@@ -8,10 +8,12 @@
 #include "devices/lockstep_emulator.hpp"
 #include "devices/realtime_emulator.hpp"
 #include "divepilot/hal/posix/monotonic_clock.hpp"
+#include "divepilot/hal/posix/service_notify.hpp"
 #include "divepilot/hal/socketcan/socketcan_port.hpp"
 #include "pressure_feed.hpp"
 #include "progress_line.hpp"
 #include "sim_session.hpp"
+#include "start_wait.hpp"
 
 namespace divepilot::sil::app {
 namespace {
@@ -26,14 +28,23 @@ Outcome fly_lockstep(const SimOptions& o, const SessionInputs& in, Simulation& s
                      devices::LockstepCounters& counters, PressureFeed& feed) {
   devices::LockstepEmulator emulator(sim, nodes, port, wall, hal::from_seconds(o.command_wait_s));
   Outcome out;
+  StartWait start(wall, o.start_wait_s, o.start_on_signal);
   for (std::int64_t k = 0; k < in.steps; ++k) {
     feed.send(k, nodes.readings().pressure());  // before SYNC k: the peer answers it with this
-    const devices::SyncWait w = emulator.answer_sync(hal::from_seconds(k == 0 ? o.start_wait_s : o.command_wait_s));
+    devices::SyncWait w{};
+    if (k == 0) {
+      do {
+        w = emulator.answer_sync(start.next_slice());
+      } while (w == devices::SyncWait::kTimeout && !start.expired());
+    } else {
+      w = emulator.answer_sync(hal::from_seconds(o.command_wait_s));
+    }
     if (w != devices::SyncWait::kAnswered) {
       char msg[200];
       if (w == devices::SyncWait::kTimeout) {
-        std::snprintf(msg, sizeof msg, "the autopilot stopped answering: no SYNC for %.1f s (wall) at t = %.2f s",
-                      k == 0 ? o.start_wait_s : o.command_wait_s, sim.time_s());
+        std::snprintf(msg, sizeof msg, "the autopilot stopped answering: no SYNC for %.1f s (wall%s) at t = %.2f s",
+                      k == 0 ? o.start_wait_s : o.command_wait_s,
+                      k == 0 && o.start_on_signal ? " after the harness's start signal" : "", sim.time_s());
       } else {
         std::snprintf(msg, sizeof msg, "%s at t = %.2f s", devices::to_string(w), sim.time_s());
       }
@@ -52,8 +63,11 @@ Outcome fly_lockstep(const SimOptions& o, const SessionInputs& in, Simulation& s
 Outcome fly_realtime(const SimOptions& o, const SessionInputs& in, Simulation& sim, devices::BusDevices& nodes,
                      hal::CanPort& port, const hal::Clock& wall, RunDirectory& dir, ProgressLine& progress) {
   devices::RealtimeEmulator emulator(sim, nodes, port, wall);
-  if (!emulator.wait_for_first_sync(wall.now() + hal::from_seconds(o.start_wait_s))) {
-    return {"the autopilot never started: no SYNC within " + std::to_string(o.start_wait_s) + " s", kExitRunFailed};
+  StartWait start(wall, o.start_wait_s, o.start_on_signal);
+  while (!emulator.wait_for_first_sync(wall.now() + start.next_slice())) {
+    if (start.expired()) {
+      return {"the autopilot never started: no SYNC within " + std::to_string(o.start_wait_s) + " s", kExitRunFailed};
+    }
   }
   progress.restart();
   const hal::Nanoseconds t0 = wall.now();
@@ -112,6 +126,12 @@ int run_can_mode(const SimOptions& o) {
       std::fprintf(stderr, "divepilot-sim: %s\n", error.c_str());
       return kExitSystem;
     }
+  }
+  // Ready: the devices' socket is bound with its filters and the output files are open. A harness
+  // starts the flight binary only now (its first SYNC would otherwise find nobody listening).
+  if (o.start_on_signal) install_start_signal_handler();
+  if (const auto n = hal::posix::notify_service("READY=1"); n.status == hal::posix::NotifyStatus::kFailed) {
+    std::fprintf(stderr, "divepilot-sim: warning: readiness notification: %s\n", n.error_text.c_str());
   }
   ProgressLine progress(in.duration_s, !o.quiet);
   devices::LockstepCounters lockstep{};

@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
       "Lockstep (default): each SYNC is answered with the sensor frames for t_k, that cycle's commands are awaited\n"
       "(--command-wait; a missing one holds the last command and is counted), then the simulation integrates to\n"
       "t_k+1. Real time (--realtime): the simulation integrates on the wall clock and SYNC only triggers the sensor\n"
-      "frames.",
+      "frames. Started with NOTIFY_SOCKET set (sd_notify protocol), it sends READY=1 there once its CAN socket is\n"
+      "bound with its filters and its output files are open.",
       "divepilot-sim"};
   sil_app::SimOptions o;
   sil_app::OpenLoopOptions open_loop_options;
@@ -75,9 +76,15 @@ int main(int argc, char** argv) {
                  "command (counted) / giving up")
       ->check(CLI::Range(0.001, 600.0))
       ->capture_default_str();
-  cli.add_option("--start-wait", o.start_wait_s, "wall seconds to wait for the autopilot's first SYNC")
+  cli.add_option("--start-wait", o.start_wait_s,
+                 "wall seconds to wait for the autopilot's first SYNC, from the moment the simulator is ready "
+                 "(or from SIGUSR1 with --start-signal)")
       ->check(CLI::Range(0.001, 3600.0))
       ->capture_default_str();
+  cli.add_flag("--start-signal", o.start_on_signal,
+               "under a harness: --start-wait counts from SIGUSR1, which the harness sends once every process on the "
+               "bus is ready; until then the simulator waits for it without a limit (the harness's own readiness "
+               "timeout applies)");
   cli.add_flag("--quiet", o.quiet, "no progress line, summary or autopilot event lines (errors still go to stderr)");
   cli.add_flag("--open-loop", open_loop,
                "no bus, no autopilot: fly with fixed commands (--plane, --rpm) and write open_loop.csv to --out");

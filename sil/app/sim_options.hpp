@@ -24,6 +24,7 @@ struct SimOptions {
   std::string pressure_feed;        // UNIX datagram socket of an external pressure-sensor peer
   double command_wait_s{2.0};       // lockstep: wall-time bound of each wait for the autopilot
   double start_wait_s{60.0};        // wall time to wait for the autopilot's first SYNC
+  bool start_on_signal{false};      // --start-signal: that wait counts from SIGUSR1 (start_wait.hpp)
   bool quiet{false};
 };
 

@@ -14,7 +14,8 @@ frame layout below is written from the message table (hal/can/.../message_set.hp
 The physics stays in the simulator: run it with `--no-device pressure --pressure-feed PATH`, and it sends
 one datagram per control step to the UNIX socket PATH, "<step> <pressure_pa> <status>", before waiting for
 that step's SYNC; this node answers SYNC number k (counted from the first one it sees) with record k.
-It ends on the simulator's "end" datagram, or after --idle seconds without a SYNC.
+It ends on the simulator's "end" datagram, or after --idle seconds without a SYNC once SYNCs have come.
+Started with NOTIFY_SOCKET set, it sends READY=1 there once its CAN socket and its feed socket are bound.
 
 Usage (both before `divepilot --lockstep` starts):
   /usr/bin/python3 sil/peers/pressure_sensor.py --channel vcan0 --feed /tmp/pressure.sock &
@@ -95,11 +96,22 @@ class Feed:
         os.unlink(self.path)
 
 
+def notify_ready() -> None:
+    """READY=1 to $NOTIFY_SOCKET (sd_notify protocol), as divepilot and divepilot-sim do: a harness
+    (tools/lib/sil-guest --peer) starts the simulator only once this node listens."""
+    name = os.environ.get("NOTIFY_SOCKET")
+    if not name:
+        return
+    with socket.socket(socket.AF_UNIX, socket.SOCK_DGRAM) as s:
+        s.sendto(b"READY=1", "\0" + name[1:] if name.startswith("@") else name)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--channel", default="vcan0", help="SocketCAN interface (default vcan0)")
     ap.add_argument("--feed", required=True, help="UNIX datagram socket to bind for divepilot-sim --pressure-feed")
-    ap.add_argument("--idle", type=float, default=30.0, help="exit after this many seconds without SYNC (default 30)")
+    ap.add_argument("--idle", type=float, default=30.0,
+                    help="exit after this many seconds without SYNC once the first has come (default 30)")
     ap.add_argument("--heartbeat-every", type=int, default=50, help="SYNCs between heartbeats (default 50: 1 Hz at 50 Hz)")
     args = ap.parse_args()
 
@@ -107,6 +119,7 @@ def main() -> int:
     bus = can.Bus(interface="socketcan", channel=args.channel, receive_own_messages=False,
                   can_filters=[{"can_id": SYNC_ID, "can_mask": 0x7FF, "extended": False}])
     print(f"pressure_sensor.py: node 0x10 on {args.channel}, feed {args.feed}: ready", file=sys.stderr, flush=True)
+    notify_ready()
     step = 0
     sent = 0
     missing = 0
@@ -116,7 +129,7 @@ def main() -> int:
             msg = bus.recv(timeout=0.2)
             if msg is None:
                 feed.poll()
-                idle += 0.2
+                idle += 0.2 if step > 0 else 0.0  # before the first SYNC: however long the others take to start
                 if idle >= args.idle:
                     break
                 continue

@@ -9,7 +9,8 @@ divepilot_add_cpputest(test_hal_vcan
   TIMEOUT 300)
 
 # The divepilot binary in lockstep over vcan0 against a scripted responder thread; candump checks
-# the bus. One guest boot for the group.
+# the bus; divepilot-latency starting divepilot on its readiness notification. One guest boot per
+# group.
 divepilot_add_cpputest(test_divepilot_vcan
   SOURCES divepilot_vcan_test.cpp
   LIBRARIES divepilot_hal_socketcan divepilot_hal_posix divepilot_hal
@@ -18,12 +19,14 @@ divepilot_add_cpputest(test_divepilot_vcan
   PER_GROUP
   TIMEOUT 300)
 target_include_directories(test_divepilot_vcan PRIVATE "${CMAKE_SOURCE_DIR}/tests/unit/app")
-target_compile_definitions(test_divepilot_vcan PRIVATE DIVEPILOT_BINARY="$<TARGET_FILE:divepilot>")
-add_dependencies(test_divepilot_vcan divepilot)
+target_compile_definitions(test_divepilot_vcan PRIVATE DIVEPILOT_BINARY="$<TARGET_FILE:divepilot>"
+  DIVEPILOT_LATENCY_BINARY="$<TARGET_FILE:divepilot-latency>")
+add_dependencies(test_divepilot_vcan divepilot divepilot-latency)
 
 # The closed-loop SIL over vcan: divepilot-sim and the divepilot binary as two processes in lockstep,
-# the memory-bus determinism check, candump rates and the python-can pressure-sensor peer. Needs the
-# flight binary (firmware/app). One guest boot per TEST_GROUP.
+# started by the SIL harness (tools/lib/sil-guest) on their readiness notifications; the memory-bus
+# determinism check, candump rates and the python-can pressure-sensor peer. Needs the flight binary
+# (firmware/app). One guest boot per TEST_GROUP.
 if(TARGET divepilot AND TARGET divepilot-sim)
   divepilot_add_cpputest(test_sil_vcan
     SOURCES sil_closed_loop_vcan_test.cpp
@@ -35,6 +38,7 @@ if(TARGET divepilot AND TARGET divepilot-sim)
   target_compile_definitions(test_sil_vcan PRIVATE
     DIVEPILOT_SIM_BIN="$<TARGET_FILE:divepilot-sim>"
     DIVEPILOT_BIN="$<TARGET_FILE:divepilot>"
-    DIVEPILOT_SIL_DIR="${CMAKE_SOURCE_DIR}/sil")
+    DIVEPILOT_SIL_DIR="${CMAKE_SOURCE_DIR}/sil"
+    DIVEPILOT_SIL_GUEST="${CMAKE_SOURCE_DIR}/tools/lib/sil-guest")
   add_dependencies(test_sil_vcan divepilot divepilot-sim)
 endif()

@@ -19,8 +19,10 @@
 #include <thread>
 #include <vector>
 
+#include "bus_readiness.hpp"
 #include "divepilot/hal/drivers/autopilot_devices.hpp"
 #include "divepilot/hal/posix/monotonic_clock.hpp"
+#include "divepilot/hal/posix/service_notify.hpp"
 #include "divepilot/hal/socketcan/socketcan_port.hpp"
 #include "run_command.hpp"
 #include "scripted_devices.hpp"
@@ -48,11 +50,28 @@ class Responder {
       while (!stop_.load()) {
         hal::CanFrame f{};
         if (port_.receive(f, clock_.now() + 50ms) != hal::ReceiveStatus::kFrame) continue;
+        if (f.id == test::kEndMarkId) {
+          marked_.store(true);
+          continue;
+        }
         devices.handle(port_, f);
+        syncs_.store(devices.syncs);
       }
     });
     return true;
   }
+  // Every frame sent before the end marker has been handled (one socket receives in bus order).
+  bool drain() {
+    if (!test::send_end_mark(kIface)) return false;
+    const auto deadline = std::chrono::steady_clock::now() + test::kReadyTimeout;
+    while (!marked_.load()) {
+      if (std::chrono::steady_clock::now() > deadline) return false;
+      std::this_thread::sleep_for(1ms);
+    }
+    return true;
+  }
+  // SYNCs answered so far, safe to read from the test's thread.
+  std::uint32_t syncs() const { return syncs_.load(); }
   void stop() {
     stop_.store(true);
     if (thread_.joinable()) thread_.join();
@@ -63,6 +82,8 @@ class Responder {
   hal::posix::MonotonicClock clock_;
   hal::socketcan::SocketCanPort port_{clock_};
   std::atomic<bool> stop_{false};
+  std::atomic<bool> marked_{false};
+  std::atomic<std::uint32_t> syncs_{0};
   std::thread thread_;
 };
 
@@ -78,22 +99,6 @@ pid_t start_candump(const std::string& path) {
     _exit(127);
   }
   return pid;
-}
-
-long file_size(const std::string& path) {
-  std::ifstream in(path, std::ios::ate | std::ios::binary);
-  return in ? static_cast<long>(in.tellg()) : -1;
-}
-
-void wait_until_file_settles(const std::string& path) {
-  long last = -2;
-  int stable = 0;
-  for (int i = 0; i < 600 && stable < 15; ++i) {  // 1.5 s unchanged, at most 60 s
-    std::this_thread::sleep_for(100ms);
-    const long now = file_size(path);
-    stable = now == last ? stable + 1 : 0;
-    last = now;
-  }
 }
 
 struct Frame {
@@ -146,20 +151,21 @@ TEST(DivepilotLockstepOverVcan, ThreeHundredCyclesOneSyncAndOneOfEachCommandPerC
   const std::string cfg = dir + "/divepilot.toml";
   std::ofstream(cfg) << "[cycle]\nperiod_s = 0.02\n\n[app]\ncan_interface = \"vcan0\"\nlockstep_wait_s = 2.0\n";
   const std::string dump = dir + "/bus.log";
+  const int receivers = test::all_ids_receivers();
   const pid_t candump = start_candump(dump);
   CHECK(candump > 0);
-  std::this_thread::sleep_for(300ms);  // candump's socket is open before the first SYNC
+  CHECK_TEXT(test::wait_for_all_ids_receivers(receivers + 1), "candump's socket never showed in rcvlist_all");
   Responder responder;
   CHECK(responder.start());
 
   const test::CommandResult r = test::run_command(test::shell_quote(DIVEPILOT_BINARY) + " --config " +
                                                   test::shell_quote(cfg) + " --lockstep --cycles " +
                                                   std::to_string(kCycles) + " --log " + test::shell_quote(dir));
-  std::this_thread::sleep_for(200ms);
+  // The responder and candump may be far behind (UML, writing through hostfs): both are stopped
+  // only once the end marker sent after the run has reached them.
+  CHECK_TEXT(responder.drain(), "the responder never saw the end marker");
   responder.stop();
-  // candump may be far behind (UML, writing through hostfs): stop it only once its file has not
-  // grown for a while, or the tail of the run would be cut off.
-  wait_until_file_settles(dump);
+  CHECK_TEXT(test::wait_for_text(dump, " 7FF#"), "candump never recorded the end marker");
   kill(candump, SIGINT);
   int status = 0;
   waitpid(candump, &status, 0);
@@ -245,22 +251,29 @@ TEST(DivepilotLockstepOverVcan, SigtermStopsTheVehicleAndFlushesTheLog) {
   std::ofstream(cfg) << "[cycle]\nperiod_s = 0.02\n\n[app]\ncan_interface = \"vcan0\"\n";
   Responder responder;
   CHECK(responder.start());
+  hal::posix::ReadinessListener ready;
+  std::string error;
+  CHECK_TEXT(ready.open(error), error.c_str());
   const std::string err_path = dir + "/stderr.txt";
   const pid_t pid = fork();
   if (pid == 0) {
     const int fd = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(fd, 2);
+    setenv("NOTIFY_SOCKET", ready.address().c_str(), 1);
     execl(DIVEPILOT_BINARY, DIVEPILOT_BINARY, "--config", cfg.c_str(), "--lockstep", "--log", dir.c_str(),
           static_cast<char*>(nullptr));
     _exit(127);
   }
   CHECK(pid > 0);
-  for (int i = 0; i < 200 && responder.devices.syncs < 100; ++i) std::this_thread::sleep_for(50ms);
-  CHECK(responder.devices.syncs >= 100);
+  CHECK(ready.wait_ready(test::kReadyTimeout, pid) == hal::posix::ReadinessListener::Wait::kReady);
+  // Flying now: SIGTERM once it is 100 cycles in.
+  const auto deadline = std::chrono::steady_clock::now() + test::kReadyTimeout;
+  while (responder.syncs() < 100 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(1ms);
+  CHECK(responder.syncs() >= 100);
   kill(pid, SIGTERM);
   int status = -1;
   waitpid(pid, &status, 0);
-  std::this_thread::sleep_for(200ms);
+  CHECK_TEXT(responder.drain(), "the responder never saw the end marker");
   responder.stop();
   std::ifstream err_in(err_path);
   const std::string err((std::istreambuf_iterator<char>(err_in)), std::istreambuf_iterator<char>());
@@ -268,7 +281,7 @@ TEST(DivepilotLockstepOverVcan, SigtermStopsTheVehicleAndFlushesTheLog) {
   CHECK_TEXT(err.find("stopped (SIGTERM)") != std::string::npos, err.c_str());
 
   const auto rows = read_csv(dir + "/firmware.csv");
-  const std::uint32_t syncs = responder.devices.syncs;
+  const std::uint32_t syncs = responder.syncs();
   LONGS_EQUAL(syncs + 1, static_cast<long>(rows.size()));  // every cycle flown is in the log
   CHECK(responder.devices.servo_commands.statistics().valid == syncs + 1);  // + the stop
   DOUBLES_EQUAL(0.0, responder.devices.servo_commands.latest().angle_rad, 0.0);
@@ -298,4 +311,34 @@ TEST(DivepilotLockstepOverVcan, TwoLockstepRunsLogTheSameBits) {
   CHECK(logs[0].size() > 1000);
   CHECK(logs[0] == logs[1]);
   test::remove_tree(dir);
+}
+
+// divepilot-latency starts divepilot itself and measures only once it has reported ready; one
+// that never does is named, and the tool gives up on its --ready-timeout.
+TEST_GROUP(LatencyToolOverVcan){};
+
+TEST(LatencyToolOverVcan, MeasuresTheFlightBinaryItStartedOnceItIsReady) {
+  const std::string dir = test::make_temp_dir();
+  const std::string cfg = dir + "/divepilot.toml";
+  std::ofstream(cfg) << "[cycle]\nperiod_s = 0.02\n\n[app]\ncan_interface = \"vcan0\"\n";
+  const test::CommandResult r = test::run_command(test::shell_quote(DIVEPILOT_LATENCY_BINARY) +
+                                                  " --samples 100 --warmup 10 -- " +
+                                                  test::shell_quote(DIVEPILOT_BINARY) + " --quiet --config " +
+                                                  test::shell_quote(cfg));
+  LONGS_EQUAL_TEXT(0, r.exit_status, (r.out + r.err).c_str());
+  CHECK_TEXT(r.out.find("SYNC -> AUTOPILOT_STATUS (0x181):  n=100 ") != std::string::npos, r.out.c_str());
+  CHECK_TEXT(r.out.find("divepilot exit status: 0") != std::string::npos, r.out.c_str());
+  test::remove_tree(dir);
+}
+
+TEST(LatencyToolOverVcan, ACommandThatNeverReportsReadyIsNamedAfterTheReadyTimeout) {
+  const auto t0 = std::chrono::steady_clock::now();
+  test::CommandResult r =
+      test::run_command(test::shell_quote(DIVEPILOT_LATENCY_BINARY) + " --ready-timeout 2 -- sleep 100");
+  LONGS_EQUAL(1, r.exit_status);
+  STRCMP_EQUAL("divepilot-latency: sleep was not ready within 2 s (--ready-timeout)\n", r.err.c_str());
+  CHECK(std::chrono::steady_clock::now() - t0 < 90s);  // it did not wait for the sleep
+  r = test::run_command(test::shell_quote(DIVEPILOT_LATENCY_BINARY) + " -- sh -c 'exit 4'");
+  LONGS_EQUAL(1, r.exit_status);
+  STRCMP_EQUAL("divepilot-latency: sh exited with status 4 before it was ready\n", r.err.c_str());
 }

@@ -28,17 +28,12 @@ const std::string kFlight = DIVEPILOT_BIN;
 const std::string kScenario = std::string(DIVEPILOT_SIL_DIR) + "/scenarios/remus100-5-to-15m.toml";
 const std::string kConfig = std::string(DIVEPILOT_SIL_DIR) + "/scenarios/remus100-smc-observer.autopilot.toml";
 const std::string kPeer = std::string(DIVEPILOT_SIL_DIR) + "/peers/pressure_sensor.py";
+const std::string kGuest = DIVEPILOT_SIL_GUEST;
 
 // The hold band this configuration is held to (stated in the report and the config file): from
 // t = 30 s (25 s after the step) to the end, the TRUE depth stays within 15 m +- 0.10 m.
 constexpr double kBandM = 0.10;
 constexpr double kHoldFromS = 30.0;
-
-// Waits (up to 10 s) until FILE contains TEXT: the other process is listening.
-std::string wait_for(const std::string& file, const std::string& text) {
-  return "for i in $(seq 1 200); do grep -q " + shell_quote(text) + " " + shell_quote(file) +
-         " 2>/dev/null && break; sleep 0.05; done; ";
-}
 
 struct PairResult {
   int flight_status{-1};
@@ -46,23 +41,33 @@ struct PairResult {
   std::string log;
 };
 
-// divepilot-sim first (it must hear the first SYNC), then divepilot; both in lockstep on vcan0.
-// `before` runs first in the same shell (e.g. a peer or candump in the background), `after` once
-// both have ended (to stop or reap what `before` started, by its pid).
+// -1 where processes.json has null (not started) or no such entry.
+int status_of(const std::string& json, const std::string& name) {
+  const std::string key = "\"" + name + "\": ";
+  const auto at = json.find(key);
+  if (at == std::string::npos) return -1;
+  int v = -1;
+  return std::sscanf(json.c_str() + at + key.size(), "%d", &v) == 1 ? v : -1;
+}
+
+// Both in lockstep on vcan0 through the SIL harness (tools/lib/sil-guest), which starts candump,
+// then each `peer` command line, then divepilot-sim, then divepilot, each once the one before it
+// reported ready, and records the bus into OUT/bus.log.
 PairResult fly_pair(const std::string& out, double duration_s, const std::string& sim_args = "",
-                    const std::string& before = "", const std::string& after = "") {
+                    const std::string& peer = "", double flight_duration_s = 0.0) {
   std::ostringstream sh;
-  sh << "mkdir -p " << shell_quote(out) << "; " << before << shell_quote(kSim) << " --scenario " << shell_quote(kScenario)
-     << " --can vcan0 --lockstep --out " << shell_quote(out) << " --duration " << duration_s << " " << sim_args << " 2>"
-     << shell_quote(out + "/sim.err") << " & SIM=$!; " << wait_for(out + "/sim.err", "waiting for divepilot")
-     << shell_quote(kFlight) << " --config " << shell_quote(kConfig) << " --can vcan0 --lockstep --log "
-     << shell_quote(out) << " --duration " << duration_s << " 2>" << shell_quote(out + "/flight.err")
-     << "; FW=$?; wait $SIM; SIMRC=$?; " << after << "echo \"flight=$FW sim=$SIMRC\"; cat " << shell_quote(out + "/sim.err") << " "
-     << shell_quote(out + "/flight.err") << " >&2";
+  sh << shell_quote(kGuest) << " " << (peer.empty() ? "" : "--peer " + shell_quote(peer) + " ") << shell_quote(out)
+     << " " << shell_quote(kSim) << " --scenario " << shell_quote(kScenario) << " --can vcan0 --lockstep --out "
+     << shell_quote(out) << " --duration " << duration_s << " " << sim_args << " -- " << shell_quote(kFlight)
+     << " --config " << shell_quote(kConfig) << " --can vcan0 --lockstep --log " << shell_quote(out) << " --duration "
+     << (flight_duration_s > 0.0 ? flight_duration_s : duration_s);
   const CommandResult r = run_command(sh.str());
   PairResult p;
   p.log = r.out + r.err;
-  std::sscanf(r.out.c_str(), "flight=%d sim=%d", &p.flight_status, &p.sim_status);
+  const std::string statuses = file_bytes(out + "/processes.json");
+  p.flight_status = status_of(statuses, "divepilot");
+  p.sim_status = status_of(statuses, "divepilot-sim");
+  p.log += "\nprocesses.json: " + statuses;
   return p;
 }
 
@@ -135,15 +140,11 @@ TEST(ClosedLoopVcan, AnAutopilotThatStopsEndsTheRunWithStatusThreeNamingTheCause
   LONGS_EQUAL(3, r.exit_status);
   CHECK_TEXT(r.err.find("the autopilot stopped answering") != std::string::npos, r.err.c_str());
   // The autopilot stops after 2 s of a 10 s run: its "stopped" heartbeat ends the simulation.
-  std::ostringstream sh;
-  sh << shell_quote(kSim) << " --scenario " << shell_quote(kScenario) << " --can vcan0 --duration 10 --quiet 2>"
-     << shell_quote(dir + "/sim.err") << " & SIM=$!; sleep 0.5; " << shell_quote(kFlight) << " --config "
-     << shell_quote(kConfig) << " --can vcan0 --lockstep --quiet --duration 2; wait $SIM; echo \"sim=$?\"; cat "
-     << shell_quote(dir + "/sim.err") << " >&2";
-  r = run_command(sh.str());
-  CHECK_TEXT(r.out.find("sim=3") != std::string::npos, (r.out + r.err).c_str());
-  CHECK_TEXT(r.err.find("the autopilot stopped (heartbeat 'stopped') at t = 2.00 s") != std::string::npos,
-             r.err.c_str());
+  const PairResult p = fly_pair(dir + "/stop", 10.0, "", "", 2.0);
+  LONGS_EQUAL_TEXT(0, p.flight_status, p.log.c_str());
+  LONGS_EQUAL_TEXT(3, p.sim_status, p.log.c_str());
+  CHECK_TEXT(p.log.find("the autopilot stopped (heartbeat 'stopped') at t = 2.00 s") != std::string::npos,
+             p.log.c_str());
 }
 
 TEST_GROUP(BusTrafficVcan) {
@@ -157,19 +158,13 @@ TEST_GROUP(BusTrafficVcan) {
 // wall time and say nothing in lockstep).
 TEST(BusTrafficVcan, CandumpSeesTheExpectedIdsAtTheExpectedRates) {
   const std::string out = dir + "/run";
-  const std::string dump = dir + "/candump.log";
-  // -r: lockstep bursts a cycle's frames faster than a default socket buffer holds under UML (the
-  // autopilot saw every frame; candump did not); -d makes candump report any drop it still has.
-  // The run starts only once candump's socket is bound (its receiver shows in the kernel's CAN
-  // receive lists), not after a fixed sleep: a busy guest once started candump 80 ms late and the
-  // first SYNCs were not in the dump. At the end candump gets a second to read what is queued.
-  const std::string before = "candump -L -d -r 8388608 vcan0 >" + shell_quote(dump) +
-                             " & DUMP=$!; for i in $(seq 1 200); do grep -q ' raw' /proc/net/can/rcvlist_all"
-                             " 2>/dev/null && break; sleep 0.05; done; ";
-  const PairResult p = fly_pair(out, 10.0, "", before, "sleep 1; kill -INT $DUMP; wait $DUMP; ");
+  // The harness starts the simulator only once candump's socket is bound, and stops candump only
+  // once its end marker is in the file: every frame of the run is in bus.log (a large receive
+  // buffer keeps candump from dropping lockstep bursts under UML; a drop would show in the counts).
+  const PairResult p = fly_pair(out, 10.0);
   LONGS_EQUAL_TEXT(0, p.flight_status, p.log.c_str());
-  const std::string text = file_bytes(dump);
-  CHECK_TEXT(text.find("DROPCOUNT") == std::string::npos, "candump dropped frames");
+  LONGS_EQUAL_TEXT(0, p.sim_status, p.log.c_str());
+  const std::string text = file_bytes(out + "/bus.log");
   // candump -L lines: "(1700000000.123456) vcan0 190#A1B2C3..."
   std::map<std::uint32_t, long> count;
   std::set<std::uint32_t> in_cycle;
@@ -211,13 +206,10 @@ TEST(BusTrafficVcan, CandumpSeesTheExpectedIdsAtTheExpectedRates) {
 TEST(BusTrafficVcan, APythonCanPeerPlaysThePressureSensorAndTheFirmwareStillHoldsDepth) {
   const std::string out = dir + "/peer";
   const std::string feed = dir + "/pressure.sock";
-  const std::string peer_err = dir + "/peer.err";
-  const std::string before = "/usr/bin/python3 " + shell_quote(kPeer) + " --channel vcan0 --feed " + shell_quote(feed) +
-                             " 2>" + shell_quote(peer_err) + " & PEER=$!; " + wait_for(peer_err, "ready");
-  const PairResult p =
-      fly_pair(out, 90.0, "--no-device pressure --pressure-feed " + shell_quote(feed), before, "wait $PEER; ");
+  const PairResult p = fly_pair(out, 90.0, "--no-device pressure --pressure-feed " + shell_quote(feed),
+                                "/usr/bin/python3 " + shell_quote(kPeer) + " --channel vcan0 --feed " + shell_quote(feed));
   check_closed_loop(out, p);
-  const std::string peer_log = file_bytes(peer_err);
+  const std::string peer_log = file_bytes(out + "/peer1.stderr");
   CHECK_TEXT(peer_log.find("4500 PRESSURE frames, 0 without a feed record") != std::string::npos, peer_log.c_str());
   // The all-emulated reference on the memory bus.
   const CommandResult m = run_command(shell_quote(kSim) + " --scenario " + shell_quote(kScenario) +

@@ -1,4 +1,4 @@
-// divepilot-latency: end-to-end latency of the flight binary on a CAN interface (issue 5, item 8).
+// divepilot-latency: end-to-end latency of the flight binary on a CAN interface.
 // Plays every sensor device (and the mission computer at 10 Hz, so the law flies in depth mode):
 // answers each SYNC at once with the six sensor frames, and measures, from the kernel receive
 // stamps of one socket, the time from SYNC on the bus to the cycle's last command frame
@@ -30,6 +30,7 @@
 
 #include "divepilot/hal/drivers/autopilot_devices.hpp"
 #include "divepilot/hal/posix/monotonic_clock.hpp"
+#include "divepilot/hal/posix/service_notify.hpp"
 
 namespace {
 
@@ -162,18 +163,26 @@ int main(int argc, char** argv) {
   std::size_t samples = 1000;
   std::size_t warmup = 50;
   double timeout_s = 120.0;
+  double ready_timeout_s = 120.0;
   std::vector<std::string> command;
   CLI::App cli{
       "divepilot-latency: plays every sensor device on IFACE, answering each SYNC at once, and reports the\n"
       "time from SYNC on the bus to the last command frame (0x221) and to AUTOPILOT_STATUS (0x181) of the\n"
       "same cycle, from kernel receive stamps: median, p99, max, sample count. divepilot must run in real\n"
-      "time on the same interface; give its command line after `--` to have it started and stopped here.\n"
+      "time on the same interface; give its command line after `--` to have it started and stopped here: it is\n"
+      "then given NOTIFY_SOCKET, and the measurement (and --timeout) starts when it reports READY=1.\n"
       "Exit status: 0 when all samples were taken, 1 otherwise, 2 for bad usage.",
       "divepilot-latency"};
   cli.add_option("--can", iface, "CAN interface (default vcan0)")->type_name("IFACE");
   cli.add_option("--samples", samples, "Cycles to measure after the warm-up (default 1000)")->check(CLI::PositiveNumber);
   cli.add_option("--warmup", warmup, "Cycles ignored first (default 50)");
-  cli.add_option("--timeout", timeout_s, "Give up after S seconds of wall time (default 120)")->type_name("S");
+  cli.add_option("--timeout", timeout_s, "Give up after S seconds of wall time (default 120)")
+      ->type_name("S")
+      ->check(CLI::Range(0.001, 1e6));
+  cli.add_option("--ready-timeout", ready_timeout_s,
+                 "With a command: give up if it has not reported ready after S seconds (default 120)")
+      ->type_name("S")
+      ->check(CLI::Range(0.001, 1e6));
   cli.add_option("command", command, "divepilot command line to start (after --)");
   try {
     cli.parse(argc, argv);
@@ -193,14 +202,35 @@ int main(int argc, char** argv) {
 
   pid_t child = -1;
   if (!command.empty()) {
+    posix::ReadinessListener ready;
+    if (std::string error; !ready.open(error)) {
+      std::fprintf(stderr, "divepilot-latency: %s\n", error.c_str());
+      return 1;
+    }
     child = fork();
     if (child == 0) {
+      setenv("NOTIFY_SOCKET", ready.address().c_str(), 1);
       std::vector<char*> args;
       for (auto& a : command) args.push_back(a.data());
       args.push_back(nullptr);
       execvp(args[0], args.data());
       std::perror("divepilot-latency: exec");
       _exit(127);
+    }
+    const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::duration<double>(ready_timeout_s));
+    const auto r = ready.wait_ready(wait, child);
+    if (r != posix::ReadinessListener::Wait::kReady) {
+      int st = 0;
+      if (r != posix::ReadinessListener::Wait::kExited) kill(child, SIGTERM);
+      waitpid(child, &st, 0);
+      if (r == posix::ReadinessListener::Wait::kExited) {
+        std::fprintf(stderr, "divepilot-latency: %s exited with status %d before it was ready\n", command[0].c_str(),
+                     WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st));
+      } else {
+        std::fprintf(stderr, "divepilot-latency: %s was not ready within %g s (--ready-timeout)\n", command[0].c_str(),
+                     ready_timeout_s);
+      }
+      return 1;
     }
   }
 

@@ -146,6 +146,9 @@ def main() -> int:
     ap.add_argument("--no-plot", action="store_true", help="skip plot.png")
     ap.add_argument("--list", action="store_true", help="list the shipped scenarios and control laws")
     ap.add_argument("--timeout", type=int, default=1800, help="wall-clock limit of the run, s (default %(default)s)")
+    ap.add_argument("--ready-timeout", type=float, default=120.0,
+                    help="over CAN: wall seconds each process (candump, divepilot-sim, divepilot) may take to report "
+                         "ready before the run is stopped, naming it (default %(default)g)")
     ap.add_argument("--build-dir", help="use the binaries of this CMake build folder as they are (no bootstrap, "
                     "no build); default: bootstrap and build build/release")
     args = ap.parse_args()
@@ -155,6 +158,8 @@ def main() -> int:
         raise SilError(f"--seed: value {args.seed} (accepted: 0 .. 2^64-1)")
     if args.duration is not None and not args.duration > 0:
         raise SilError(f"--duration: value {args.duration} (accepted: > 0 s)")
+    if not 0 < args.ready_timeout < 1e6:
+        raise SilError(f"--ready-timeout: value {args.ready_timeout} (accepted: > 0 and < 1e6 s)")
     if args.bus == "memory" and args.realtime:
         raise SilError("--realtime: not with --bus memory (one process has no wall-clock devices)")
 
@@ -206,25 +211,27 @@ def main() -> int:
             fw_args.append("--lockstep")
         guest = os.path.join(ROOT, "tools", "lib", "sil-guest")
         cmd = [os.path.join(ROOT, "tools", "with-vcan"), "--iface", "vcan0", "--timeout", str(args.timeout), "--",
-               guest, run_dir, sim, *sim_args, "--", fw, *fw_args]
+               guest, "--ready-timeout", str(args.ready_timeout), run_dir, sim, *sim_args, "--", fw, *fw_args]
         rc = subprocess.run(cmd).returncode
         failed = None
         status_path = os.path.join(run_dir, "processes.json")
         if os.path.exists(status_path):
             with open(status_path) as f:
                 statuses = json.load(f)
+            why = statuses.pop("failure", None)
             run_info["exit_status"] = statuses
-            bad = [name for name, st in statuses.items() if st != 0]
-            failed = ", ".join(bad) if bad else None
+            bad = [f"{name} " + ("not started" if st is None else f"exited {st}")
+                   for name, st in statuses.items() if st != 0]
+            failed = why or (", ".join(bad) if bad else None)
         elif rc != 0:
-            failed = "tools/with-vcan"
+            failed = f"tools/with-vcan exited {rc}"
     wall = time.monotonic() - t0
     run_info["wall_time_s"] = round(wall, 3)
     with open(os.path.join(run_dir, "run.json"), "w") as f:
         json.dump(run_info, f, indent=2)
         f.write("\n")
     if failed:
-        say(f"the run failed ({failed} exited non-zero); logs kept in {run_dir}")
+        say(f"the run failed ({failed}); logs kept in {run_dir}")
         return 1
 
     from divepilot_tools.run_directory import load_run

@@ -107,13 +107,74 @@ class SilCommand(unittest.TestCase):
         r = subprocess.run([SIL, "--build-dir", fake, os.path.join(ROOT, "sil", "scenarios", "default.toml"),
                             "--duration", "20", "--out", out], capture_output=True, text=True, timeout=300)
         self.assertEqual(r.returncode, 1, r.stderr[-2000:])
-        self.assertIn("divepilot exited with status 5; stopping divepilot-sim", r.stderr)
-        self.assertIn("the run failed (", r.stderr)
+        self.assertIn("divepilot exited with status 5 before it was ready; stopping the run", r.stderr)
+        self.assertIn("the run failed (divepilot exited with status 5 before it was ready)", r.stderr)
         with open(os.path.join(out, "processes.json")) as f:
             statuses = json.load(f)
         self.assertEqual(statuses["divepilot"], 5)
         self.assertNotEqual(statuses["divepilot-sim"], 0)  # stopped, not completed
         self.assertTrue(os.path.exists(os.path.join(out, "run.json")))  # logs kept
+        self.assertIn("simulated crash", open(os.path.join(out, "divepilot.stderr")).read())
+
+    def fake_build(self, sim_script: str, fw_script: str) -> str:
+        """A build folder whose binaries are shell wrappers around this build's real ones; the
+        wrappers pass --check straight through (tools/sil validates the inputs first)."""
+        fake = tempfile.mkdtemp()
+        for rel, body in ((os.path.join("sil", "app", "divepilot-sim"), sim_script),
+                          (os.path.join("firmware", "app", "divepilot"), fw_script)):
+            os.makedirs(os.path.dirname(os.path.join(fake, rel)), exist_ok=True)
+            real = os.path.join(BUILD, rel)
+            with open(os.path.join(fake, rel), "w") as f:
+                f.write(f'#!/bin/sh\ncase " $* " in *" --check "*) exec "{real}" "$@";; esac\n'
+                        + body.replace("REAL", f'"{real}"') + "\n")
+            os.chmod(os.path.join(fake, rel), 0o755)
+        return fake
+
+    @unittest.skipUnless(BUS == "can", "the start-up handshake is over CAN only")
+    def test_slow_starts_still_connect_and_the_start_wait_runs_from_both_ready(self):
+        # The simulator takes 15 s to start (the harness used to give up guessing after about
+        # 10 s) and allows the autopilot only 3 s for its first SYNC; the autopilot takes 8 s to
+        # start. The run completes only if each process is started once the one before it is
+        # ready and the 3 s count from the moment both are.
+        fake = self.fake_build('sleep 15; exec REAL "$@" --start-wait 3', 'sleep 8; exec REAL "$@"')
+        out = os.path.join(fake, "run")
+        r = subprocess.run([SIL, "--build-dir", fake, os.path.join(ROOT, "sil", "scenarios", "default.toml"),
+                            "--duration", "10", "--out", out, "--no-plot"], capture_output=True, text=True,
+                           timeout=500)
+        self.assertEqual(r.returncode, 0, r.stderr[-3000:])
+        with open(os.path.join(out, "processes.json")) as f:
+            self.assertEqual(json.load(f), {"divepilot-sim": 0, "divepilot": 0, "failure": None})
+        with open(os.path.join(out, "metrics.json")) as f:
+            self.assertEqual(json.load(f)["cycles"], 500)
+        with open(os.path.join(out, "bus.log")) as f:
+            syncs = sum(1 for line in f if " 080#" in line)
+        self.assertEqual(syncs, 500)  # candump was ready before the first SYNC and saw the last
+
+    @unittest.skipUnless(BUS == "can", "the start-up handshake is over CAN only")
+    def test_an_autopilot_that_never_becomes_ready_is_named_within_the_timeout(self):
+        fake = self.fake_build('exec REAL "$@"', 'exec sleep 1000')
+        out = os.path.join(fake, "run")
+        t0 = time.monotonic()
+        r = subprocess.run([SIL, "--build-dir", fake, os.path.join(ROOT, "sil", "scenarios", "default.toml"),
+                            "--duration", "10", "--out", out, "--ready-timeout", "5"], capture_output=True,
+                           text=True, timeout=500)
+        wall = time.monotonic() - t0
+        self.assertEqual(r.returncode, 1, r.stderr[-2000:])
+        self.assertIn("divepilot was not ready within 5 s (--ready-timeout); stopping the run", r.stderr)
+        with open(os.path.join(out, "processes.json")) as f:
+            statuses = json.load(f)
+        self.assertEqual(statuses["failure"], "divepilot was not ready within 5 s (--ready-timeout)")
+        self.assertEqual(statuses["divepilot"], 143)  # stopped with SIGTERM by the harness
+        # Functional bound, not a timing claim: it gave up on its 5 s, not on the 1000 s sleep
+        # or the 1800 s run limit (the rest is the guest's boot and the simulator's start).
+        self.assertLess(wall, 300.0)
+
+    def test_bad_ready_timeout_is_one_line_and_exit_2(self):
+        for bad in ("nan", "0", "-1", "inf"):
+            r = sil("--ready-timeout", bad, "--bus", BUS)
+            self.assertEqual(r.returncode, 2, (bad, r.stderr))
+            self.assertEqual(r.stderr.strip().count("\n"), 0, r.stderr)
+            self.assertIn("--ready-timeout", r.stderr)
 
     def test_a_silenced_sensor_aborts_without_stalling_the_lockstep(self):
         # The pressure sensor stops at 90 s: ten simulated seconds (500 cycles) with a device that

@@ -12,6 +12,7 @@ divepilot_add_cpputest(test_hal
     dbc_test.cpp
     socketcan_open_test.cpp
     cycle_allocation_test.cpp
+    service_notify_test.cpp
   LIBRARIES divepilot_hal divepilot_hal_dbc divepilot_hal_memory divepilot_hal_posix divepilot_hal_socketcan
   LABELS unit)
 # A test that starts a thread runs natively only: qemu-aarch64 7.2 (Debian 12) on our build machines

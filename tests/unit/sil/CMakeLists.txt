@@ -21,8 +21,7 @@ divepilot_add_cpputest(test_sil_physics
   LIBRARIES divepilot_sim_physics divepilot_sim_app
   LABELS unit)
 target_compile_definitions(test_sil_physics PRIVATE
-  DIVEPILOT_SIL_DIR="${CMAKE_SOURCE_DIR}/sil"
-  DIVEPILOT_SHARED_DIR="${DIVEPILOT_SHARED_DIR}")
+  DIVEPILOT_SIL_DIR="${CMAKE_SOURCE_DIR}/sil")
 
 # The device emulators of divepilot-sim (sil/devices) against a scripted autopilot on the memory bus.
 divepilot_add_cpputest(test_sil_devices
@@ -36,5 +35,4 @@ divepilot_add_cpputest(test_sil_devices
   LIBRARIES divepilot_sim_devices divepilot_hal_memory divepilot_hal_posix
   LABELS unit)
 target_compile_definitions(test_sil_devices PRIVATE
-  DIVEPILOT_SIL_DIR="${CMAKE_SOURCE_DIR}/sil"
-  DIVEPILOT_SHARED_DIR="${DIVEPILOT_SHARED_DIR}")
+  DIVEPILOT_SIL_DIR="${CMAKE_SOURCE_DIR}/sil")

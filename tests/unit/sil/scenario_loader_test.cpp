@@ -3,8 +3,6 @@
 #include <fstream>
 #include <string>
 
-#include <toml++/toml.h>
-
 #include "physics/config_error.hpp"
 #include "physics/scenario.hpp"
 #include "remus100_fixture.hpp"
@@ -152,10 +150,24 @@ TEST(ScenarioLoader, PerturbationIsBoundedSeededAndNamed) {
                  "'Mfoo' is not a coefficient"));
 }
 
-// Cross-check (tests may read shared/): the shipped file holds the reference set's values.
-TEST(ScenarioLoader, ShippedVehicleMatchesTheSharedReferenceSet) {
-  const toml::table ref = toml::parse_file(std::string(DIVEPILOT_SHARED_DIR) + "/data/vehicles.toml");
-  const auto& r = *ref["remus100_prestero"].as_table();
+// The shipped vehicle file holds Prestero's REMUS 100 set. The values are copied here from
+// T. Prestero, "Verification of a six-degree of freedom simulation model for the REMUS autonomous
+// underwater vehicle", MSc thesis, MIT/WHOI 2001: mass properties (Tables A.1-A.4), added mass
+// (Tables C.5-C.6), drag (Table C.2), body and fin lift (Tables C.4, C.8, C.10), all in SI units.
+// Where sources disagree the thesis' tabulated value is kept (Zww = -131 kg/m, not the -1310 some
+// codes use: a cross-flow drag estimate, 0.5 rho Cdc times the projected area, is of order -130;
+// buoyancy 308 N as measured, 9 N above the 299 N weight). The propeller coefficient gives 3.87 N
+// of thrust at 1500 rpm (c n|n|, n in rad/s).
+TEST(ScenarioLoader, ShippedVehicleMatchesPresterosReferenceSet) {
+  struct Reference {
+    const char* name;
+    double value;
+  };
+  constexpr Reference kPrestero2001[] = {
+      {"Xudot", -0.93}, {"Zwdot", -35.5}, {"Zqdot", -1.93}, {"Mwdot", -1.93}, {"Mqdot", -4.88},  {"Xuu", -1.62},
+      {"Zww", -131.0},  {"Zqq", -0.632},  {"Mww", 3.18},    {"Mqq", -188.0},  {"Xwq", -35.5},    {"Xqq", -1.93},
+      {"Zuw", -28.6},   {"Zuq", -5.22},   {"Muw", 24.0},    {"Muq", -2.0},    {"Zuuds", -9.64},  {"Muuds", -6.15},
+  };
   const Remus100Parameters p = shipped_remus100();
   auto member_of = [](const std::string& key) {
     for (const auto& c : remus100_coefficient_names()) {
@@ -164,15 +176,12 @@ TEST(ScenarioLoader, ShippedVehicleMatchesTheSharedReferenceSet) {
     FAIL(key.c_str());
     return &Remus100Parameters::Xuu;
   };
-  for (const char* key : {"Xudot", "Zwdot", "Zqdot", "Mwdot", "Mqdot", "Xuu", "Zww", "Zqq", "Mww", "Mqq", "Xwq", "Xqq",
-                          "Zuw", "Zuq", "Muw", "Muq", "Zuuds", "Muuds"}) {
-    DOUBLES_EQUAL(r[key].value<double>().value(), p.*member_of(key), 0.0);
-  }
-  DOUBLES_EQUAL(r["mass"].value<double>().value(), p.mass_kg, 0.0);
-  DOUBLES_EQUAL(r["weight"].value<double>().value(), p.weight_N, 0.0);
-  DOUBLES_EQUAL(r["buoyancy"].value<double>().value(), p.buoyancy_N, 0.0);
-  DOUBLES_EQUAL(r["zG"].value<double>().value(), p.zG_m, 0.0);
-  DOUBLES_EQUAL(r["Iyy"].value<double>().value(), p.Iyy_kg_m2, 0.0);
-  DOUBLES_EQUAL(r["Xprop_coeff"].value<double>().value(), p.thrust_coeff, 0.0);
+  for (const Reference& r : kPrestero2001) DOUBLES_EQUAL(r.value, p.*member_of(r.name), 0.0);
+  DOUBLES_EQUAL(30.48, p.mass_kg, 0.0);
+  DOUBLES_EQUAL(299.0, p.weight_N, 0.0);
+  DOUBLES_EQUAL(308.0, p.buoyancy_N, 0.0);
+  DOUBLES_EQUAL(0.0196, p.zG_m, 0.0);
+  DOUBLES_EQUAL(3.45, p.Iyy_kg_m2, 0.0);
+  DOUBLES_EQUAL(1.569759e-4, p.thrust_coeff, 0.0);
   DOUBLES_EQUAL(0.0, p.xB_m, 0.0);
 }
