@@ -6,4 +6,6 @@ target_sources(divepilot_firmware PRIVATE
   self_tuning/self_tuning_smc.cpp
   actuator_model/stern_plane_servo.cpp
   actuator_model/thruster_shaft.cpp
+  pid_cascade/pid.cpp
+  pid_cascade/pid_cascade.cpp
 )

@@ -7,5 +7,6 @@ divepilot_add_cpputest(test_control
     adaptive_smc_test.cpp
     closed_loop_adaptive_test.cpp
     actuator_model_test.cpp
+    pid_cascade_test.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)
