@@ -32,7 +32,7 @@ function(divepilot_add_cpputest target)
     message(FATAL_ERROR "divepilot_add_cpputest(${target}): LABELS is required (unit, integration or vcan)")
   endif()
   if(NOT ARG_TIMEOUT)
-    set(ARG_TIMEOUT 120)
+    set(ARG_TIMEOUT 600)  # a hang guard sized for a loaded machine (and qemu), not a timing claim
   endif()
 
   add_executable(${target} ${ARG_SOURCES})

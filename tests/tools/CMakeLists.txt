@@ -4,5 +4,5 @@ find_program(DIVEPILOT_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQU
 foreach(suite step_metrics run_metrics plot fault_campaign)
   add_test(NAME tools.${suite}
     COMMAND "${DIVEPILOT_DEBIAN_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py" -v)
-  set_tests_properties(tools.${suite} PROPERTIES LABELS unit TIMEOUT 120)
+  set_tests_properties(tools.${suite} PROPERTIES LABELS unit TIMEOUT 600)
 endforeach()

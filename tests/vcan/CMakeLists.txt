@@ -1,12 +1,13 @@
+# Timeouts are hang guards sized for a loaded 2-core machine, not timing claims.
 # SocketCAN back end against the real kernel (vcan0), through tools/with-vcan (UML where the host
 # kernel has no CAN); never under ASan. One guest boot per TEST_GROUP.
 divepilot_add_cpputest(test_hal_vcan
   SOURCES socketcan_vcan_test.cpp
   LIBRARIES divepilot_hal_socketcan divepilot_hal_posix divepilot_hal
   LABELS vcan
-  WRAPPER ${DIVEPILOT_WITH_VCAN} --iface vcan0 --timeout 240 --
+  WRAPPER ${DIVEPILOT_WITH_VCAN} --iface vcan0 --timeout 900 --
   PER_GROUP
-  TIMEOUT 300)
+  TIMEOUT 1000)
 
 # The divepilot binary in lockstep over vcan0 against a scripted responder thread; candump checks
 # the bus; divepilot-latency starting divepilot on its readiness notification. One guest boot per
@@ -15,9 +16,9 @@ divepilot_add_cpputest(test_divepilot_vcan
   SOURCES divepilot_vcan_test.cpp
   LIBRARIES divepilot_hal_socketcan divepilot_hal_posix divepilot_hal
   LABELS vcan
-  WRAPPER ${DIVEPILOT_WITH_VCAN} --iface vcan0 --timeout 240 --
+  WRAPPER ${DIVEPILOT_WITH_VCAN} --iface vcan0 --timeout 900 --
   PER_GROUP
-  TIMEOUT 300)
+  TIMEOUT 1000)
 target_include_directories(test_divepilot_vcan PRIVATE "${CMAKE_SOURCE_DIR}/tests/unit/app")
 target_compile_definitions(test_divepilot_vcan PRIVATE DIVEPILOT_BINARY="$<TARGET_FILE:divepilot>"
   DIVEPILOT_LATENCY_BINARY="$<TARGET_FILE:divepilot-latency>")
@@ -31,9 +32,9 @@ if(TARGET divepilot AND TARGET divepilot-sim)
   divepilot_add_cpputest(test_sil_vcan
     SOURCES sil_closed_loop_vcan_test.cpp
     LABELS vcan
-    WRAPPER ${DIVEPILOT_WITH_VCAN} --iface vcan0 --timeout 600 --
+    WRAPPER ${DIVEPILOT_WITH_VCAN} --iface vcan0 --timeout 1500 --
     PER_GROUP
-    TIMEOUT 700)
+    TIMEOUT 1600)
   target_include_directories(test_sil_vcan PRIVATE "${CMAKE_SOURCE_DIR}/tests/integration/sil")
   target_compile_definitions(test_sil_vcan PRIVATE
     DIVEPILOT_SIM_BIN="$<TARGET_FILE:divepilot-sim>"

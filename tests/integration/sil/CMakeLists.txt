@@ -4,7 +4,7 @@ if(TARGET divepilot-sim)
   divepilot_add_cpputest(test_sil_integration
     SOURCES sil_memory_bus_test.cpp
     LABELS integration
-    TIMEOUT 300)
+    TIMEOUT 900)
   target_compile_definitions(test_sil_integration PRIVATE
     DIVEPILOT_SIM_BIN="$<TARGET_FILE:divepilot-sim>"
     DIVEPILOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

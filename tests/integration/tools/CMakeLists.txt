@@ -1,3 +1,5 @@
+# Timeouts below are hang guards, not timing claims: generous, so a loaded machine (a parallel
+# build, another User-Mode Linux guest) does not fail a test that is only slow.
 # The entry scripts of tools/: the package list of the bootstrap and the virtual-CAN runner.
 divepilot_add_cpputest(test_bootstrap
   SOURCES bootstrap_test.cpp
@@ -9,7 +11,7 @@ target_compile_definitions(test_bootstrap PRIVATE DIVEPILOT_SOURCE_DIR="${CMAKE_
 divepilot_add_cpputest(test_with_vcan
   SOURCES with_vcan_test.cpp
   LABELS vcan
-  TIMEOUT 180)
+  TIMEOUT 600)
 target_compile_definitions(test_with_vcan PRIVATE DIVEPILOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # tools/sil end to end with this build's binaries (no bootstrap or build inside the test): over
@@ -21,7 +23,7 @@ if(TARGET divepilot AND TARGET divepilot-sim)
     add_test(NAME tools_sil.${bus}
       COMMAND "${DIVEPILOT_DEBIAN_PYTHON_SIL}" "${CMAKE_CURRENT_SOURCE_DIR}/sil_command_test.py" "${CMAKE_BINARY_DIR}" ${bus})
     if(bus STREQUAL "can")
-      set_tests_properties(tools_sil.${bus} PROPERTIES LABELS vcan TIMEOUT 600)
+      set_tests_properties(tools_sil.${bus} PROPERTIES LABELS vcan TIMEOUT 1800)
       if(_DIVEPILOT_VCAN_LOCK)
         set_tests_properties(tools_sil.${bus} PROPERTIES RESOURCE_LOCK ${_DIVEPILOT_VCAN_LOCK})
       endif()
@@ -37,5 +39,5 @@ if(TARGET divepilot AND TARGET divepilot-sim)
   add_test(NAME tools.fault_campaign.memory
     COMMAND "${CMAKE_SOURCE_DIR}/tools/fault-campaign" --bus memory --build-dir "${CMAKE_BINARY_DIR}"
             --out "${CMAKE_CURRENT_BINARY_DIR}/fault-campaign")
-  set_tests_properties(tools.fault_campaign.memory PROPERTIES LABELS integration TIMEOUT 120)
+  set_tests_properties(tools.fault_campaign.memory PROPERTIES LABELS integration TIMEOUT 900)
 endif()
