@@ -3,6 +3,7 @@
 // loader fills autopilot::AutopilotConfig (every key but the [app] table, which app_settings reads).
 
 #include <string>
+#include <vector>
 
 #include "autopilot/autopilot_config.hpp"
 
@@ -15,8 +16,14 @@ struct CoreConfigResult {
 
 [[nodiscard]] CoreConfigResult load_core_config(const std::string& path, autopilot::AutopilotConfig& out);
 
-/// The law named on a command line (--law / tools/sil --controller) in place of the file's
-/// autopilot.law: "smc", "adaptive_smc" or "self_tuning_smc"; an empty name changes nothing.
+/// The law named on a command line (--law) in place of the file's autopilot.law: a name of the
+/// law table (autopilot/law_table.hpp); an empty name changes nothing.
 [[nodiscard]] CoreConfigResult override_law(const std::string& name, autopilot::AutopilotConfig& out);
+
+/// From the law table: "smc, adaptive_smc, ..."; the names as a list (for CLI11's IsMember);
+/// one line per law, "name  description [config section]" (--list-laws).
+[[nodiscard]] std::string law_names();
+[[nodiscard]] std::vector<std::string> law_name_list();
+[[nodiscard]] std::string law_table_text();
 
 }  // namespace divepilot::app

@@ -60,7 +60,7 @@ constexpr std::array kColumns{
     Column{"est_pitch_rad", [](std::FILE* f, const CycleRecord& r) { real(f, r.est_pitch_rad); }},
     Column{"est_depth_m", [](std::FILE* f, const CycleRecord& r) { real(f, r.est_depth_m); }},
     Column{"depth_reference_m", [](std::FILE* f, const CycleRecord& r) { real(f, r.depth_reference_m); }},
-    Column{"sigma", [](std::FILE* f, const CycleRecord& r) { real(f, r.sigma); }},
+    Column{"law_diagnostic", [](std::FILE* f, const CycleRecord& r) { real(f, r.law_diagnostic); }},
     Column{"plane_expected_rad", [](std::FILE* f, const CycleRecord& r) { real(f, r.plane_expected_rad); }},
     Column{"plane_feedback_rad", [](std::FILE* f, const CycleRecord& r) { real(f, r.plane_feedback_rad); }},
     Column{"rpm_feedback", [](std::FILE* f, const CycleRecord& r) { real(f, r.rpm_feedback); }},

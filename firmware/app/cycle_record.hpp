@@ -54,7 +54,7 @@ struct CycleRecord {
   double est_pitch_rate_rad_s{0.0};
   double est_pitch_rad{0.0};
   double est_depth_m{0.0};
-  double sigma{0.0};
+  double law_diagnostic{0.0};
   double plane_expected_rad{0.0};
   double thruster_expected_rpm{0.0};
   // Timing: how late the cycle woke and how long it took to its last frame (flight clock; both 0

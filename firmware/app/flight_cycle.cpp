@@ -212,7 +212,7 @@ void FlightCycle::fill_record(bool overrun) noexcept {
   r.est_pitch_rate_rad_s = out.est_pitch_rate_rad_s;
   r.est_pitch_rad = out.est_pitch_rad;
   r.est_depth_m = out.est_depth_m;
-  r.sigma = out.sigma;
+  r.law_diagnostic = out.law_diagnostic;
   r.plane_expected_rad = out.plane_expected_rad;
   r.thruster_expected_rpm = out.thruster_expected_rpm;
   r.late_us = microseconds(late_);

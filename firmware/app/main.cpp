@@ -190,9 +190,11 @@ int main(int argc, char** argv) {
       "CAN socket is bound with its filters and the laws are designed, and STOPPING=1 when it stops.\n"
       "Exit status: 0 clean stop, 1 CAN interface or log file refused, 2 bad usage or configuration.",
       "divepilot"};
-  cli.add_option("--config", opt.config, "TOML configuration: control law ([cycle], [vehicle], [smc], ...) and [app]")
-      ->type_name("FILE")
-      ->required();
+  cli.add_option("--config", opt.config,
+                 "TOML configuration: control law ([cycle], [vehicle], [smc], ...) and [app] (required)")
+      ->type_name("FILE");
+  bool list_laws = false;
+  cli.add_flag("--list-laws", list_laws, "Print the control laws (name, description, config section) and exit");
   cli.add_option("--can", opt.can, "CAN interface (default: app.can_interface of the config, else can0)")
       ->type_name("IFACE");
   cli.add_flag("--lockstep", opt.lockstep,
@@ -207,8 +209,8 @@ int main(int argc, char** argv) {
   cli.add_flag("--quiet", opt.quiet,
                "No start-up, event (mode changes, faults, rejected requests) and summary lines on stderr "
                "(errors and warnings still go there)");
-  cli.add_option("--law", opt.law, "Control law instead of the config's autopilot.law")
-      ->check(CLI::IsMember({"smc", "adaptive_smc", "self_tuning_smc"}))
+  cli.add_option("--law", opt.law, "Control law instead of the config's autopilot.law (see --list-laws)")
+      ->check(CLI::IsMember(app::law_name_list()))
       ->type_name("NAME");
   cli.add_flag("--check", opt.check, "Load the configuration and design the law, then exit (0 valid, 2 not)");
   try {
@@ -217,6 +219,14 @@ int main(int argc, char** argv) {
     return cli.exit(e);
   } catch (const CLI::ParseError& e) {
     (void)cli.exit(e);
+    return kExitUsage;
+  }
+  if (list_laws) {
+    std::fputs(app::law_table_text().c_str(), stdout);
+    return kExitOk;
+  }
+  if (opt.config.empty()) {
+    std::fprintf(stderr, "divepilot: --config is required (see --help)\n");
     return kExitUsage;
   }
   return fly(opt);

@@ -42,18 +42,10 @@ core::DesignStatus Autopilot::init(const AutopilotConfig& config) noexcept {
 
   if (auto st = observer_.init(config.model, config.measured, config.observer_poles, period); !st.ok()) return st;
 
-  control::SlidingModeDesign sd;
-  if (auto st = control::design_sliding_mode(config.model, config.smc_poles, sd); !st.ok()) return st;
-  smc_.emplace(sd, config.smc);
-  adaptive_.reset();
-  self_tuning_.reset();
-  if (config.law == Law::adaptive_smc) {
-    control::AdaptiveSmcDesign ad;
-    if (auto st = control::design_adaptive_smc(config.model, config.adaptive_poles, ad); !st.ok()) return st;
-    adaptive_.emplace(ad, config.adaptive, period);
-  } else if (config.law == Law::self_tuning_smc) {
-    self_tuning_.emplace(sd, config.smc, config.identification);
-  }
+  // The fallback first: its design failing stops the start whatever the law flown.
+  if (auto st = law_entry(config.fallback_law).make(config_, fallback_); !st.ok()) return st;
+  if (auto st = law_entry(config.law).make(config_, law_); !st.ok()) return st;
+  on_fallback_ = false;
   if (config.guidance.enabled) {
     const guidance::CommandGeneratorConfig gc{config.guidance.lambda_rad_s, config.guidance.max_depth_rate_m_s, period};
     if (auto st = generator_.init(gc, config.start.depth_setpoint_m); !st.ok()) return st;
@@ -85,20 +77,6 @@ core::DesignStatus Autopilot::init(const AutopilotConfig& config) noexcept {
   last_.previous_mode = Mode::boot;
   last_.max_depth_limit_m = config.envelope.max_depth_m;
   return core::DesignStatus::success();
-}
-
-double Autopilot::law_step(const model::StateVector& error, double q_measured, bool plain) noexcept {
-  if (!plain) {
-    switch (config_.law) {
-      case Law::adaptive_smc:
-        return adaptive_->step(error);
-      case Law::self_tuning_smc:
-        return self_tuning_->step(error, q_measured, previous_plane_rad_);
-      case Law::smc:
-        break;
-    }
-  }
-  return smc_->step(error);
 }
 
 double Autopilot::clip_depth(double target_m, bool& clipped) const noexcept {
@@ -287,9 +265,22 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   // 1.96 m for a 3 m minimum in faults/min-altitude.toml before this).
   if (tg.depth_style && ceiling_known_ && depth_reference > ceiling_m_) depth_reference = ceiling_m_;
 
-  model::StateVector error = x;
-  error(model::kPitch) -= tg.pitch_rad;
-  error(model::kDepth) = tg.depth_style ? x(model::kDepth) - depth_reference : 0.0;
+  control::LawInput li;
+  li.error = x;
+  li.error(model::kPitch) -= tg.pitch_rad;
+  li.error(model::kDepth) = tg.depth_style ? x(model::kDepth) - depth_reference : 0.0;
+  li.measured = model::StateVector{q, theta, depth};
+  li.estimated = x_hat;
+  li.depth_rate_m_s = h.depth_rate_m_s;
+  li.reference.z_m = depth_reference;
+  if (config_.guidance.enabled && generator_primed_) {
+    const guidance::DepthReference& r = generator_.reference();
+    li.reference = {depth_reference, r.rate_m_s, r.accel_m_s2, r.jerk_m_s3};  // z after the ceiling
+  }
+  li.pitch_target_rad = tg.pitch_rad;
+  li.depth_style = tg.depth_style;
+  li.previous_plane_rad = previous_plane_rad_;
+  li.dt_s = config_.cycle_period_s;
 
   // 7. Law.
   Outputs out;
@@ -303,7 +294,12 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
       // (abort.plane_without_gyro): nose up by the plane's own sign convention (see AbortConfig).
       plane = std::copysign(config_.abort.fallback_plane_rad, config_.model.b);
     } else {
-      plane = law_step(error, q, act.plain_smc);
+      // A law taking over (the fallback and back, or either on a mode change) starts from the
+      // plane now flown.
+      ControlLaw& flying = act.use_fallback_law ? fallback_ : law_;
+      if (act.use_fallback_law != on_fallback_ || change.changed()) flying.reset(li, previous_plane_rad_);
+      on_fallback_ = act.use_fallback_law;
+      plane = flying.step(li);
     }
   }
   // A non-finite command (a law fed a NaN it did not catch) must not become a hard-over: the
@@ -347,9 +343,7 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   out.est_pitch_rate_rad_s = x_hat(model::kPitchRate);
   out.est_pitch_rad = x_hat(model::kPitch);
   out.est_depth_m = x_hat(model::kDepth);
-  out.sigma = config_.law == Law::adaptive_smc && !act.plain_smc      ? adaptive_->sigma()
-              : config_.law == Law::self_tuning_smc && !act.plain_smc ? self_tuning_->controller().sigma()
-                                                                      : smc_->sigma();
+  out.law_diagnostic = (act.use_fallback_law ? fallback_ : law_).diagnostic();
   out.plane_saturated = std::fabs(plane) >= config_.smc.plane_limit_rad;
   last_ = out;
   return out;

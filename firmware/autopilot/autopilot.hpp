@@ -9,13 +9,11 @@
 
 #include "autopilot/autopilot_config.hpp"
 #include "autopilot/autopilot_io.hpp"
+#include "autopilot/control_law.hpp"
 #include "autopilot/mode_manager.hpp"
 #include "autopilot/observer_bank.hpp"
 #include "control/actuator_model/stern_plane_servo.hpp"
 #include "control/actuator_model/thruster_shaft.hpp"
-#include "control/adaptive_smc/adaptive_sliding_mode.hpp"
-#include "control/self_tuning/self_tuning_smc.hpp"
-#include "control/smc/sliding_mode_controller.hpp"
 #include "core/design_status.hpp"
 #include "guidance/command_generator.hpp"
 #include "safety/failsafe_policy.hpp"
@@ -49,7 +47,6 @@ class Autopilot {
     bool clipped{false};
   };
 
-  [[nodiscard]] double law_step(const model::StateVector& error, double q_measured, bool plain) noexcept;
   [[nodiscard]] double clip_depth(double target_m, bool& clipped) const noexcept;
   [[nodiscard]] double leg_error(const safety::HealthReport& h, double pitch_rad) const noexcept;
   [[nodiscard]] Targets targets(const Inputs& in, const safety::HealthReport& h,
@@ -59,9 +56,9 @@ class Autopilot {
   safety::HealthMonitor monitor_{};
   ModeManager modes_{};
   ObserverBank observer_{};
-  std::optional<control::SlidingModeController> smc_;
-  std::optional<control::AdaptiveSlidingModeController> adaptive_;
-  std::optional<control::SelfTuningSmc> self_tuning_;
+  ControlLaw law_;       // autopilot.law
+  ControlLaw fallback_;  // failsafe.fallback_law, flown while the policy asks for it
+  bool on_fallback_{false};
   std::optional<control::SternPlaneServo> servo_model_;
   std::optional<control::ThrusterShaft> thruster_model_;
   guidance::CommandGenerator generator_;

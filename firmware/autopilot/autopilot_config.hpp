@@ -6,12 +6,14 @@
 
 #include <optional>
 
+#include "autopilot/law_table.hpp"
 #include "autopilot/mode.hpp"
 #include "control/actuator_model/stern_plane_servo.hpp"
 #include "control/actuator_model/thruster_shaft.hpp"
 #include "control/adaptive_smc/adaptive_sliding_mode.hpp"
 #include "control/observer/luenberger_observer.hpp"
 #include "control/observer/state_source.hpp"
+#include "control/pid_cascade/pid_cascade.hpp"
 #include "control/self_tuning/self_tuning_smc.hpp"
 #include "control/smc/sliding_mode_controller.hpp"
 #include "core/poles.hpp"
@@ -22,17 +24,7 @@
 
 namespace divepilot::autopilot {
 
-enum class Law : std::uint8_t { smc, adaptive_smc, self_tuning_smc };
 using control::StateSource;
-
-[[nodiscard]] constexpr const char* to_string(Law l) noexcept {
-  switch (l) {
-    case Law::smc: return "smc";
-    case Law::adaptive_smc: return "adaptive_smc";
-    case Law::self_tuning_smc: return "self_tuning_smc";
-  }
-  return "?";
-}
 
 struct WaterConfig {
   double density_kg_m3{1025.0};      // sea water
@@ -89,6 +81,9 @@ struct GuidanceConfig {
   bool enabled{false};               // off: the law sees set-point steps (seed 1's experiments)
   double lambda_rad_s{0.3};
   double max_depth_rate_m_s{0.5};
+  // The steepest pitch the depth loop may ask for (guidance.max_pitch_deg): the PID cascade's
+  // pitch set point limit; never more than envelope.max_pitch_deg.
+  double max_pitch_rad{0.3490658503988659};  // 20 deg
 };
 
 struct MissionStartConfig {
@@ -110,6 +105,12 @@ struct AutopilotConfig {
   core::Poles<3> adaptive_poles{-0.5, -0.25, -0.27};  // first: lambda of the surface
   control::AdaptiveSmcGains adaptive{};
   control::SelfTuningConfig identification{};  // period_s, u0 and poles follow cycle/model/smc
+  // The PID cascade's gains; its plane limit is smc.plane_limit_rad and its pitch limit
+  // guidance.max_pitch_deg (within the envelope).
+  control::PidCascadeGains pid_cascade{};
+  // The law a failsafe falls back to (failsafe.fallback_law: slow plane, lost servo feedback,
+  // repeated overruns): a role, not a law.
+  Law fallback_law{Law::smc};
   control::SternPlaneServoParams stern_plane{};
   control::ThrusterShaftParams thruster{};
   WaterConfig water{};

@@ -129,7 +129,7 @@ struct Outputs {
   double est_pitch_rate_rad_s{0.0};
   double est_pitch_rad{0.0};
   double est_depth_m{0.0};
-  double sigma{0.0};              // sliding variable (0 for laws without one)
+  double law_diagnostic{0.0};     // the law's own (ControlLaw::diagnostic: SMC surface sigma, PID pitch offset)
   double plane_expected_rad{0.0}; // the actuator model's prediction of the actual angle
   double thruster_expected_rpm{0.0};
   bool plane_saturated{false};

@@ -51,7 +51,7 @@ FailsafeActions decide(const PolicyInput& in, const FailsafeConfig& config) noex
           if (rule == FailsafeRule::attitude_lost) {
             a.use_observer = true;
           } else {
-            a.plain_smc = true;  // servo slow, plane feedback lost, overruns
+            a.use_fallback_law = true;  // servo slow, plane feedback lost, overruns
           }
         } else if (r == Reaction::climb) {
           a.min_altitude_climb = true;

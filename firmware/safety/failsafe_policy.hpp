@@ -181,13 +181,13 @@ struct FailsafeActions {
   AbortPlane plane{AbortPlane::pitch_law};
   // Degradations in force (Outputs::degraded is their OR).
   bool use_observer{false};          // the law flies on the depth-only observer
-  bool plain_smc{false};             // the plain SMC instead of the configured adaptive law
+  bool use_fallback_law{false};      // failsafe.fallback_law (the plain SMC by default) instead of autopilot.law
   bool min_altitude_climb{false};    // the depth target is capped above the seabed
   // Active faults whose rule is abort (mode-independent rules only): the mode manager will not
   // arm or start a mission mode with any of them, since the policy would abort at once.
   FaultSet blocking{0};
 
-  [[nodiscard]] bool degraded() const noexcept { return use_observer || plain_smc || min_altitude_climb; }
+  [[nodiscard]] bool degraded() const noexcept { return use_observer || use_fallback_law || min_altitude_climb; }
 };
 
 /// Flying modes: those the policy may leave for ABORT or SURFACE (BOOT, IDLE and ARMED hold the

@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "autopilot/law_table.hpp"
 #include "can_mode.hpp"
 #include "devices/emulated_devices.hpp"
 #include "memory_mode.hpp"
@@ -19,6 +20,16 @@
 #include "sim_options.hpp"
 
 namespace sil_app = divepilot::sil::app;
+
+namespace {
+
+std::vector<std::string> law_names() {
+  std::vector<std::string> v;
+  for (const auto& e : divepilot::autopilot::kLaws) v.emplace_back(e.name);
+  return v;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App cli{
@@ -56,7 +67,7 @@ int main(int argc, char** argv) {
                  "--bus memory: divepilot's configuration file (TOML; default: the scenario's [autopilot] config)")
       ->check(CLI::ExistingFile);
   cli.add_option("--law", o.law, "--bus memory: control law instead of the configuration's (or the scenario's)")
-      ->check(CLI::IsMember({"smc", "adaptive_smc", "self_tuning_smc"}));
+      ->check(CLI::IsMember(law_names()));
   bool check = false;
   cli.add_flag("--check", check, "load and validate the scenario, then exit (0 valid, 2 not)");
   cli.add_option("--out", o.out_dir,

@@ -24,6 +24,8 @@ target_include_directories(divepilot_sim_physics PUBLIC "${CMAKE_CURRENT_SOURCE_
 # The [expect] table names faults by the firmware's catalogue (header-only: safety/fault_id.hpp).
 target_include_directories(divepilot_sim_physics PRIVATE "${PROJECT_SOURCE_DIR}/firmware")
 target_link_libraries(divepilot_sim_physics PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus)
+# The scenario's [autopilot] law is checked against the firmware's law table.
+target_link_libraries(divepilot_sim_physics PUBLIC divepilot_firmware)
 divepilot_warnings(divepilot_sim_physics)
 # The wave strip integral is complex arithmetic in the inner loop; without this GCC calls
 # __muldc3 for every complex product (to rescue inf·0 cases that cannot occur with finite wave

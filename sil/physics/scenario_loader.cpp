@@ -4,6 +4,7 @@
 #include <limits>
 #include <numbers>
 
+#include "autopilot/law_table.hpp"
 #include "physics/fault_loader.hpp"
 #include "physics/scenario.hpp"
 #include "physics/toml_reader.hpp"
@@ -349,7 +350,12 @@ Scenario load_scenario(const std::string& path, std::optional<std::uint64_t> see
     if (!std::filesystem::exists(s.autopilot_config)) {
       a->fail("config", "= \"" + cfg + "\": no such file (relative to the scenario's folder)");
     }
-    s.autopilot_law = a->choice_or("law", "", {"", "smc", "adaptive_smc", "self_tuning_smc"});
+    s.autopilot_law = a->text_or("law", "");
+    if (!s.autopilot_law.empty() && autopilot::find_law(s.autopilot_law) == nullptr) {
+      std::string names;
+      for (const auto& e : autopilot::kLaws) names += (names.empty() ? "" : ", ") + std::string(e.name);
+      a->fail("law", "= \"" + s.autopilot_law + "\": not a control law (accepted: " + names + ")");
+    }
     a->finish();
   }
   root.finish();

@@ -25,11 +25,6 @@ sys.path.insert(0, os.path.join(ROOT, "tools", "lib"))
 
 DEFAULT_SCENARIO = os.path.join(ROOT, "sil", "scenarios", "default.toml")
 BUILD = os.path.join(ROOT, "build", "release")
-LAWS = {
-    "smc": "sliding-mode control of seed 1 (Cristi et al. 1990), measured or observed states",
-    "adaptive_smc": "adaptive sliding-mode control of seed 1 sec. IV (gains adapted on line)",
-    "self_tuning_smc": "SMC re-designed on line from RLS/IV identification of the pitch ARX model",
-}
 
 
 class SilError(Exception):
@@ -80,7 +75,15 @@ def first_comment(path: str) -> str:
     return ""
 
 
-def list_everything() -> int:
+def list_laws(fw: str) -> list[str]:
+    """The flight binary's law table (divepilot --list-laws): one line per law, its name first."""
+    r = subprocess.run([fw, "--list-laws"], capture_output=True, text=True)
+    if r.returncode != 0:
+        raise SilError(f"{fw} --list-laws failed: {(r.stderr or r.stdout).strip()}")
+    return r.stdout.splitlines()
+
+
+def list_everything(fw: str) -> int:
     print("scenarios (tools/sil FILE):")
     base = os.path.join(ROOT, "sil", "scenarios")
     for dirpath, _, files in sorted(os.walk(base)):
@@ -96,9 +99,9 @@ def list_everything() -> int:
             if "autopilot" not in doc:
                 continue  # open-loop scenarios: divepilot-sim --open-loop, not tools/sil
             print(f"  {os.path.relpath(p, ROOT):<55} {first_comment(p)}")
-    print("control laws (--controller NAME):")
-    for k, v in LAWS.items():
-        print(f"  {k:<16} {v}")
+    print("control laws (--law NAME; from divepilot --list-laws):")
+    for line in list_laws(fw):
+        print(f"  {line}")
     return 0
 
 
@@ -136,7 +139,8 @@ def main() -> int:
     ap = argparse.ArgumentParser(prog="tools/sil", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scenario", nargs="?", default=DEFAULT_SCENARIO, help="scenario file (default: %(default)s)")
-    ap.add_argument("--controller", choices=sorted(LAWS), help="control law, overriding the scenario's")
+    ap.add_argument("--law", "--controller", dest="law", metavar="NAME",
+                    help="control law, overriding the scenario's (--list shows them; --controller is an alias)")
     ap.add_argument("--realtime", action="store_true", help="wall clock instead of lockstep (runs as long as the mission)")
     ap.add_argument("--bus", choices=["can", "memory"], default="can",
                     help="can: two processes over vcan (default); memory: one process, no CAN")
@@ -152,8 +156,6 @@ def main() -> int:
     ap.add_argument("--build-dir", help="use the binaries of this CMake build folder as they are (no bootstrap, "
                     "no build); default: bootstrap and build build/release")
     args = ap.parse_args()
-    if args.list:
-        return list_everything()
     if args.seed is not None and args.seed < 0:
         raise SilError(f"--seed: value {args.seed} (accepted: 0 .. 2^64-1)")
     if args.duration is not None and not args.duration > 0:
@@ -163,17 +165,25 @@ def main() -> int:
     if args.bus == "memory" and args.realtime:
         raise SilError("--realtime: not with --bus memory (one process has no wall-clock devices)")
 
-    scenario = os.path.abspath(args.scenario)
-    info = scenario_info(scenario)
-    law = args.controller or info["law"]
     build = os.path.abspath(args.build_dir) if args.build_dir else BUILD
-    if not args.build_dir:
-        ensure_built(quiet=False)
     sim = os.path.join(build, "sil", "app", "divepilot-sim")
     fw = os.path.join(build, "firmware", "app", "divepilot")
+    if args.list:
+        if not args.build_dir:
+            ensure_built(quiet=False)
+        return list_everything(fw)
+    scenario = os.path.abspath(args.scenario)
+    info = scenario_info(scenario)
+    law = args.law or info["law"]
+    if not args.build_dir:
+        ensure_built(quiet=False)
     for exe in (sim, fw):
         if not os.access(exe, os.X_OK):
             raise SilError(f"--build-dir: {exe} is missing (build the divepilot and divepilot-sim targets there)")
+    if law is not None:
+        names = [line.split()[0] for line in list_laws(fw) if line.strip()]
+        if law not in names:
+            raise SilError(f"--law: value {law!r} (accepted: {', '.join(names)})")
     check_inputs(sim, fw, scenario, info["autopilot_config"], law)
 
     stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")

@@ -50,6 +50,20 @@ struct Reader {
     fail(key, "value " + (v ? ("\"" + *v + "\"") : std::string("non-string")), accepted);
   }
 
+  // The name of a law of the table (autopilot/law_table.hpp); absent keeps `value`.
+  void law(std::string_view key, autopilot::Law& value) {
+    const auto node = at(key);
+    if (!node) return;
+    std::string accepted;
+    for (const auto& e : autopilot::kLaws) accepted += (accepted.empty() ? "\"" : ", \"") + std::string(e.name) + "\"";
+    const auto v = node.value<std::string>();
+    if (const autopilot::LawEntry* e = v ? autopilot::find_law(*v) : nullptr; e != nullptr) {
+      value = e->id;
+      return;
+    }
+    fail(key, "value " + (v ? ("\"" + *v + "\"") : std::string("non-string")), accepted);
+  }
+
   // The first key in the file that this loader does not read (outside `ignored` tables).
   void unknown_keys(const toml::table& t, const std::string& prefix, std::string_view ignored) {
     for (const auto& [k, node] : t) {
@@ -267,6 +281,18 @@ void read_failsafe(Reader& r, AutopilotConfig& c) {
            "0 .. 86400 s");
 }
 
+// [pid_cascade]: the baseline's gains (control/pid_cascade/pid_cascade.hpp); all >= 0, the signs
+// come from the design model.
+void read_pid_cascade(Reader& r, AutopilotConfig& c) {
+  control::PidCascadeGains& g = c.pid_cascade;
+  r.number("pid_cascade.depth_kp_rad_per_m", g.depth.kp, 0.0, 100.0, "0 .. 100 rad/m");
+  r.number("pid_cascade.depth_ki_rad_per_m_s", g.depth.ki, 0.0, 100.0, "0 .. 100 rad/(m s)");
+  r.number("pid_cascade.depth_kd_rad_s_per_m", g.depth.kd, 0.0, 100.0, "0 .. 100 rad s/m");
+  r.number("pid_cascade.pitch_kp", g.pitch.kp, 0.0, 100.0, "0 .. 100 rad/rad");
+  r.number("pid_cascade.pitch_ki_per_s", g.pitch.ki, 0.0, 100.0, "0 .. 100 1/s");
+  r.number("pid_cascade.pitch_kd_s", g.pitch.kd, 0.0, 100.0, "0 .. 100 s");
+}
+
 void read_abort_and_surface(Reader& r, AutopilotConfig& c) {
   constexpr double kDegPerRad = 57.29577951308232;
   r.degrees("abort.rise_pitch_deg", c.abort.rise_pitch_rad, 1.0, 45.0, "1 .. 45 deg nose up, <= envelope.max_pitch_deg");
@@ -412,10 +438,8 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
   r.choice("smc.state_source", c.state_source,
            std::array<std::pair<const char*, StateSource>, 2>{{{"measured", StateSource::measured},
                                                                {"observed", StateSource::observed}}});
-  r.choice("autopilot.law", c.law,
-           std::array<std::pair<const char*, Law>, 3>{{{"smc", Law::smc},
-                                                        {"adaptive_smc", Law::adaptive_smc},
-                                                        {"self_tuning_smc", Law::self_tuning_smc}}});
+  r.law("autopilot.law", c.law);
+  r.law("failsafe.fallback_law", c.fallback_law);
   r.poles("observer.poles_per_s", c.observer_poles);
   if (const auto m = r.at("observer.measured"); m) {
     const toml::array* arr = m.as_array();
@@ -516,8 +540,13 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
   r.boolean("guidance.enabled", c.guidance.enabled);
   r.number("guidance.lambda_rad_s", c.guidance.lambda_rad_s, 1e-3, 10.0, "0.001 .. 10 rad/s");
   r.number("guidance.max_depth_rate_m_s", c.guidance.max_depth_rate_m_s, 0.0, 10.0, "0 .. 10 m/s (0: no rate limit)");
+  r.degrees("guidance.max_pitch_deg", c.guidance.max_pitch_rad, 1.0, 89.0, "1 .. 89 deg, <= envelope.max_pitch_deg");
+  read_pid_cascade(r, c);
   r.number("timeouts.setpoint_stale_s", c.timeouts.setpoint_stale_s, 0.0, 3600.0, "0 .. 3600 s");
   read_envelope_and_safety(r, c);
+  if (!r.failed() && root.at_path("guidance.max_pitch_deg") && c.guidance.max_pitch_rad > c.envelope.max_pitch_rad + 1e-12) {
+    r.fail("guidance.max_pitch_deg", "above envelope.max_pitch_deg", "<= envelope.max_pitch_deg");
+  }
   read_failsafe(r, c);
   // "mission" is not a mode: it is ARMED's start_mission done at boot.
   enum class Start : std::uint8_t { idle, armed, depth, pitch, mission };

@@ -16,6 +16,7 @@
 // the clamped point is nearer to any K inside the box.) So there is no alpha to configure. The
 // gradient is frozen while the plane angle is limited (anti-windup; see the .cpp).
 
+#include "control/law_input.hpp"
 #include "core/design_status.hpp"
 #include "core/poles.hpp"
 #include "model/dive_plane_model.hpp"
@@ -53,6 +54,12 @@ class AdaptiveSlidingModeController {
   /// x = state error. Computes delta with the current K_hat, then adapts K_hat over the cycle.
   /// Non-finite x: delta = 0 and no adaptation.
   double step(const model::StateVector& x) noexcept;
+
+  // The common law interface (control/law_input.hpp). The gains adapted so far are kept across a
+  // mode change or a handover: they describe the vehicle, not the manoeuvre.
+  double step(const LawInput& in) noexcept { return step(in.error); }
+  void reset(const LawInput&, double) noexcept {}
+  [[nodiscard]] double diagnostic() const noexcept { return sigma_; }  // the surface sigma
 
   [[nodiscard]] const model::StateRow& gains_estimate() const noexcept { return k_hat_; }
   [[nodiscard]] double sigma() const noexcept { return sigma_; }

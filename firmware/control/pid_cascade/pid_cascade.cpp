@@ -16,10 +16,9 @@ PidCascade::PidCascade(const PidCascadeGains& gains, double plane_sign, double p
 // Inner: e_theta = theta_set - theta = offset - (theta - theta_d), whose rate is -q for a steady
 // set point: the element's -kd * q.
 double PidCascade::step(const PidCascadeInput& in) noexcept {
-  if (!std::isfinite(in.depth_error_m) || !std::isfinite(in.depth_rate_m_s) || !std::isfinite(in.pitch_error_rad) ||
-      !std::isfinite(in.pitch_rate_rad_s)) {
-    return 0.0;
-  }
+  // In PITCH style the depth inputs are not used, so a lost depth does not stop the pitch loop.
+  const bool depth_bad = in.depth_style && (!std::isfinite(in.depth_error_m) || !std::isfinite(in.depth_rate_m_s));
+  if (depth_bad || !std::isfinite(in.pitch_error_rad) || !std::isfinite(in.pitch_rate_rad_s)) return 0.0;
   if (in.depth_style) pitch_offset_ = outer_.step(in.depth_error_m, -in.depth_rate_m_s, dt_);
   else pitch_offset_ = 0.0;
   return sign_ * inner_.step(pitch_offset_ - in.pitch_error_rad, in.pitch_rate_rad_s, dt_);

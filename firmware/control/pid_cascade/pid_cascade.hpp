@@ -9,6 +9,7 @@
 // nose-up direction is sign(b) of the design model (q' = ... + b delta), so the inner gains are
 // positive magnitudes too, whatever the vehicle's plane convention.
 
+#include "control/law_input.hpp"
 #include "control/pid_cascade/pid.hpp"
 
 namespace divepilot::control {
@@ -40,11 +41,22 @@ class PidCascade {
   /// cycle's outputs equal to the plane now flown and a pitch set point equal to the pitch now held.
   void reset(const PidCascadeInput& in, double plane_now_rad) noexcept;
 
+  // The common law interface (control/law_input.hpp): the pitch rate of the state flown on,
+  // the measured depth rate. The diagnostic is the pitch set point it asks for, theta_d + offset.
+  double step(const LawInput& in) noexcept { return step(cascade_input(in)); }
+  void reset(const LawInput& in, double plane_now_rad) noexcept { reset(cascade_input(in), plane_now_rad); }
+  [[nodiscard]] double diagnostic() const noexcept { return pitch_offset_; }
+
   [[nodiscard]] double pitch_setpoint_offset_rad() const noexcept { return pitch_offset_; }
   [[nodiscard]] const Pid& depth_loop() const noexcept { return outer_; }
   [[nodiscard]] const Pid& pitch_loop() const noexcept { return inner_; }
 
  private:
+  [[nodiscard]] static PidCascadeInput cascade_input(const LawInput& in) noexcept {
+    return {in.error(model::kDepth), in.depth_rate_m_s, in.error(model::kPitch), in.error(model::kPitchRate),
+            in.depth_style};
+  }
+
   Pid outer_;
   Pid inner_;
   double sign_;

@@ -14,6 +14,7 @@
 //   5. the re-design with the configured poles succeeds.
 // Otherwise the last good design stays in the controller.
 
+#include "control/law_input.hpp"
 #include "control/smc/sliding_mode_controller.hpp"
 #include "core/poles.hpp"
 #include "core/rls.hpp"
@@ -55,6 +56,14 @@ class SelfTuningSmc {
   /// x = state error for the law; q_measured = this cycle's pitch rate (the identification
   /// output); previous_delta = the plane angle applied over the last cycle (actuator model).
   double step(const model::StateVector& x, double q_measured, double previous_delta) noexcept;
+
+  // The common law interface (control/law_input.hpp): the measured pitch rate is the
+  // identification's output. The identification is kept across a mode change or a handover.
+  double step(const LawInput& in) noexcept {
+    return step(in.error, in.measured(model::kPitchRate), in.previous_plane_rad);
+  }
+  void reset(const LawInput&, double) noexcept {}
+  [[nodiscard]] double diagnostic() const noexcept { return smc_.sigma(); }  // the surface sigma
 
   /// Verdict of the last identification instant (true: the SMC was re-designed then).
   [[nodiscard]] bool trusted() const noexcept { return trusted_; }

@@ -4,6 +4,7 @@
 // written with kn = eta^2 / |s^T b| as  delta = -k x - sign(s^T b) kn satsgn(sigma / phi),
 // which for s^T b < 0 is seed 1's eq. 40 (+kn satsgn). The plane angle is then limited.
 
+#include "control/law_input.hpp"
 #include "control/smc/sliding_mode_design.hpp"
 
 namespace divepilot::control {
@@ -25,6 +26,11 @@ class SlidingModeController {
 
   /// x = state error [q, theta - theta_d, z - z_d]. Non-finite x gives delta = 0 (plane neutral).
   double step(const model::StateVector& x) noexcept;
+
+  // The common law interface (control/law_input.hpp). The law has no memory: reset does nothing.
+  double step(const LawInput& in) noexcept { return step(in.error); }
+  void reset(const LawInput&, double) noexcept {}
+  [[nodiscard]] double diagnostic() const noexcept { return sigma_; }  // the surface sigma
 
   [[nodiscard]] double sigma() const noexcept { return sigma_; }
   [[nodiscard]] double unlimited_command() const noexcept { return raw_; }

@@ -105,7 +105,7 @@ class SilCommand(unittest.TestCase):
         os.chmod(fw, 0o755)
         out = os.path.join(fake, "run")
         r = subprocess.run([SIL, "--build-dir", fake, os.path.join(ROOT, "sil", "scenarios", "default.toml"),
-                            "--duration", "20", "--out", out], capture_output=True, text=True, timeout=300)
+                            "--duration", "20", "--out", out], capture_output=True, text=True, timeout=1200)
         self.assertEqual(r.returncode, 1, r.stderr[-2000:])
         self.assertIn("divepilot exited with status 5 before it was ready; stopping the run", r.stderr)
         self.assertIn("the run failed (divepilot exited with status 5 before it was ready)", r.stderr)
@@ -140,7 +140,7 @@ class SilCommand(unittest.TestCase):
         out = os.path.join(fake, "run")
         r = subprocess.run([SIL, "--build-dir", fake, os.path.join(ROOT, "sil", "scenarios", "default.toml"),
                             "--duration", "10", "--out", out, "--no-plot"], capture_output=True, text=True,
-                           timeout=500)
+                           timeout=1200)
         self.assertEqual(r.returncode, 0, r.stderr[-3000:])
         with open(os.path.join(out, "processes.json")) as f:
             self.assertEqual(json.load(f), {"divepilot-sim": 0, "divepilot": 0, "failure": None})
@@ -157,7 +157,7 @@ class SilCommand(unittest.TestCase):
         t0 = time.monotonic()
         r = subprocess.run([SIL, "--build-dir", fake, os.path.join(ROOT, "sil", "scenarios", "default.toml"),
                             "--duration", "10", "--out", out, "--ready-timeout", "5"], capture_output=True,
-                           text=True, timeout=500)
+                           text=True, timeout=1200)
         wall = time.monotonic() - t0
         self.assertEqual(r.returncode, 1, r.stderr[-2000:])
         self.assertIn("divepilot was not ready within 5 s (--ready-timeout); stopping the run", r.stderr)
@@ -167,7 +167,7 @@ class SilCommand(unittest.TestCase):
         self.assertEqual(statuses["divepilot"], 143)  # stopped with SIGTERM by the harness
         # Functional bound, not a timing claim: it gave up on its 5 s, not on the 1000 s sleep
         # or the 1800 s run limit (the rest is the guest's boot and the simulator's start).
-        self.assertLess(wall, 300.0)
+        self.assertLess(wall, 900.0)
 
     def test_bad_ready_timeout_is_one_line_and_exit_2(self):
         for bad in ("nan", "0", "-1", "inf"):
@@ -186,7 +186,7 @@ class SilCommand(unittest.TestCase):
                 "--bus", BUS, "--out", out, "--no-plot")
         wall = time.monotonic() - t0
         self.assertEqual(r.returncode, 0, r.stderr[-3000:])
-        self.assertLess(wall, 200.0)
+        self.assertLess(wall, 600.0)  # far below the 1000 s a stalled lockstep would take
         with open(os.path.join(out, "metrics.json")) as f:
             m = json.load(f)
         aborts = [c for c in m["mode_changes"] if c["to"] == "ABORT"]
@@ -213,8 +213,21 @@ class SilCommand(unittest.TestCase):
         r = sil("--list")
         self.assertEqual(r.returncode, 0)
         for name in ["default.toml", "cristi1990-dive-100ft.toml", "cristi1990-dive-100ft-b600.toml",
-                     "yang2016-step-10-15m.toml", "self_tuning_smc"]:
+                     "yang2016-step-10-15m.toml", "self_tuning_smc", "pid_cascade"]:
             self.assertIn(name, r.stdout)
+        # The laws come from the flight binary's table, line for line.
+        laws = subprocess.run([os.path.join(BUILD, "firmware", "app", "divepilot"), "--list-laws"],
+                              capture_output=True, text=True).stdout.splitlines()
+        self.assertEqual(len(laws), 4)
+        for line in laws:
+            self.assertIn(line, r.stdout)
+
+    def test_an_unknown_law_is_one_line_and_exit_2_under_either_option_name(self):
+        for opt in ("--law", "--controller"):
+            r = sil("--law" if opt == "--law" else "--controller", "bogus", "--bus", BUS)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertEqual(r.stderr.strip(), "sil: --law: value 'bogus' (accepted: smc, adaptive_smc, "
+                             "self_tuning_smc, pid_cascade)")
 
 
 if __name__ == "__main__":

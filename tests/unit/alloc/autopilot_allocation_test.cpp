@@ -2,7 +2,8 @@
 // seed 1's linear plant that go BOOT -> IDLE -> ARMED -> a configured mission (depth, pitch and
 // until-settled legs) -> DEGRADED on a lost gyro (the depth-only observer twin) -> ABORT on a lost
 // depth sensor -> disarmed at the surface -> armed again, over and over, with the health monitor,
-// the failsafe policy and the self-tuning law's on-line re-design running throughout.
+// the failsafe policy and the self-tuning law's on-line re-design running throughout; then every
+// law of the law table through the same paths.
 #include <cstdint>
 
 #include "../autopilot/autopilot_bench.hpp"
@@ -17,9 +18,14 @@ namespace counter = divepilot::test::allocation_counter;
 
 TEST_GROUP(AutopilotAllocation){};
 
-TEST(AutopilotAllocation, EveryModeAndFailsafeAllocatesNothing) {
+namespace {
+
+void fly_every_mode(autopilot::Law law, int episodes) {
   autopilot::AutopilotConfig c = test::seed1_config();
-  c.law = autopilot::Law::self_tuning_smc;
+  c.law = law;
+  // Gains for the PID cascade on this linear vehicle (feet): a slow but stable loop.
+  c.pid_cascade.depth = {0.02, 0.0006, 0.0};
+  c.pid_cascade.pitch = {1.7, 0.05, 0.0};
   c.measured = control::MeasuredChannels{true, true, true, {1.0, 1.0, 1.0}};  // q, theta, z: a twin is designed
   c.start.mode = Mode::idle;
   guidance::MissionLeg dive;
@@ -46,7 +52,7 @@ TEST(AutopilotAllocation, EveryModeAndFailsafeAllocatesNothing) {
   // disarm requested once the rise reaches 0.4 m. The linear plant has no surface, so once
   // disarmed it is held there, level, as a floating vehicle would be.
   constexpr int kEpisode = 12000;
-  constexpr int kCycles = 10 * kEpisode;
+  const int kCycles = episodes * kEpisode;
   autopilot::Outputs out{};
   double request_stamp = -1.0;
   ModeRequest request = ModeRequest::none;
@@ -81,4 +87,15 @@ TEST(AutopilotAllocation, EveryModeAndFailsafeAllocatesNothing) {
   CHECK(idles >= kCycles / kEpisode);
   CHECK(degraded_cycles >= (kCycles / kEpisode) * 100);
   LONGS_EQUAL(3, legs_seen);
+}
+
+}  // namespace
+
+TEST(AutopilotAllocation, EveryModeAndFailsafeAllocatesNothing) {
+  fly_every_mode(autopilot::Law::self_tuning_smc, 10);
+}
+
+// Every law of the table, through the same paths (fewer episodes: the law is what differs).
+TEST(AutopilotAllocation, EveryLawOfTheTableAllocatesNothing) {
+  for (const autopilot::LawEntry& e : autopilot::kLaws) fly_every_mode(e.id, 2);
 }

@@ -50,7 +50,7 @@ TEST(CsvLog, HeaderStartsWithTheRunDirectoryContractAndHasTheEstimates) {
                                           "overrun", "missed_frames"};
   CHECK(h.size() > required.size());
   for (std::size_t i = 0; i < required.size(); ++i) STRCMP_EQUAL(required[i].c_str(), h[i].c_str());
-  for (const char* name : {"est_pitch_rate_rad_s", "est_pitch_rad", "est_depth_m", "sigma", "plane_expected_rad",
+  for (const char* name : {"est_pitch_rate_rad_s", "est_pitch_rad", "est_depth_m", "law_diagnostic", "plane_expected_rad",
                            "plane_feedback_rad", "rpm_feedback", "thruster_expected_rpm", "log_drops"}) {
     CHECK_TEXT(index_of(h, name) >= 0, name);
   }
@@ -75,7 +75,7 @@ TEST(CsvLog, ARowParsesBackUnderItsHeader) {
   r.overrun = true;
   r.missed_frames = 2;
   r.est_depth_m = 19.5;
-  r.sigma = -0.75;
+  r.law_diagnostic = -0.75;
   r.log_drops = 3;
   const std::vector<std::string> h = split(app::csv_header());
   const std::string row = row_of(r);
@@ -96,7 +96,7 @@ TEST(CsvLog, ARowParsesBackUnderItsHeader) {
   DOUBLES_EQUAL(1, num("overrun"), 0.0);
   DOUBLES_EQUAL(2, num("missed_frames"), 0.0);
   DOUBLES_EQUAL(19.5, num("est_depth_m"), 0.0);
-  DOUBLES_EQUAL(-0.75, num("sigma"), 0.0);
+  DOUBLES_EQUAL(-0.75, num("law_diagnostic"), 0.0);
   DOUBLES_EQUAL(3, num("log_drops"), 0.0);
   STRCMP_EQUAL("error-active", text("bus_state").c_str());
 }

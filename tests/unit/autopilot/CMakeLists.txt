@@ -4,5 +4,6 @@ divepilot_add_cpputest(test_autopilot
     mode_manager_test.cpp
     failsafe_policy_test.cpp
     autopilot_failsafe_test.cpp
+    law_table_test.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)

@@ -42,7 +42,7 @@ TEST(FailsafePolicy, GyroLostDegradesOntoTheObserver) {
                     FaultId::attitude_stuck, FaultId::attitude_node_silent}) {
     const auto a = decide(in(Mode::depth, bit(f), bit(f)), kDefaults);
     CHECK_TEXT(!a.abort, safety::to_string(f));
-    CHECK(a.use_observer && !a.plain_smc && a.degraded());
+    CHECK(a.use_observer && !a.use_fallback_law && a.degraded());
     CHECK(a.plane == AbortPlane::pitch_law);  // an abort would fly on the observer's pitch
     LONGS_EQUAL(0, a.blocking);
   }
@@ -87,11 +87,11 @@ TEST(FailsafePolicy, JammedPlaneAbortsWithReducedThrust) {
 
 TEST(FailsafePolicy, SlowPlaneDegradesToThePlainSmcOrAbortsByConfig) {
   auto a = decide(in(Mode::depth, bit(FaultId::servo_slow)), kDefaults);
-  CHECK(!a.abort && a.plain_smc && !a.use_observer && a.degraded());
+  CHECK(!a.abort && a.use_fallback_law && !a.use_observer && a.degraded());
   FailsafeConfig c;
   c.set(FailsafeRule::servo_slow, Reaction::abort);
   a = decide(in(Mode::depth, bit(FaultId::servo_slow)), c);
-  CHECK(a.abort && a.abort_fault == FaultId::servo_slow && !a.plain_smc);
+  CHECK(a.abort && a.abort_fault == FaultId::servo_slow && !a.use_fallback_law);
   c.set(FailsafeRule::servo_slow, Reaction::log);
   a = decide(in(Mode::depth, bit(FaultId::servo_slow)), c);
   CHECK(!a.abort && !a.degraded());
@@ -99,7 +99,7 @@ TEST(FailsafePolicy, SlowPlaneDegradesToThePlainSmcOrAbortsByConfig) {
 
 TEST(FailsafePolicy, PlaneFeedbackLostDegrades) {
   const auto a = decide(in(Mode::depth, bit(FaultId::servo_stale)), kDefaults);
-  CHECK(!a.abort && a.plain_smc);
+  CHECK(!a.abort && a.use_fallback_law);
 }
 
 TEST(FailsafePolicy, ThrusterLostAbortsByBuoyancy) {
@@ -158,7 +158,7 @@ TEST(FailsafePolicy, MissionSilentContinuesThenSurfacesAfterTheConfiguredDelay) 
 
 TEST(FailsafePolicy, OverrunsDegradeToThePlainSmc) {
   const auto a = decide(in(Mode::depth, bit(FaultId::overruns)), kDefaults);
-  CHECK(!a.abort && a.plain_smc);
+  CHECK(!a.abort && a.use_fallback_law);
 }
 
 TEST(FailsafePolicy, LoggedOnlyFaultsDoNothing) {

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "app/config/autopilot_config.hpp"
+#include "autopilot/law_table.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -126,7 +127,55 @@ TEST(AutopilotConfig, UnknownLawNamesTheAcceptedOnes) {
   const auto r = parse_autopilot_config("[autopilot]\nlaw = \"pid\"\n", "inline", c);
   CHECK(!r.ok);
   STRCMP_CONTAINS("autopilot.law: value \"pid\"", r.message.c_str());
-  STRCMP_CONTAINS("\"smc\", \"adaptive_smc\", \"self_tuning_smc\"", r.message.c_str());
+  STRCMP_CONTAINS("\"smc\", \"adaptive_smc\", \"self_tuning_smc\", \"pid_cascade\"", r.message.c_str());
+  const auto f = parse_autopilot_config("[failsafe]\nfallback_law = 3\n", "inline", c);
+  CHECK(!f.ok);
+  STRCMP_CONTAINS("failsafe.fallback_law: value non-string", f.message.c_str());
+}
+
+// Every law of the table is accepted by name, for the law flown and for the fallback role.
+TEST(AutopilotConfig, EveryLawOfTheTableIsAcceptedByName) {
+  for (const auto& e : divepilot::autopilot::kLaws) {
+    AutopilotConfig c;
+    const std::string name(e.name);
+    const auto r = parse_autopilot_config("[autopilot]\nlaw = \"" + name + "\"\n[failsafe]\nfallback_law = \"" +
+                                              name + "\"\n",
+                                          "inline", c);
+    CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+    CHECK(c.law == e.id);
+    CHECK(c.fallback_law == e.id);
+  }
+  AutopilotConfig d;
+  CHECK(d.fallback_law == divepilot::autopilot::Law::smc);  // the default role: the plain SMC
+}
+
+TEST(AutopilotConfig, PidCascadeGainsAndThePitchSetPointLimit) {
+  AutopilotConfig c;
+  auto r = parse_autopilot_config(
+      "[pid_cascade]\ndepth_kp_rad_per_m = 0.25\ndepth_ki_rad_per_m_s = 0.02\ndepth_kd_rad_s_per_m = 0.1\n"
+      "pitch_kp = 0.9\npitch_ki_per_s = 0.1\npitch_kd_s = 1.2\n[guidance]\nmax_pitch_deg = 15.0\n",
+      "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  DOUBLES_EQUAL(0.25, c.pid_cascade.depth.kp, 0.0);
+  DOUBLES_EQUAL(0.02, c.pid_cascade.depth.ki, 0.0);
+  DOUBLES_EQUAL(0.1, c.pid_cascade.depth.kd, 0.0);
+  DOUBLES_EQUAL(0.9, c.pid_cascade.pitch.kp, 0.0);
+  DOUBLES_EQUAL(0.1, c.pid_cascade.pitch.ki, 0.0);
+  DOUBLES_EQUAL(1.2, c.pid_cascade.pitch.kd, 0.0);
+  DOUBLES_EQUAL(15.0 * M_PI / 180.0, c.guidance.max_pitch_rad, 1e-15);
+  AutopilotConfig d;
+  DOUBLES_EQUAL(20.0 * M_PI / 180.0, d.guidance.max_pitch_rad, 1e-15);  // the default
+  // Negative gains (the sign comes from the model), and a limit beyond the envelope's.
+  r = parse_autopilot_config("[pid_cascade]\npitch_kp = -0.9\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("inline:2: pid_cascade.pitch_kp: value -0.9 out of range (accepted: 0 .. 100 rad/rad)",
+                  r.message.c_str());
+  r = parse_autopilot_config("[envelope]\nmax_pitch_deg = 15.0\n[guidance]\nmax_pitch_deg = 25.0\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("guidance.max_pitch_deg: above envelope.max_pitch_deg", r.message.c_str());
+  r = parse_autopilot_config("[pid_cascade]\ndepth_kp_rad_per_m = \"fast\"\n", "inline", c);
+  CHECK(!r.ok);
+  STRCMP_CONTAINS("pid_cascade.depth_kp_rad_per_m: not a number", r.message.c_str());
 }
 
 TEST(AutopilotConfig, GuidanceSection) {

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <limits>
 
-#include "allocation_scope.hpp"
 #include "control/pid_cascade/pid_cascade.hpp"
+
+// Last: CppUTest's leak detector redefines operator new for what follows.
+#include "allocation_scope.hpp"
 
 #include <CppUTest/TestHarness.h>
 
