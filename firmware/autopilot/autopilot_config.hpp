@@ -65,7 +65,7 @@ struct TimeoutConfig {
 // PITCH style at the rise pitch with the depth error held at zero, or without the gyro a fixed
 // nose-up plane. Signs: pitch is nose-up positive; the plane's nose-up sign is taken from the
 // design model (q' = ... + b delta: nose up needs sign(delta) = sign(b); b < 0 for REMUS and
-// seed 1, so the fallback plane is negative, trailing edge up).
+// Cristi1990, so the fallback plane is negative, trailing edge up).
 struct AbortConfig {
   double rise_pitch_rad{0.2617993877991494};      // 15 deg nose up
   std::optional<double> rpm{};                    // absent: start.cruise_rpm
@@ -82,11 +82,11 @@ struct SurfaceConfig {
   bool then_idle{true};
 };
 
-// Depth reference shaping (seed 3's command generator, guidance/command_generator.hpp): when
+// Depth reference shaping (Chockalingam's command generator, guidance/command_generator.hpp): when
 // enabled, the law tracks lambda^4/(s+lambda)^4 of the rate-limited set point instead of the raw
 // step, which bounds the dive rate and with it the pitch angle the law asks for.
 struct GuidanceConfig {
-  bool enabled{false};               // off: the law sees set-point steps (seed 1's experiments)
+  bool enabled{false};               // off: the law sees set-point steps (Cristi1990's experiments)
   double lambda_rad_s{0.3};
   double max_depth_rate_m_s{0.5};
 };

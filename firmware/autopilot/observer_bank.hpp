@@ -3,7 +3,7 @@
 // the depth, a depth-only twin designed at init for the same poles. While the attitude is invalid
 // the twin runs: the configured observer would otherwise skip its whole correction (a NaN in any
 // measured channel stops it, control/observer) and drift open loop, while depth alone keeps the
-// state observable (seed 1, sec. V: the observer from depth alone is the design case).
+// state observable (Cristi1990, sec. V: the observer from depth alone is the design case).
 //
 // Hand-over is exact: the incoming observer starts from the outgoing one's prediction for this
 // cycle (Ad x_hat + bd u), then corrects with this cycle's measurement, so the estimate is the

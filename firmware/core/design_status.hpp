@@ -11,7 +11,7 @@ enum class DesignError {
   not_controllable,     // (A, b) is (numerically) not controllable
   not_observable,       // (A, c) is (numerically) not observable
   unpaired_complex_pole,  // a complex pole without its conjugate: no real gain places it
-  no_pole_at_zero,      // sliding-mode design needs one closed-loop pole at 0 (seed 1, eq. 17)
+  no_pole_at_zero,      // sliding-mode design needs one closed-loop pole at 0 (Cristi1990, eq. 17)
   rank_not_deficient,   // a left null vector was asked of a full-rank matrix
   rank_too_low,         // the null space has dimension > 1: the null vector is not unique
   bad_argument,         // out-of-range scalar (negative period, empty output set, ...)

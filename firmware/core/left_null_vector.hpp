@@ -1,5 +1,5 @@
 #pragma once
-// Left null vector of a matrix of rank N-1 (the sliding surface of seed 1, eq. 17).
+// Left null vector of a matrix of rank N-1 (the sliding surface of Cristi1990, eq. 17).
 
 #include <cmath>
 

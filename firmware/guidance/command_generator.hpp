@@ -1,5 +1,5 @@
 #pragma once
-// Fourth-order command generator of seed 3 (Chockalingam, sec. 4.5): the depth reference zr and
+// Fourth-order command generator of Chockalingam (thesis, sec. 4.5): the depth reference zr and
 // its first three derivatives, which the inverse and redefined-output laws need, from a depth
 // command zc:
 //     zr'''' = lambda^4 (zc - zr) - 4 lambda^3 zr''' - 6 lambda^2 zr'' - 4 lambda zr',

@@ -1,5 +1,5 @@
 #pragma once
-// Second-order ARX model of pitch rate (seed 1, eq. 3 and Table I) and its conversions to and
+// Second-order ARX model of pitch rate (Cristi1990, eq. 3 and Table I) and its conversions to and
 // from the continuous design model.
 //
 //   q(k) = a1 q(k-1) + a2 q(k-2) + b1 delta(k-1) + b2 delta(k-2)

@@ -1,5 +1,5 @@
 #pragma once
-// Linear dive-plane design model of seed 1, eq. 2: x = [q, theta, z], input delta (stern plane).
+// Linear dive-plane design model of Cristi1990, eq. 2: x = [q, theta, z], input delta (stern plane).
 
 #include <Eigen/Core>
 
@@ -14,7 +14,7 @@ inline constexpr int kPitch = 1;
 inline constexpr int kDepth = 2;
 
 /// q' = -a1 q - a2 theta + b delta, theta' = q, z' = -U0 theta (z positive down, theta nose-up).
-/// Units follow the caller: seed 1 uses feet and ft/s for z and U0; the gains of s scale with it.
+/// Units follow the caller: Cristi1990 uses feet and ft/s for z and U0; the gains of s scale with it.
 struct DivePlaneModel {
   double a1{0.7};    // pitch damping, 1/s
   double a2{0.03};   // hydrostatic restoring (CG/CB separation), 1/s^2

@@ -7,7 +7,7 @@
 //
 // Faults are grouped into rules (kFailsafeRules); each rule has one configurable reaction
 // ([failsafe] keys in the autopilot config, accepted values per rule). The defaults are the issue's:
-//   attitude lost          -> degrade   (fly on the observer from depth alone; seed 1 sec. V)
+//   attitude lost          -> degrade   (fly on the observer from depth alone; Cristi1990 sec. V)
 //   depth lost/implausible -> abort     (nothing else tells the law how deep it is)
 //   plane jammed           -> abort, thrust abort.jammed_rpm
 //   plane slow             -> degrade   (plain SMC: an adaptive law would learn the servo's lag)

@@ -3,10 +3,10 @@ add_executable(divepilot-design divepilot_design.cpp)
 target_link_libraries(divepilot-design PRIVATE divepilot_firmware divepilot_config divepilot_sim_physics CLI11::CLI11)
 divepilot_warnings(divepilot-design)
 
-# Command-line checks: the seed 1 sec. VI example and the documented bad inputs (exit status 2).
-add_test(NAME design_cli.SeedSectionVIExample
+# Command-line checks: the Cristi1990 sec. VI example and the documented bad inputs (exit status 2).
+add_test(NAME design_cli.Cristi1990SectionVIExample
   COMMAND divepilot-design --a1 0.7 --a2 0.03 --b -0.035 --U0 6 --poles 0,-0.25,-0.27)
-set_tests_properties(design_cli.SeedSectionVIExample PROPERTIES LABELS unit
+set_tests_properties(design_cli.Cristi1990SectionVIExample PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "delta = -5\\.142857143 q \\+ 1\\.071428571 theta.*s   = \\[1, 0\\.52, -0\\.01125\\]")
 add_test(NAME design_cli.JsonOutput
   COMMAND divepilot-design --a1 0.7 --a2 0.03 --b -0.035 --U0 6 --poles 0,-0.25,-0.27 --json)

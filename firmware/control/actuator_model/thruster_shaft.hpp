@@ -1,5 +1,5 @@
 #pragma once
-// Expected thruster shaft speed (seed 4, eq. 8: T_M N' + N = K_M N_r) with the rpm limits.
+// Expected thruster shaft speed (Jia2012, eq. 8: T_M N' + N = K_M N_r) with the rpm limits.
 
 namespace divepilot::control {
 

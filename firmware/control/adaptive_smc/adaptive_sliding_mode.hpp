@@ -1,5 +1,5 @@
 #pragma once
-// Adaptive sliding-mode law of seed 1, sec. IV (eqs. 20-27).
+// Adaptive sliding-mode law of Cristi1990, sec. IV (eqs. 20-27).
 //
 // The plant is written x' = Am x + b (delta + K^T x) + f with Am the desired dynamics (here
 // Am = A - b k_m, k_m placed at the configured poles) and K unknown (K = k_m on the nominal
@@ -8,7 +8,7 @@
 //   K_hat' = mu sigma x - gamma(K_hat),  eq. 27: gamma_i = alpha (K_hat_i - bound) outside [Km_i, KM_i].
 // Sign of the gradient term: with K_tilde = K - K_hat, V = (sigma^2 + (s^T b / mu) |K_tilde|^2)/2
 // (eq. 30) has V' = lambda sigma^2 + s^T b sigma K_tilde^T x - ... - (s^T b / mu) K_tilde^T K_hat',
-// so the cross term cancels only for K_hat' = +mu sigma x. Seed 1's eq. 26 prints "-mu x sigma";
+// so the cross term cancels only for K_hat' = +mu sigma x. Cristi1990's eq. 26 prints "-mu x sigma";
 // we take the sign its own Lyapunov argument requires (and the test checks V does not grow).
 // The projection is implemented as its limit alpha -> inf: after each gradient step K_hat is
 // clamped to the bounds. (A finite alpha in discrete time lets K_hat step past a bound by

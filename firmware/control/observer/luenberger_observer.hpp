@@ -1,11 +1,11 @@
 #pragma once
-// Discrete Luenberger observer of the dive-plane state (seed 1, sec. V, eq. 36) in
+// Discrete Luenberger observer of the dive-plane state (Cristi1990, sec. V, eq. 36) in
 // current-estimator form, designed for the cycle period.
 //
 // Any subset of [q, theta, z] may be measured. The measured channels are combined into one
 // innovation y_c = sum_i w_i y_i (weights from the config, default 1), c_c = sum_i w_i e_i^T, and
 // all three poles are placed on the single-output pair (Ad, c_c) by duality. With depth only this
-// is exactly seed 1's observer; with more channels it keeps the placement unique and well defined
+// is exactly Cristi1990's observer; with more channels it keeps the placement unique and well defined
 // (a multi-output gain has spare freedom that pole placement alone does not fix).
 //
 // Cycle k:  x_pred = Ad x_hat(k-1) + bd u(k-1);   x_hat(k) = x_pred + M (y_c(k) - c_c x_pred).

@@ -1,6 +1,6 @@
 #pragma once
 // Which state the dive-plane laws fly on: the measured [q, theta, z] or the observer's estimate.
-// Observed is both a configured mode (seed 1, sec. V: depth-only feedback) and the degraded mode
+// Observed is both a configured mode (Cristi1990, sec. V: depth-only feedback) and the degraded mode
 // when the pitch sensors are lost: the SMC then keeps flying on the depth-only observer.
 
 #include "model/dive_plane_model.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Self-tuning sliding-mode control: RLS identification of the pitch-rate ARX model (seed 1,
+// Self-tuning sliding-mode control: RLS identification of the pitch-rate ARX model (Cristi1990,
 // eq. 3) every cycle and on-line re-design of the SMC (sec. III) from the identified model when
 // the estimate is trusted. Fixed-size, allocation-free, bounded time per step (one RLS update,
 // one 2x2 root/log conversion, one 3x3 pole placement and one cofactor null vector).

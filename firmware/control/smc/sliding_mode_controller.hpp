@@ -1,15 +1,15 @@
 #pragma once
-// Sliding-mode dive-plane law of seed 1, eq. 11 with the boundary layer of eq. 42:
+// Sliding-mode dive-plane law of Cristi1990, eq. 11 with the boundary layer of eq. 42:
 //   delta = -(s^T b)^-1 (s^T A x + eta^2 satsgn(sigma / phi)),  sigma = s^T x,
 // written with kn = eta^2 / |s^T b| as  delta = -k x - sign(s^T b) kn satsgn(sigma / phi),
-// which for s^T b < 0 is seed 1's eq. 40 (+kn satsgn). The plane angle is then limited.
+// which for s^T b < 0 is Cristi1990's eq. 40 (+kn satsgn). The plane angle is then limited.
 
 #include "control/smc/sliding_mode_design.hpp"
 
 namespace divepilot::control {
 
 struct SlidingModeGains {
-  double kn{4.0};                // switching gain, rad (seed 1 eq. 41)
+  double kn{4.0};                // switching gain, rad (Cristi1990 eq. 41)
   double phi{0.4};               // boundary-layer width, units of sigma
   double plane_limit_rad{0.4};   // |delta| limit
 };

@@ -1,5 +1,5 @@
 // Proof that Autopilot::step() allocates nothing on every path issue 7 added: 10^5 cycles against
-// seed 1's linear plant that go BOOT -> IDLE -> ARMED -> a configured mission (depth, pitch and
+// Cristi1990's linear plant that go BOOT -> IDLE -> ARMED -> a configured mission (depth, pitch and
 // until-settled legs) -> DEGRADED on a lost gyro (the depth-only observer twin) -> ABORT on a lost
 // depth sensor -> disarmed at the surface -> armed again, over and over, with the health monitor,
 // the failsafe policy and the self-tuning law's on-line re-design running throughout.
@@ -18,7 +18,7 @@ namespace counter = divepilot::test::allocation_counter;
 TEST_GROUP(AutopilotAllocation){};
 
 TEST(AutopilotAllocation, EveryModeAndFailsafeAllocatesNothing) {
-  autopilot::AutopilotConfig c = test::seed1_config();
+  autopilot::AutopilotConfig c = test::cristi1990_config();
   c.law = autopilot::Law::self_tuning_smc;
   c.measured = control::MeasuredChannels{true, true, true, {1.0, 1.0, 1.0}};  // q, theta, z: a twin is designed
   c.start.mode = Mode::idle;

@@ -27,7 +27,7 @@ namespace divepilot::test {
 
 inline constexpr double kFoot = 0.3048;
 
-// Seed 1's nominal law in SI, flying from the start (depth mode, 500 rpm), ideal servo.
+// Cristi1990's nominal law in SI, flying from the start (depth mode, 500 rpm), ideal servo.
 inline autopilot::AutopilotConfig flying_config() {
   autopilot::AutopilotConfig c;
   c.cycle_period_s = 0.02;

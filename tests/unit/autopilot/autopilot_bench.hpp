@@ -1,5 +1,5 @@
 #pragma once
-// The whole core flown against seed 1's linear dive-plane model (tests/unit/control/closed_loop.hpp
+// The whole core flown against Cristi1990's linear dive-plane model (tests/unit/control/closed_loop.hpp
 // integrates it), fed through the same Inputs the app fills from CAN. The servo and thruster are
 // ideal: they report what the core's actuator models predicted.
 
@@ -13,8 +13,8 @@ namespace divepilot::test {
 inline constexpr double kFoot = 0.3048;
 inline constexpr double kPeriod = 0.02;
 
-// Seed 1 sec. VI nominal model in SI: the pitch dynamics are unit-free, U0 = 6 ft/s.
-inline autopilot::AutopilotConfig seed1_config() {
+// Cristi1990 sec. VI nominal model in SI: the pitch dynamics are unit-free, U0 = 6 ft/s.
+inline autopilot::AutopilotConfig cristi1990_config() {
   autopilot::AutopilotConfig c;
   c.cycle_period_s = kPeriod;
   c.model = model::DivePlaneModel{0.7, 0.03, -0.035, 6.0 * kFoot};

@@ -1,4 +1,4 @@
-// Failsafes and the mission in closed loop: the core flown against seed 1's linear model
+// Failsafes and the mission in closed loop: the core flown against Cristi1990's linear model
 // (autopilot_bench.hpp) while a device fails, with the cycle of each reaction and the vehicle's
 // response checked.
 #include <cmath>
@@ -21,7 +21,7 @@ using safety::bit;
 using safety::FaultId;
 using test::kPeriod;
 using test::LinearPlant;
-using test::seed1_config;
+using test::cristi1990_config;
 using test::sense;
 
 namespace {
@@ -50,7 +50,7 @@ TEST_GROUP(AutopilotFailsafe){};
 // count 2). ABORT flies the law at the 15 deg rise pitch from the gyro: the vehicle rises.
 TEST(AutopilotFailsafe, DepthSensorStaleAbortsAndTheVehicleRises) {
   Autopilot ap;
-  AutopilotConfig c = seed1_config();
+  AutopilotConfig c = cristi1990_config();
   c.start.depth_setpoint_m = 20.0;
   CHECK(ap.init(c).ok());
   LinearPlant p{c.model};
@@ -102,7 +102,7 @@ TEST(AutopilotFailsafe, DepthSensorStaleAbortsAndTheVehicleRises) {
 // converges and which holds the depth: within 0.05 m from t = 150 s on.
 TEST(AutopilotFailsafe, GyroLostDegradesAndTheDepthIsStillHeld) {
   Autopilot ap;
-  AutopilotConfig c = seed1_config();
+  AutopilotConfig c = cristi1990_config();
   c.start.depth_setpoint_m = 30.0;
   c.measured = control::MeasuredChannels{true, true, true, model::StateVector(1.0, 1.0, 1.0)};
   c.observer_poles = {-0.6, -0.65, -0.7};
@@ -173,7 +173,7 @@ TEST(AutopilotFailsafe, TheObserverSwitchesToItsDepthOnlyTwinAndBack) {
 // than the limit.
 TEST(AutopilotFailsafe, MaxDepthPredictedAbortsBeforeTheLimit) {
   Autopilot ap;
-  AutopilotConfig c = seed1_config();
+  AutopilotConfig c = cristi1990_config();
   c.envelope.max_depth_m = 30.0;
   c.envelope.setpoint_margin_m = 0.0;
   c.start.depth_setpoint_m = 50.0;
@@ -216,7 +216,7 @@ TEST(AutopilotFailsafe, MaxDepthPredictedAbortsBeforeTheLimit) {
 // holds without a max_depth fault (the prediction sees the approach slow down in time).
 TEST(AutopilotFailsafe, TheSetpointMarginKeepsTheDeepestLegFromAbortingItself) {
   Autopilot ap;
-  AutopilotConfig c = seed1_config();
+  AutopilotConfig c = cristi1990_config();
   c.envelope.max_depth_m = 30.0;
   c.start.depth_setpoint_m = 50.0;
   CHECK(ap.init(c).ok());
@@ -245,7 +245,7 @@ TEST(AutopilotFailsafe, TheSetpointMarginKeepsTheDeepestLegFromAbortingItself) {
 // no longer looks lost to the monitor (the fault clears 1 s later; the thrust stays 0).
 TEST(AutopilotFailsafe, ThrusterLostAbortsWithoutThrust) {
   Autopilot ap;
-  AutopilotConfig c = seed1_config();
+  AutopilotConfig c = cristi1990_config();
   c.start.depth_setpoint_m = 20.0;
   CHECK(ap.init(c).ok());
   LinearPlant p{c.model};
@@ -267,7 +267,7 @@ TEST(AutopilotFailsafe, ThrusterLostAbortsWithoutThrust) {
 // loop on, so ABORT holds the fallback plane, 10 deg nose up: -0.1745 rad with b < 0.
 TEST(AutopilotFailsafe, NeitherGyroNorDepthHoldsTheFallbackPlaneNoseUp) {
   Autopilot ap;
-  AutopilotConfig c = seed1_config();
+  AutopilotConfig c = cristi1990_config();
   c.start.depth_setpoint_m = 20.0;
   CHECK(ap.init(c).ok());
   LinearPlant p{c.model};
@@ -291,7 +291,7 @@ TEST(AutopilotFailsafe, NeitherGyroNorDepthHoldsTheFallbackPlaneNoseUp) {
 // vehicle settles there, never closer to the bottom than 3 m.
 TEST(AutopilotFailsafe, MinAltitudeCeilingKeepsTheVehicleOffTheSeabed) {
   Autopilot ap;
-  AutopilotConfig c = seed1_config();
+  AutopilotConfig c = cristi1990_config();
   CHECK(ap.init(c).ok());
   LinearPlant p{c.model};
   p.x(2) = 10.0;
@@ -315,7 +315,7 @@ TEST(AutopilotFailsafe, MinAltitudeCeilingKeepsTheVehicleOffTheSeabed) {
 // then SURFACE (mission_end), and at the surface (0.5 m) for 5 s: IDLE (surfaced).
 TEST(AutopilotFailsafe, AConfiguredMissionFliesItsLegsThenSurfacesAndDisarms) {
   Autopilot ap;
-  AutopilotConfig c = seed1_config();
+  AutopilotConfig c = cristi1990_config();
   c.start.mode = Mode::armed;
   c.start.fly_mission = true;
   guidance::MissionLeg l;
@@ -368,7 +368,7 @@ TEST(AutopilotFailsafe, AConfiguredMissionFliesItsLegsThenSurfacesAndDisarms) {
 
 TEST(AutopilotFailsafe, BootWaitsForTheFirstValidDepth) {
   Autopilot ap;
-  AutopilotConfig c = seed1_config();
+  AutopilotConfig c = cristi1990_config();
   CHECK(ap.init(c).ok());
   LinearPlant p{c.model};
   Inputs in = sense(p, c, 0.0, 0);

@@ -1,4 +1,4 @@
-// The whole core on seed 1's linear plant (autopilot_bench.hpp).
+// The whole core on Cristi1990's linear plant (autopilot_bench.hpp).
 #include <cmath>
 
 #include "autopilot/autopilot.hpp"
@@ -17,14 +17,14 @@ using autopilot::Outputs;
 using test::kFoot;
 using test::kPeriod;
 using test::LinearPlant;
-using test::seed1_config;
+using test::cristi1990_config;
 using test::sense;
 
 TEST_GROUP(Autopilot){};
 
 TEST(Autopilot, DepthFromPressureIsHydrostatic) {
   Autopilot ap;
-  AutopilotConfig c = seed1_config();
+  AutopilotConfig c = cristi1990_config();
   CHECK(ap.init(c).ok());
   LinearPlant p{c.model};
   p.x(2) = 12.5;
@@ -32,11 +32,11 @@ TEST(Autopilot, DepthFromPressureIsHydrostatic) {
   DOUBLES_EQUAL(12.5, out.depth_m, 1e-9);
 }
 
-// Seed 1 Fig. 3 through the whole core: a 100 ft command from the surface settles with < 5 %
-// overshoot (the law alone is verified against the seed in tests/unit/control).
-TEST(Autopilot, Seed1HundredFootDiveSettlesThroughTheCore) {
+// Cristi1990 Fig. 3 through the whole core: a 100 ft command from the surface settles with < 5 %
+// overshoot (the law alone is verified against the paper in tests/unit/control).
+TEST(Autopilot, Cristi1990HundredFootDiveSettlesThroughTheCore) {
   Autopilot ap;
-  AutopilotConfig c = seed1_config();
+  AutopilotConfig c = cristi1990_config();
   c.start.depth_setpoint_m = 100.0 * kFoot;
   CHECK(ap.init(c).ok());
   LinearPlant p{c.model};
@@ -58,7 +58,7 @@ TEST(Autopilot, Seed1HundredFootDiveSettlesThroughTheCore) {
 // on with the depth-only observer; the dive still settles.
 TEST(Autopilot, GyroLossFallsBackToTheObserverAndStillSettles) {
   Autopilot ap;
-  AutopilotConfig c = seed1_config();
+  AutopilotConfig c = cristi1990_config();
   c.start.depth_setpoint_m = 100.0 * kFoot;
   c.observer_poles = {-0.6, -0.65, -0.7};
   CHECK(ap.init(c).ok());
@@ -87,7 +87,7 @@ TEST(Autopilot, GyroLossFallsBackToTheObserverAndStillSettles) {
 
 TEST(Autopilot, IdleCommandsNeutralPlaneAndNoThrust) {
   Autopilot ap;
-  AutopilotConfig c = seed1_config();
+  AutopilotConfig c = cristi1990_config();
   c.start.mode = Mode::idle;
   c.start.depth_setpoint_m = 20.0;
   CHECK(ap.init(c).ok());
@@ -100,7 +100,7 @@ TEST(Autopilot, IdleCommandsNeutralPlaneAndNoThrust) {
 
 TEST(Autopilot, DepthSetpointBeyondTheEnvelopeIsClippedAndFlagged) {
   Autopilot ap;
-  AutopilotConfig c = seed1_config();
+  AutopilotConfig c = cristi1990_config();
   c.envelope.max_depth_m = 50.0;  // set points clipped to 50 - setpoint_margin_m (2 m) = 48 m
   CHECK(ap.init(c).ok());
   LinearPlant p{c.model};
@@ -121,7 +121,7 @@ TEST(Autopilot, DepthSetpointBeyondTheEnvelopeIsClippedAndFlagged) {
 
 TEST(Autopilot, ModeRequestIsTakenOncePerFrame) {
   Autopilot ap;
-  AutopilotConfig c = seed1_config();
+  AutopilotConfig c = cristi1990_config();
   c.start.mode = Mode::idle;
   CHECK(ap.init(c).ok());
   LinearPlant p{c.model};
@@ -161,7 +161,7 @@ TEST(Autopilot, ModeRequestIsTakenOncePerFrame) {
 // (guidance/command_generator.hpp), starting from the depth the vehicle is at, and still settles.
 TEST(Autopilot, GuidanceShapesTheStepWithinTheDepthRateLimit) {
   Autopilot ap;
-  AutopilotConfig c = seed1_config();
+  AutopilotConfig c = cristi1990_config();
   c.start.depth_setpoint_m = 100.0 * kFoot;
   c.guidance = autopilot::GuidanceConfig{true, 0.3, 0.2};
   CHECK(ap.init(c).ok());

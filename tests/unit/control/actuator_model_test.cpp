@@ -10,7 +10,7 @@ using namespace divepilot::control;
 TEST_GROUP(ActuatorModel){};
 
 TEST(ActuatorModel, ServoLagIsExactFirstOrder) {
-  // T_E delta' + delta = K_E delta_r (seed 4 eq. 9), T_E = 0.1 s, K_E = 0.9, no rate limit.
+  // T_E delta' + delta = K_E delta_r (Jia2012 eq. 9), T_E = 0.1 s, K_E = 0.9, no rate limit.
   SternPlaneServo servo({0.4, 0.0, 0.1, 0.9, 0.0}, 0.02);
   for (int k = 1; k <= 20; ++k) {
     const double got = servo.step(0.2);
@@ -36,7 +36,7 @@ TEST(ActuatorModel, ServoPositionLimitAndDeadband) {
 }
 
 TEST(ActuatorModel, ThrusterShaftSpeedFirstOrderAndLimits) {
-  // T_M N' + N = K_M N_r (seed 4 eq. 8), T_M = 0.5 s, K_M = 1, limits 0..1500 rpm.
+  // T_M N' + N = K_M N_r (Jia2012 eq. 8), T_M = 0.5 s, K_M = 1, limits 0..1500 rpm.
   ThrusterShaft shaft({0.5, 1.0, 0.0, 1500.0}, 0.02);
   for (int k = 1; k <= 25; ++k) DOUBLES_EQUAL(1000.0 * (1.0 - std::exp(-k * 0.04)), shaft.step(1000.0), 1e-9);
   for (int k = 0; k < 2000; ++k) shaft.step(5000.0);

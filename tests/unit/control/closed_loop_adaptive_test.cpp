@@ -12,7 +12,7 @@
 using namespace divepilot;
 using namespace divepilot::control;
 
-// The adaptive and self-tuning laws on the cases of seed 1 Figs. 3 and 4 (100 ft command, plane
+// The adaptive and self-tuning laws on the cases of Cristi1990 Figs. 3 and 4 (100 ft command, plane
 // limit 0.4 rad, plane effectiveness of the plant x 1, 0.5, 0.25, 6 against the nominal design).
 // Both need pitch rate (the adaptive gradient uses x; RLS identifies q/delta), so they fly with
 // the full state measured; the depth-only case is the observer-based SMC of closed_loop_smc_test.

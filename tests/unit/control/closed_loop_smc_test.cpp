@@ -54,7 +54,7 @@ void report(const char* name, const test::StepResponse& r) {
 
 TEST_GROUP(ClosedLoopSmc){};
 
-// Seed 1, Fig. 3 (linear model): 100 ft command, poles (0, -0.25, -0.27), (kn, phi) = (4, 0.4),
+// Cristi1990, Fig. 3 (linear model): 100 ft command, poles (0, -0.25, -0.27), (kn, phi) = (4, 0.4),
 // plane limit 0.4 rad, full state measured. The paper shows the curve but prints no settling
 // time; we require settling into +-2 ft, no divergence and overshoot below 5 %.
 TEST(ClosedLoopSmc, Figure3DepthStep) {
@@ -66,8 +66,8 @@ TEST(ClosedLoopSmc, Figure3DepthStep) {
   CHECK(std::abs(r.final_error) < 0.1);
 }
 
-// Seed 1, Fig. 4: design on the nominal model, fly with the plane effectiveness scaled by 1.0,
-// 0.5, 0.25 and 6.0, depth measured only (observer poles -6.57, -6.85, -7.13). The seed shows
+// Cristi1990, Fig. 4: design on the nominal model, fly with the plane effectiveness scaled by 1.0,
+// 0.5, 0.25 and 6.0, depth measured only (observer poles -6.57, -6.85, -7.13). The paper shows
 // the four curves "stable, faster or slower" and prints no figures; the issue asks that all four
 // settle. The 10 % overshoot ceiling is a regression guard, not a paper number (we measure
 // 7.9 % at b x 1: the faster surface (0.65, 0.69) with a depth-only observer overshoots more than

@@ -10,10 +10,10 @@ using namespace divepilot::model;
 
 TEST_GROUP(ArxModel){};
 
-// Seed 1, Table I. The poles follow from z^2 - a1 z - a2 = 0. The table's a1, a2 are printed to
+// Cristi1990, Table I. The poles follow from z^2 - a1 z - a2 = 0. The table's a1, a2 are printed to
 // three decimals and its poles were evidently computed from unrounded values: from the printed
 // coefficients we get 0.9691/0.6439 (table 0.967/0.645) and 0.961 +- 0.0669i (table 0.961 +-
-// 0.07i, 0.072i in the seed text). The tolerances below (3e-3 real, 6e-3 imaginary) are the
+// 0.07i, 0.072i in the paper's text). The tolerances below (3e-3 real, 6e-3 imaginary) are the
 // effect of a +-5e-4 rounding of a1 and a2 on these roots; 300 rpm reproduces to 1e-12.
 TEST(ArxModel, TableIPolesAt500Rpm) {
   const ArxPoles p = arx_poles({1.613, -0.624, -0.0024, 0.0402});

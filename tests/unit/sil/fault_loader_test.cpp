@@ -174,7 +174,7 @@ TEST(FaultLoader, EveryFaultCampaignFileLoads) {
     ++files;
     const std::string stem = entry.path().stem().string();
     CHECK_TEXT(s.faults.size() >= 1 || stem.rfind("max-depth", 0) == 0 || stem == "min-altitude", path.c_str());
-    // The REMUS campaign flies the default configuration; the gyro loss on seed 1's linear
+    // The REMUS campaign flies the default configuration; the gyro loss on Cristi1990's linear
     // vehicle (where the depth-only observer holds, unlike on REMUS) flies that paper's Fig. 3.
     const bool linear = stem == "gyro-dropout-linear";
     const char* config = linear ? "scenarios/cristi1990-fig3.autopilot.toml" : "scenarios/remus100-default.autopilot.toml";

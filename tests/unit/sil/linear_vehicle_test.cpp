@@ -12,7 +12,7 @@ using namespace divepilot::sil::test;
 
 TEST_GROUP(LinearVehicle){};
 
-// Seed 1's nominal model: a constant plane gives the steady pitch θ = b·δ/a2 (q̇ = 0), here
+// Cristi1990's nominal model: a constant plane gives the steady pitch θ = b·δ/a2 (q̇ = 0), here
 // −0.035/0.03 · 0.01 = −0.011667 rad, and the depth rate ż = −U0·θ = +0.021336 m/s (dives).
 // Poles −0.0486 and −0.6514: 400 s is 19 time constants of the slow one.
 TEST(LinearVehicle, SeedOneNominalModelSettlesToTheClosedFormPitch) {
@@ -33,7 +33,7 @@ TEST(LinearVehicle, SeedOneNominalModelSettlesToTheClosedFormPitch) {
   DOUBLES_EQUAL(400.0 * 1.8288, s[state_index::x], 1e-6);
 }
 
-// Seed 1's robustness case: plane effectiveness × 0.25 by name.
+// Cristi1990's robustness case: plane effectiveness × 0.25 by name.
 TEST(LinearVehicle, PerturbationScalesTheNamedEntry) {
   const VehicleDescription d = load_vehicle_file(sil_path("vehicles/cristi1990-nominal-linear.toml"));
   Perturbation p;

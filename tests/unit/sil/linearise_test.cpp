@@ -127,7 +127,7 @@ TEST(Linearise, PositivelyBuoyantVehicleIsTrimmedBeforeLinearising) {
 }
 
 // The design tool's entry point: a vehicle file in, the same numbers out; a linear file is
-// analysed as it stands (seed 1 nominal: a1 = 0.7, a2 = 0.03, b = −0.035, poles −0.0486, −0.6514).
+// analysed as it stands (Cristi1990 nominal: a1 = 0.7, a2 = 0.03, b = −0.035, poles −0.0486, −0.6514).
 TEST(Linearise, VehicleFileEntryPointHandlesBothKinds) {
   const Linearisation r = linearise_vehicle_file(sil_path("vehicles/remus100.toml"), 1.54);
   CHECK(r.trimmed);

@@ -72,7 +72,7 @@ TEST(OpenLoop, SubStepsConverge) {
   CHECK_TEXT(diff < 1e-5, std::to_string(diff).c_str());
 }
 
-// Seed 1's linear model in a scenario: constant plane gives the closed-form steady pitch b·δ/a2
+// Cristi1990's linear model in a scenario: constant plane gives the closed-form steady pitch b·δ/a2
 // and stays finite with waves present (which load only hulled models).
 TEST(OpenLoop, LinearScenarioFliesTheLinearModel) {
   Scenario s = load_scenario(sil_path("scenarios/open-loop-cristi1990-linear.toml"));
