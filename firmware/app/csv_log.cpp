@@ -78,7 +78,7 @@ constexpr std::array kColumns{
            }},
     Column{"late_us", [](std::FILE* f, const CycleRecord& r) { real(f, r.late_us); }},
     Column{"busy_us", [](std::FILE* f, const CycleRecord& r) { real(f, r.busy_us); }},
-    // Safety (issue 7): names, not numbers. previous_mode/cause/cause_fault/rejected are this
+    // Safety columns, after all the older ones: names, not numbers. previous_mode/cause/cause_fault/rejected are this
     // cycle's: a mode change is a row whose previous_mode differs from its mode (row 0 included,
     // which has no row before it); cause is none on the cycles where nothing changed.
     Column{"degraded", [](std::FILE* f, const CycleRecord& r) { integer(f, r.degraded ? 1U : 0U); }},

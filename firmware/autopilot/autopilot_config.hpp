@@ -40,7 +40,7 @@ struct WaterConfig {
   double gravity_m_s2{9.80665};
 };
 
-// Envelope protection (issue 7): applied whatever the commands. The one max-depth and
+// Envelope protection: applied whatever the commands. The one max-depth and
 // min-altitude limits: the health monitor's copies (health.max_depth_m, health.min_altitude_m)
 // are overwritten from these in Autopilot::init.
 struct EnvelopeConfig {

@@ -1,5 +1,5 @@
 #pragma once
-// The mode manager (issue 7, item 2): the only place the mode changes. Once per cycle it takes,
+// The mode manager: the only place the mode changes. Once per cycle it takes,
 // in this order of precedence, and acts on at most ONE of them, so every change has exactly one
 // cause in the status frame and the log:
 //   1. BOOT complete (designs done, first valid depth)  -> the start mode      (boot_complete)

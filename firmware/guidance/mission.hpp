@@ -1,5 +1,5 @@
 #pragma once
-// A configured mission (issue 7, item 1): an ordered list of legs flown one after the other, each
+// A configured mission: an ordered list of legs flown one after the other, each
 // a depth, altitude or pitch set point with its thruster speed and an end condition:
 //   duration       the leg lasts duration_s from its first cycle;
 //   until_settled  the leg ends once the measured value has stayed within tolerance of the target

@@ -1,12 +1,12 @@
 #pragma once
-// Failsafe policy (issue 7, item 4): what the autopilot does about the faults the health monitor
+// Failsafe policy: what the autopilot does about the faults the health monitor
 // reports. A pure function of (mode, active faults, faults raised this cycle, how long the mission
 // computer has been silent, configuration): no state, so each reaction is a table row a test can
 // check and a reader can audit. The mode manager carries the actions out; the monitor only
 // reports (health_monitor.hpp).
 //
 // Faults are grouped into rules (kFailsafeRules); each rule has one configurable reaction
-// ([failsafe] keys in the autopilot config, accepted values per rule). The defaults are the issue's:
+// ([failsafe] keys in the autopilot config, accepted values per rule). The defaults:
 //   attitude lost          -> degrade   (fly on the observer from depth alone; Cristi1990 sec. V)
 //   depth lost/implausible -> abort     (nothing else tells the law how deep it is)
 //   plane jammed           -> abort, thrust abort.jammed_rpm

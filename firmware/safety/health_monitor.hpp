@@ -1,5 +1,5 @@
 #pragma once
-// Health monitoring (issue 7, item 3): every cycle, every input is judged (staleness, frame
+// Health monitoring: every cycle, every input is judged (staleness, frame
 // errors, range, NaN/Inf, jumps, stuck values), every watched node (heartbeat timeout, NMT state,
 // EMCY), the actuators against the core's actuator models (jammed or slow plane, lost thruster),
 // the bus, cycle overruns and the envelope (max depth now or predicted from the depth rate, min

@@ -55,8 +55,8 @@ void run(benchmark::State& state, const Scenario& s) {
                                                           benchmark::Counter::kIsRate);
 }
 
-// Issue 4's target case: remus100, Pierson-Moskowitz waves with 30 components, 4 RK4 sub-steps per
-// 20 ms, Gauss-Markov current, all sensors.
+// The case the 2 us step target is set for: remus100, Pierson-Moskowitz waves with 30
+// components, 4 RK4 sub-steps per 20 ms, Gauss-Markov current, all sensors.
 void BM_Remus100WavesAllSensors(benchmark::State& state) { run(state, scenario("waves-remus100.toml")); }
 
 void BM_Remus100Calm(benchmark::State& state) {

@@ -23,7 +23,7 @@ set_tests_properties(design_cli.ArxTableI PROPERTIES LABELS unit
 # --vehicle: the simulator's REMUS 100 file (308 N buoyancy against 299 N weight, so it is
 # trimmed nose-down first) linearised at 1.54 m/s; the plane effectiveness of the pitch row,
 # Muud U^2 / (Iyy - Mqdot) = -6.15 * 1.54^2 / (3.45 + 4.88) = -1.75094, does not depend on trim.
-# (The neutral-buoyancy eigenvalues of the issue are asserted in tests/unit/sil/linearise_test.)
+# (The neutral-buoyancy eigenvalues, computed by hand, are asserted in tests/unit/sil/linearise_test.)
 add_test(NAME design_cli.VehicleLinearisation
   COMMAND divepilot-design --vehicle ${CMAKE_SOURCE_DIR}/sil/vehicles/remus100.toml --speed 1.54)
 set_tests_properties(design_cli.VehicleLinearisation PROPERTIES LABELS unit

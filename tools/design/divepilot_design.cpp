@@ -177,8 +177,8 @@ int run(int argc, char** argv) {
     const auto r = app::config::load_autopilot_config(config_path, cfg);
     if (!r.ok) throw BadInput(r.message);
   }
-  // A simulator vehicle file gives the design model (issue 4, item 8): the same file the SIL
-  // flies, linearised by the simulator's own code.
+  // A simulator vehicle file gives the design model: the same file the SIL flies, linearised by
+  // the simulator's own code.
   std::string linearisation;
   if (speed && vehicle_path.empty()) throw BadInput("--speed: only with --vehicle");
   if (!vehicle_path.empty()) {

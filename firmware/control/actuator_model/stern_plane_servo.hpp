@@ -2,7 +2,8 @@
 // Expected stern-plane angle: the servo as the core believes it moves (Jia2012, eq. 9:
 // T_E delta' + delta = K_E delta_r) with the position limit, the slew-rate limit and an optional
 // deadband of real servos. Used to feed observers/identification with the angle actually flown,
-// for anti-windup of integrating laws and (later) to detect servo faults against its feedback.
+// for anti-windup of integrating laws, and by the health monitor to detect a jammed or slow servo
+// against its feedback (safety/health_monitor.cpp).
 
 namespace divepilot::control {
 

@@ -132,7 +132,7 @@ TEST_GROUP(SimFaults) {
   void teardown() override { remove_tree(dir); }
 };
 
-// Issue 7's campaign: divepilot-sim --check accepts every file of sil/scenarios/faults/ (what
+// The fault campaign: divepilot-sim --check accepts every file of sil/scenarios/faults/ (what
 // tools/sil runs first).
 TEST(SimFaults, EveryCampaignScenarioPassesTheCheck) {
   int n = 0;

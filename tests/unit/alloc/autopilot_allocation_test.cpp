@@ -1,8 +1,9 @@
-// Proof that Autopilot::step() allocates nothing on every path issue 7 added: 10^5 cycles against
-// Cristi1990's linear plant that go BOOT -> IDLE -> ARMED -> a configured mission (depth, pitch and
-// until-settled legs) -> DEGRADED on a lost gyro (the depth-only observer twin) -> ABORT on a lost
-// depth sensor -> disarmed at the surface -> armed again, over and over, with the health monitor,
-// the failsafe policy and the self-tuning law's on-line re-design running throughout.
+// Proof that Autopilot::step() allocates nothing on the mode, mission, health and failsafe paths:
+// 10^5 cycles against Cristi1990's linear plant that go BOOT -> IDLE -> ARMED -> a configured
+// mission (depth, pitch and until-settled legs) -> DEGRADED on a lost gyro (the depth-only
+// observer twin) -> ABORT on a lost depth sensor -> disarmed at the surface -> armed again, over
+// and over, with the health monitor, the failsafe policy and the self-tuning law's on-line
+// re-design running throughout.
 #include <cstdint>
 
 #include "../autopilot/autopilot_bench.hpp"

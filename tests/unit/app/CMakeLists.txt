@@ -16,7 +16,7 @@ divepilot_add_cpputest(test_app_flight
   LIBRARIES divepilot_flight divepilot_app_settings divepilot_hal_memory
   LABELS unit)
 
-# Issue 5 item 7: 10^4 cycles, zero allocations. A binary of its own: the malloc-level counter of
+# 10^4 cycles, zero allocations. A binary of its own: the malloc-level counter of
 # tests/unit/alloc (when present) replaces malloc for the whole executable.
 divepilot_add_cpputest(test_app_allocation
   SOURCES flight_allocation_test.cpp

@@ -101,14 +101,14 @@ TEST(CsvLog, ARowParsesBackUnderItsHeader) {
   STRCMP_EQUAL("error-active", text("bus_state").c_str());
 }
 
-// Issue 7: the safety columns come after every older column (which keep their order), by name.
+// The safety columns come after every older column (which keep their order), by name.
 TEST(CsvLog, SafetyColumnsAreAppendedAndWrittenAsNames) {
   const std::vector<std::string> h = split(app::csv_header());
   const std::vector<std::string> appended{"degraded", "previous_mode", "cause", "cause_fault", "rejected", "rejected_request",
                                           "mission_leg", "max_depth_limit_m", "depth_rate_m_s"};
   CHECK(h.size() >= appended.size());
   const std::size_t first = h.size() - appended.size();
-  STRCMP_EQUAL("busy_us", h[first - 1].c_str());  // the last column before issue 7
+  STRCMP_EQUAL("busy_us", h[first - 1].c_str());  // the last column before the safety columns
   for (std::size_t i = 0; i < appended.size(); ++i) STRCMP_EQUAL(appended[i].c_str(), h[first + i].c_str());
 
   app::CycleRecord r;

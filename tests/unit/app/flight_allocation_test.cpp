@@ -1,7 +1,7 @@
-// Issue 5, item 7: after start-up the whole cycle -- HAL drivers, codecs, Autopilot::step, the
+// After start-up the whole cycle -- HAL drivers, codecs, Autopilot::step, the
 // frames out and the log push -- allocates nothing, over 10^4 cycles on the memory bus against a
 // scripted device side that answers every SYNC and decodes every command.
-// Issue 7: the window also covers the nodes' heartbeats and EMCYs coming in, AUTOPILOT_HEALTH
+// The window also covers the nodes' heartbeats and EMCYs coming in, AUTOPILOT_HEALTH
 // every cycle, and the autopilot's own EMCYs: the gyro falls silent for 15 cycles every 500, so
 // attitude_stale is raised and cleared 20 times (20 fault EMCYs and 20 error resets).
 //

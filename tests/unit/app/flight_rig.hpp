@@ -3,10 +3,9 @@
 // begin() sends SYNC, the scripted devices answer on their own port, finish() collects, steps and
 // sends; the devices then read the commands.
 //
-// Modes (issue 7): the core starts in BOOT and leaves it for the configured start mode once it is
-// ready; from IDLE a mission mode needs ARM first. leave_boot(), request() and fly_mode() script
-// that the way a mission computer does, so a test states "after arm and depth the vehicle is in
-// DEPTH" and holds under the final mode manager as under the interim one.
+// Modes: the core starts in BOOT and leaves it for the configured start mode once it is ready;
+// from IDLE a mission mode needs ARM first. leave_boot(), request() and fly_mode() script that the
+// way a mission computer does, so a test states "after arm and depth the vehicle is in DEPTH".
 
 #include <array>
 #include <chrono>

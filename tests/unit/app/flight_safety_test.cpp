@@ -1,4 +1,4 @@
-// Issue 7 on the app side, on the memory bus: the nodes' heartbeats and EMCYs, the drivers'
+// Safety on the app side, on the memory bus: the nodes' heartbeats and EMCYs, the drivers'
 // rejected-frame counts and the overruns reach Inputs; AUTOPILOT_HEALTH goes out every cycle;
 // one EMCY per raised fault (at most two per cycle) and an error reset when all cleared; the log
 // record carries the safety outputs; mode requests are scripted as a mission computer sends them.
@@ -191,8 +191,7 @@ TEST(FlightEmergencies, ABurstOfFaultsIsSentAtMostTwoPerCycleAndNoneIsLost) {
 
 TEST_GROUP(FlightModeRequests){};
 
-// Holds under the interim core (requests taken 1:1) and under the mode manager (BOOT -> IDLE,
-// arm -> ARMED, depth -> DEPTH).
+// Through the mode manager: BOOT -> IDLE, arm -> ARMED, depth -> DEPTH.
 TEST(FlightModeRequests, ArmThenDepthFliesDepth) {
   hal::memory::LockstepClock clock;
   FlightRig rig{clock, test::lockstep_timing(), idle_start_config()};
@@ -224,10 +223,8 @@ TEST(FlightModeRequests, FlyModeReachesDepthFromAnyStartMode) {
   CHECK(flying.fly_mode(hal::ModeRequestCode::kDepth, autopilot::Mode::depth));
 }
 
-// NEEDS THE MODE MANAGER (issue 7, autopilot helper): the interim core maps every request to its
-// mode, so from IDLE it flies DEPTH. Turn IGNORE_TEST into TEST when autopilot.cpp runs the mode
-// manager: a depth request from IDLE is refused with not_armed, the vehicle stays disarmed, and
-// the refusal is in the record, in AUTOPILOT_HEALTH (held) and in the event lines.
+// A depth request from IDLE is refused with not_armed, the vehicle stays disarmed, and the
+// refusal is in the record, in AUTOPILOT_HEALTH (held) and in the event lines.
 TEST(FlightModeRequests, DepthFromIdleIsRejectedNotArmedAndReported) {
   hal::memory::LockstepClock clock;
   FlightRig rig{clock, test::lockstep_timing(), idle_start_config()};
@@ -251,7 +248,7 @@ TEST(FlightModeRequests, DepthFromIdleIsRejectedNotArmedAndReported) {
   UNSIGNED_LONGS_EQUAL(static_cast<unsigned>(autopilot::RejectReason::none), rig.devices.health.latest().rejected);
 }
 
-// NEEDS THE MODE MANAGER: in DEPTH an arm request is an illegal transition; the vehicle keeps
+// In DEPTH an arm request is an illegal transition; the vehicle keeps
 // flying DEPTH.
 TEST(FlightModeRequests, ArmWhileFlyingIsAnIllegalTransition) {
   hal::memory::LockstepClock clock;

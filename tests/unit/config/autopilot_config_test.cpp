@@ -142,7 +142,7 @@ TEST(AutopilotConfig, GuidanceSection) {
   STRCMP_CONTAINS("guidance.enabled: not a boolean", r.message.c_str());
 }
 
-// ---- issue 7: safety, failsafe, abort, surface, envelope and mission keys ----
+// ---- safety, failsafe, abort, surface, envelope and mission keys ----
 
 namespace {
 using divepilot::safety::FailsafeRule;

@@ -1,7 +1,7 @@
 #pragma once
 // Closed-loop harness for the unit tests: the linear dive-plane model integrated by fixed-step RK4
 // (4 sub-steps per cycle, plane angle held over the cycle as a ZOH servo would), and the step
-// response figures the issue asks for.
+// response figures the tests assert (settling time, overshoot, final error).
 
 #include <algorithm>
 #include <cmath>

@@ -68,7 +68,7 @@ TEST(ClosedLoopSmc, Figure3DepthStep) {
 
 // Cristi1990, Fig. 4: design on the nominal model, fly with the plane effectiveness scaled by 1.0,
 // 0.5, 0.25 and 6.0, depth measured only (observer poles -6.57, -6.85, -7.13). The paper shows
-// the four curves "stable, faster or slower" and prints no figures; the issue asks that all four
+// the four curves "stable, faster or slower" and prints no figures; here all four must
 // settle. The 10 % overshoot ceiling is a regression guard, not a paper number (we measure
 // 7.9 % at b x 1: the faster surface (0.65, 0.69) with a depth-only observer overshoots more than
 // Fig. 3's full-state case).

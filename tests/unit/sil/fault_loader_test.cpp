@@ -158,7 +158,7 @@ TEST(FaultLoader, MissionSetpointsTakeAnExplicitMode) {
   CHECK_TEXT(contains(e, "'mission.setpoint[0].mode' = \"loiter\" is not allowed; allowed values: \"depth\""), e.c_str());
 }
 
-// Issue 7's campaign: every file of sil/scenarios/faults/ loads, schedules at least one fault or
+// The fault campaign: every file of sil/scenarios/faults/ loads, schedules at least one fault or
 // (max-depth, min-altitude) a mission that provokes one, and names the default autopilot config.
 TEST(FaultLoader, EveryFaultCampaignFileLoads) {
   int files = 0;

@@ -15,7 +15,7 @@ using namespace divepilot::sil::test;
 
 TEST_GROUP(Linearise){};
 
-// Issue 4's figures, computed by hand from the Prestero set: eigenvalues −2.18, 0.434 ± 0.168i, 0.
+// Reference figures, computed by hand from the Prestero set: eigenvalues −2.18, 0.434 ± 0.168i, 0.
 // Our figures: −2.1809, 0.4342 ± 0.1682i, 0 (the full 2×2 heave/pitch mass matrix, Zq̇ = Mẇ = −1.93).
 TEST(Linearise, EigenvaluesAtOnePointFiveFourMatchTheHandComputation) {
   const Linearisation lin = linearise(Remus100Vehicle(neutral_remus100()), 1.54);
@@ -35,7 +35,7 @@ TEST(Linearise, MunkMomentMakesPitchOpenLoopUnstable) {
   CHECK(lin.eigenvalues[3].real() > 0.4);
 }
 
-// z/δ has a right-half-plane zero near +6.75 and one near −1.97 (issue 4); ours +6.7513, −1.9682.
+// z/δ has a right-half-plane zero near +6.75 and one near −1.97 (by hand); ours +6.7513, −1.9682.
 TEST(Linearise, DepthFromPlaneHasZerosAtPlusSixPointSevenFiveAndMinusOnePointNineSeven) {
   const Linearisation lin = linearise(Remus100Vehicle(neutral_remus100()), 1.54);
   LONGS_EQUAL(2, lin.depth_zeros.size());

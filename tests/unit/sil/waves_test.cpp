@@ -44,7 +44,7 @@ TEST(Waves, PiersonMoskowitzIntegratesToHsSquaredOverSixteen) {
   DOUBLES_EQUAL(4.0 / 16.0, m0, 0.005 * 4.0 / 16.0);
 }
 
-// The check: the simulated elevation's variance over a long run against Hs²/16, within
+// The check: the simulated elevation's variance over a long run against Hs²/16, within
 // 5 %. Hs = 1 m, 30 components, 4 h at 0.5 s. Measured 0.06234 m² against 0.0625 (−0.26 %): the
 // band keeps 99.4 % of the energy and the PM constants give m0 = Hs²/15.96.
 TEST(Waves, SimulatedElevationVarianceMatchesHsSquaredOverSixteen) {
