@@ -1,6 +1,6 @@
-# The flight code. Everything except app/ is pure computation (see DESIGN.md, principle 1), built
-# with -fno-exceptions and the strict flight warnings so a throw or an implicit narrowing cannot
-# slip in. Each folder adds its sources to divepilot_firmware with target_sources().
+# The flight code. Everything except app/ is pure computation (docs/architecture.md, "Rules of the
+# flight code"), built with -fno-exceptions and the strict flight warnings so a throw or an
+# implicit narrowing cannot slip in. Each folder adds its sources to divepilot_firmware with target_sources().
 add_library(divepilot_firmware STATIC)
 target_include_directories(divepilot_firmware PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(divepilot_firmware PUBLIC Eigen3::Eigen)

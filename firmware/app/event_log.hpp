@@ -1,6 +1,6 @@
 #pragma once
-// The human-readable lines of a flight (DESIGN.md: "every fault has a name, a counter and a log
-// line"), one per event, formatted by the LOGGING THREAD from the cycle's record; the cycle
+// The human-readable lines of a flight (every fault has a name, a counter and a log line), one
+// per event, formatted by the LOGGING THREAD from the cycle's record; the cycle
 // itself never formats or writes anything:
 //   divepilot: t=12.34 s fault raised: depth_stale (count 1)
 //   divepilot: t=12.34 s mode DEPTH -> ABORT (fault depth_stale)

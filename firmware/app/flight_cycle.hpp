@@ -1,5 +1,5 @@
 #pragma once
-// One cycle of the autopilot node (DESIGN.md, "The cycle") against ANY CanPort and Clock:
+// One cycle of the autopilot node (docs/architecture.md, "The cycle") against ANY CanPort and Clock:
 //   SocketCanPort + MonotonicClock   on the vehicle and in real-time SIL,
 //   SocketCanPort + LockstepClock    in lockstep SIL over vcan (divepilot --lockstep),
 //   MemoryCanPort + LockstepClock    in one process (divepilot-sim --bus memory, unit tests).

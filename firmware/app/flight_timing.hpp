@@ -8,7 +8,7 @@
 namespace divepilot::app {
 
 struct FlightTiming {
-  hal::Nanoseconds period{std::chrono::milliseconds{20}};  // 50 Hz, DESIGN.md's default
+  hal::Nanoseconds period{std::chrono::milliseconds{20}};  // 50 Hz, the default cycle rate
   // Real time: the sensor frames of a cycle are collected until slot start + collect_window.
   hal::Nanoseconds collect_window{std::chrono::milliseconds{10}};
   // A cycle that wakes later than this after its slot start counts as an overrun.

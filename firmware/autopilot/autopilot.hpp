@@ -1,6 +1,6 @@
 #pragma once
 // The fixed-step core: one call per cycle turns the devices' latest accepted values into plane
-// and thruster commands (DESIGN.md, "The cycle", step 4):
+// and thruster commands (docs/architecture.md, "The cycle", step 4):
 //   health monitor -> failsafe policy -> mode manager (requests, failsafes, mission legs)
 //   -> observer -> set point and envelope -> guidance -> selected law -> actuator models.
 // All laws are designed once in init(); step() is noexcept, allocation-free and bounded in time.

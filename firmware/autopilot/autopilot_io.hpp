@@ -1,8 +1,9 @@
 #pragma once
-// What the fixed-step core receives and returns each cycle (DESIGN.md, "The cycle", step 4).
-// Plain values in SI units; each device group carries the receive time of its last accepted
-// frame (stamp_s < 0: never received), so staleness is the core's to judge. The app fills these
-// from the HAL drivers and turns the outputs into frames; nothing here knows about CAN.
+// What the fixed-step core receives and returns each cycle (docs/architecture.md, "The cycle",
+// step 4). Plain values in SI units; each device group carries the receive time of its last
+// accepted frame (stamp_s < 0: never received), so staleness is the core's to judge. The app
+// fills these from the HAL drivers and turns the outputs into frames; nothing here knows about
+// CAN.
 
 #include <array>
 #include <cstdint>
