@@ -9,7 +9,7 @@ using namespace divepilot::app::config;
 
 TEST_GROUP(AutopilotConfig){};
 
-TEST(AutopilotConfig, ExampleFileGivesSeedSectionVIValues) {
+TEST(AutopilotConfig, ExampleFileGivesCristi1990SectionVIValues) {
   AutopilotConfig c;
   const auto r = load_autopilot_config(DIVEPILOT_EXAMPLE_CONFIG, c);
   CHECK_TRUE_TEXT(r.ok, r.message.c_str());

@@ -29,7 +29,7 @@ void check_error_poles(const ObserverDesign& d, const core::Poles<3>& poles) {
 
 TEST_GROUP(LuenbergerObserver){};
 
-TEST(LuenbergerObserver, DepthOnlyErrorPolesAreMappedSeedPoles) {
+TEST(LuenbergerObserver, DepthOnlyErrorPolesAreMappedCristi1990Poles) {
   ObserverDesign d;
   CHECK(design_observer(kNominal, MeasuredChannels{}, {-4.5, -4.75, -4.95}, kPeriod, d).ok());
   check_error_poles(d, {-4.5, -4.75, -4.95});

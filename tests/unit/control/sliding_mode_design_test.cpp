@@ -11,7 +11,7 @@ TEST_GROUP(SlidingModeDesign){};
 // Cristi1990, sec. VI: U0 = 6 ft/s, q' = -0.7 q - 0.03 theta - 0.035 delta, poles (0, -0.25, -0.27)
 // give delta = -5.1429 q + 1.0714 theta (eq. 40) and s ~ [1, 0.52, -0.01125]. By hand:
 // k1 = (0.52 - 0.7)/(-0.035) = 5.142857, k2 = (0.0675 - 0.03)/(-0.035) = -1.071429, k3 = 0.
-TEST(SlidingModeDesign, ReproducesSeedSectionVI) {
+TEST(SlidingModeDesign, ReproducesCristi1990SectionVI) {
   SlidingModeDesign d;
   CHECK(design_sliding_mode({0.7, 0.03, -0.035, 6.0}, {0.0, -0.25, -0.27}, d).ok());
   DOUBLES_EQUAL(-5.1429, -d.k(0), 5e-5);  // coefficient of q in delta

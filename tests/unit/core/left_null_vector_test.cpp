@@ -8,7 +8,7 @@ using namespace divepilot::core;
 
 TEST_GROUP(LeftNullVector){};
 
-TEST(LeftNullVector, SeedSlidingSurfaceMatrix) {
+TEST(LeftNullVector, Cristi1990SlidingSurfaceMatrix) {
   // A_c of Cristi1990 sec. VI: rows [-0.52, -0.0675, 0], [1, 0, 0], [0, -6, 0]. By hand: s2 = 0.52 s1,
   // s3 = -0.0675 s1 / 6 = -0.01125 s1.
   Eigen::Matrix3d ac;

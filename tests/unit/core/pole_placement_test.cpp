@@ -43,7 +43,7 @@ Eigen::Matrix3d dive_a() {
 
 TEST_GROUP(PolePlacement){};
 
-TEST(PolePlacement, CharacteristicPolynomialOfSeedPoles) {
+TEST(PolePlacement, CharacteristicPolynomialOfCristi1990Poles) {
   // s (s + 0.25)(s + 0.27) = s^3 + 0.52 s^2 + 0.0675 s
   Eigen::Vector3d c;
   CHECK(characteristic_polynomial<3>({0.0, -0.25, -0.27}, c).ok());

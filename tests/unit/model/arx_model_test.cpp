@@ -100,7 +100,7 @@ TEST(ArxModel, NegativeRealPoleHasNoContinuousEquivalent) {
   CHECK(st.code == divepilot::core::DesignError::unstable_model);
 }
 
-TEST(ArxModel, ModelMatricesFollowSeedEquation2) {
+TEST(ArxModel, ModelMatricesFollowCristi1990Equation2) {
   const DivePlaneModel m{0.7, 0.03, -0.035, 6.0};
   const StateMatrix a = m.a_matrix();
   DOUBLES_EQUAL(-0.7, a(0, 0), 0.0);

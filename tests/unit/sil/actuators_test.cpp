@@ -42,7 +42,7 @@ TEST(SternPlaneServo, ResultDoesNotDependOnTheSubStepInsideTheLinearRange) {
 TEST_GROUP(Thruster){};
 
 // T_M Ṅ + N = K_M N_r from rest: N(T_M) = (1 − e⁻¹)·1500 = 948.2 rpm.
-TEST(Thruster, ShaftSpeedIsFirstOrderWithTheSeedFourTimeConstant) {
+TEST(Thruster, ShaftSpeedIsFirstOrderWithTheJia2012TimeConstant) {
   Thruster t(ThrusterConfig{});
   for (int k = 0; k < 50; ++k) t.step(1500.0, 0.02);
   DOUBLES_EQUAL(1500.0 * (1.0 - std::exp(-1.0)), t.rpm(), 1e-9);
