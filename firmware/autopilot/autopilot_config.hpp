@@ -32,7 +32,7 @@ struct WaterConfig {
   double gravity_m_s2{9.80665};
 };
 
-// Envelope protection (issue 7): applied whatever the commands. The one max-depth and
+// Envelope protection: applied whatever the commands. The one max-depth and
 // min-altitude limits: the health monitor's copies (health.max_depth_m, health.min_altitude_m)
 // are overwritten from these in Autopilot::init.
 struct EnvelopeConfig {
@@ -57,7 +57,7 @@ struct TimeoutConfig {
 // PITCH style at the rise pitch with the depth error held at zero, or without the gyro a fixed
 // nose-up plane. Signs: pitch is nose-up positive; the plane's nose-up sign is taken from the
 // design model (q' = ... + b delta: nose up needs sign(delta) = sign(b); b < 0 for REMUS and
-// seed 1, so the fallback plane is negative, trailing edge up).
+// Cristi1990, so the fallback plane is negative, trailing edge up).
 struct AbortConfig {
   double rise_pitch_rad{0.2617993877991494};      // 15 deg nose up
   std::optional<double> rpm{};                    // absent: start.cruise_rpm
@@ -74,11 +74,11 @@ struct SurfaceConfig {
   bool then_idle{true};
 };
 
-// Depth reference shaping (seed 3's command generator, guidance/command_generator.hpp): when
+// Depth reference shaping (Chockalingam's command generator, guidance/command_generator.hpp): when
 // enabled, the law tracks lambda^4/(s+lambda)^4 of the rate-limited set point instead of the raw
 // step, which bounds the dive rate and with it the pitch angle the law asks for.
 struct GuidanceConfig {
-  bool enabled{false};               // off: the law sees set-point steps (seed 1's experiments)
+  bool enabled{false};               // off: the law sees set-point steps (Cristi1990's experiments)
   double lambda_rad_s{0.3};
   double max_depth_rate_m_s{0.5};
   // The steepest pitch the depth loop may ask for (guidance.max_pitch_deg): the PID cascade's

@@ -1,9 +1,9 @@
-// Proof that Autopilot::step() allocates nothing on every path issue 7 added: 10^5 cycles against
-// seed 1's linear plant that go BOOT -> IDLE -> ARMED -> a configured mission (depth, pitch and
-// until-settled legs) -> DEGRADED on a lost gyro (the depth-only observer twin) -> ABORT on a lost
-// depth sensor -> disarmed at the surface -> armed again, over and over, with the health monitor,
-// the failsafe policy and the self-tuning law's on-line re-design running throughout; then every
-// law of the law table through the same paths.
+// Proof that Autopilot::step() allocates nothing on the mode, mission, health and failsafe paths:
+// 10^5 cycles against Cristi1990's linear plant that go BOOT -> IDLE -> ARMED -> a configured
+// mission (depth, pitch and until-settled legs) -> DEGRADED on a lost gyro (the depth-only
+// observer twin) -> ABORT on a lost depth sensor -> disarmed at the surface -> armed again, over
+// and over, with the health monitor, the failsafe policy and the self-tuning law's on-line
+// re-design running throughout; then every law of the law table through the same paths.
 #include <cstdint>
 
 #include "../autopilot/autopilot_bench.hpp"
@@ -18,6 +18,7 @@ namespace counter = divepilot::test::allocation_counter;
 
 TEST_GROUP(AutopilotAllocation){};
 
+<<<<<<< HEAD
 namespace {
 
 void fly_every_mode(autopilot::Law law, int episodes) {
@@ -26,6 +27,11 @@ void fly_every_mode(autopilot::Law law, int episodes) {
   // Gains for the PID cascade on this linear vehicle (feet): a slow but stable loop.
   c.pid_cascade.depth = {0.02, 0.0006, 0.0};
   c.pid_cascade.pitch = {1.7, 0.05, 0.0};
+=======
+TEST(AutopilotAllocation, EveryModeAndFailsafeAllocatesNothing) {
+  autopilot::AutopilotConfig c = test::cristi1990_config();
+  c.law = autopilot::Law::self_tuning_smc;
+>>>>>>> words-and-docs
   c.measured = control::MeasuredChannels{true, true, true, {1.0, 1.0, 1.0}};  // q, theta, z: a twin is designed
   c.start.mode = Mode::idle;
   guidance::MissionLeg dive;

@@ -3,10 +3,9 @@
 // begin() sends SYNC, the scripted devices answer on their own port, finish() collects, steps and
 // sends; the devices then read the commands.
 //
-// Modes (issue 7): the core starts in BOOT and leaves it for the configured start mode once it is
-// ready; from IDLE a mission mode needs ARM first. leave_boot(), request() and fly_mode() script
-// that the way a mission computer does, so a test states "after arm and depth the vehicle is in
-// DEPTH" and holds under the final mode manager as under the interim one.
+// Modes: the core starts in BOOT and leaves it for the configured start mode once it is ready;
+// from IDLE a mission mode needs ARM first. leave_boot(), request() and fly_mode() script that the
+// way a mission computer does, so a test states "after arm and depth the vehicle is in DEPTH".
 
 #include <array>
 #include <chrono>
@@ -27,7 +26,7 @@ namespace divepilot::test {
 
 inline constexpr double kFoot = 0.3048;
 
-// Seed 1's nominal law in SI, flying from the start (depth mode, 500 rpm), ideal servo.
+// Cristi1990's nominal law in SI, flying from the start (depth mode, 500 rpm), ideal servo.
 inline autopilot::AutopilotConfig flying_config() {
   autopilot::AutopilotConfig c;
   c.cycle_period_s = 0.02;

@@ -10,7 +10,7 @@ using namespace divepilot::app::config;
 
 TEST_GROUP(AutopilotConfig){};
 
-TEST(AutopilotConfig, ExampleFileGivesSeedSectionVIValues) {
+TEST(AutopilotConfig, ExampleFileGivesCristi1990SectionVIValues) {
   AutopilotConfig c;
   const auto r = load_autopilot_config(DIVEPILOT_EXAMPLE_CONFIG, c);
   CHECK_TRUE_TEXT(r.ok, r.message.c_str());
@@ -191,7 +191,7 @@ TEST(AutopilotConfig, GuidanceSection) {
   STRCMP_CONTAINS("guidance.enabled: not a boolean", r.message.c_str());
 }
 
-// ---- issue 7: safety, failsafe, abort, surface, envelope and mission keys ----
+// ---- safety, failsafe, abort, surface, envelope and mission keys ----
 
 namespace {
 using divepilot::safety::FailsafeRule;

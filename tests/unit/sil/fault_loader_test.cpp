@@ -158,7 +158,7 @@ TEST(FaultLoader, MissionSetpointsTakeAnExplicitMode) {
   CHECK_TEXT(contains(e, "'mission.setpoint[0].mode' = \"loiter\" is not allowed; allowed values: \"depth\""), e.c_str());
 }
 
-// Issue 7's campaign: every file of sil/scenarios/faults/ loads, schedules at least one fault or
+// The fault campaign: every file of sil/scenarios/faults/ loads, schedules at least one fault or
 // (max-depth, min-altitude) a mission that provokes one, and names the default autopilot config.
 TEST(FaultLoader, EveryFaultCampaignFileLoads) {
   int files = 0;
@@ -174,7 +174,7 @@ TEST(FaultLoader, EveryFaultCampaignFileLoads) {
     ++files;
     const std::string stem = entry.path().stem().string();
     CHECK_TEXT(s.faults.size() >= 1 || stem.rfind("max-depth", 0) == 0 || stem == "min-altitude", path.c_str());
-    // The REMUS campaign flies the default configuration; the gyro loss on seed 1's linear
+    // The REMUS campaign flies the default configuration; the gyro loss on Cristi1990's linear
     // vehicle (where the depth-only observer holds, unlike on REMUS) flies that paper's Fig. 3.
     const bool linear = stem == "gyro-dropout-linear";
     const char* config = linear ? "scenarios/cristi1990-fig3.autopilot.toml" : "scenarios/remus100-default.autopilot.toml";
