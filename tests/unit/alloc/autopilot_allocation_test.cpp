@@ -18,20 +18,14 @@ namespace counter = divepilot::test::allocation_counter;
 
 TEST_GROUP(AutopilotAllocation){};
 
-<<<<<<< HEAD
 namespace {
 
 void fly_every_mode(autopilot::Law law, int episodes) {
-  autopilot::AutopilotConfig c = test::seed1_config();
+  autopilot::AutopilotConfig c = test::cristi1990_config();
   c.law = law;
   // Gains for the PID cascade on this linear vehicle (feet): a slow but stable loop.
   c.pid_cascade.depth = {0.02, 0.0006, 0.0};
   c.pid_cascade.pitch = {1.7, 0.05, 0.0};
-=======
-TEST(AutopilotAllocation, EveryModeAndFailsafeAllocatesNothing) {
-  autopilot::AutopilotConfig c = test::cristi1990_config();
-  c.law = autopilot::Law::self_tuning_smc;
->>>>>>> words-and-docs
   c.measured = control::MeasuredChannels{true, true, true, {1.0, 1.0, 1.0}};  // q, theta, z: a twin is designed
   c.start.mode = Mode::idle;
   guidance::MissionLeg dive;

@@ -19,7 +19,7 @@ namespace {
 // REMUS 100's design model at 1.5463 m/s, in metres, with the PID gains the REMUS configurations
 // ship (sil/scenarios/remus100-default.autopilot.toml, where their design is shown).
 autopilot::AutopilotConfig remus_config(Law law) {
-  autopilot::AutopilotConfig c = test::seed1_config();
+  autopilot::AutopilotConfig c = test::cristi1990_config();
   c.model = model::DivePlaneModel{0.36975, 0.70353, -1.75094, 1.5463};
   c.smc_poles = {0.0, -0.2, -0.22};
   c.smc = control::SlidingModeGains{0.5, 0.3, 0.2618};
