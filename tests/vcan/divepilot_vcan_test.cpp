@@ -290,7 +290,7 @@ TEST(DivepilotLockstepOverVcan, SigtermStopsTheVehicleAndFlushesTheLog) {
   test::remove_tree(dir);
 }
 
-// DESIGN.md principle 5: a lockstep run against the same device answers logs the same bits.
+// Determinism (docs/architecture.md): a lockstep run against the same device answers logs the same bits.
 TEST(DivepilotLockstepOverVcan, TwoLockstepRunsLogTheSameBits) {
   const std::string dir = test::make_temp_dir();
   const std::string cfg = dir + "/divepilot.toml";

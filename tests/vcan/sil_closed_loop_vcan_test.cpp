@@ -11,7 +11,7 @@
 #include <CppUTest/TestHarness.h>
 
 // The closed-loop SIL over virtual CAN, two processes in lockstep: divepilot-sim (vehicle and every
-// device node) and the flight binary divepilot, seed 1's SMC with its depth observer, REMUS 100 from
+// device node) and the flight binary divepilot, Cristi1990's SMC with its depth observer, REMUS 100 from
 // 5 m to 15 m. Runs inside tools/with-vcan (UML where the host kernel has no CAN); never under ASan.
 
 using namespace divepilot::sil::test;

@@ -197,7 +197,7 @@ class SilCommand(unittest.TestCase):
 
     @unittest.skipUnless(BUS == "memory", "30 simulated minutes take seconds on the memory bus only")
     def test_thirty_minutes_of_the_default_scenario_raise_no_fault(self):
-        # Issue 7: no false alarm on the nominal noisy signals of the default scenario (sensor noise,
+        # No false alarm on the nominal noisy signals of the default scenario (sensor noise,
         # gyro bias walk, Hs 0.5 m waves) over a 30-minute lockstep run.
         out = os.path.join(tempfile.mkdtemp(), "run")
         r = sil(os.path.join(ROOT, "sil", "scenarios", "default.toml"), "--duration", "1800", "--bus", BUS,

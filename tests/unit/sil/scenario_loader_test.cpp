@@ -125,8 +125,8 @@ TEST(ScenarioLoader, MissionTimesMustIncrease) {
   CHECK_TEXT(contains(e, "'mission.setpoint[1].t_s' = 2"), e.c_str());
 }
 
-// Seed 2's 30 % uncertainty: each hydrodynamic coefficient within ±30 % of the file, reproducible
-// from the seed, different for another seed; seed 1's named scaling (Muuds × 2) on top.
+// Yang2016's 30 % uncertainty: each hydrodynamic coefficient within ±30 % of the file, reproducible
+// from the seed, different for another seed; Cristi1990's named scaling (Muuds × 2) on top.
 TEST(ScenarioLoader, PerturbationIsBoundedSeededAndNamed) {
   const std::string body = kMinimal + "[vehicle.perturbation]\nrandom_percent = 30.0\nseed = 7\n[vehicle.perturbation.scale]\nMuuds = 2.0\n";
   const Scenario a = load_scenario(write_scenario("pert.toml", body));

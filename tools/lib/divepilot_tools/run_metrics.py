@@ -6,7 +6,7 @@ from the autopilot's log. Leg i spans a constant depth set point while the autop
 (BOOT/IDLE/ARMED before and SURFACE/ABORT after are not steps); its step is measured from the
 depth at the leg's start to the set point.
 
-Safety keys (issue 7):
+Safety keys:
   faults        one entry per fault that was ever active: name, first_raised_s, cleared_s (the
                 time of its last clear, null while it is still active at the end), times_raised
   mode_changes  t_s, from, to, cause (firmware.csv's previous_mode and cause columns; in old
