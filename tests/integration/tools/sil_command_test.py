@@ -61,7 +61,9 @@ class SilCommand(unittest.TestCase):
         self.assertGreaterEqual(m["overall"]["plane_saturated_fraction"], 0.0)
         self.assertEqual(m["cycles"], 5000)
         self.assertEqual(m["missed_sensor_frames"], 0)
-        self.assertGreater(m["sim_speed_x"], 1.0)
+        # Simulated over wall time: positive, and no claim beyond that (on a loaded machine a
+        # lockstep run over UML was measured at 0.66x real time; speed is a benchmark's figure).
+        self.assertGreater(m["sim_speed_x"], 0.0)
         # The scenario's config starts IDLE; the mission computer's request makes it DEPTH.
         self.assertEqual(m["mode_changes"][-1]["to"], "DEPTH")
         for c in m["mode_changes"]:
@@ -114,7 +116,8 @@ class SilCommand(unittest.TestCase):
         self.assertEqual(statuses["divepilot"], 5)
         self.assertNotEqual(statuses["divepilot-sim"], 0)  # stopped, not completed
         self.assertTrue(os.path.exists(os.path.join(out, "run.json")))  # logs kept
-        self.assertIn("simulated crash", open(os.path.join(out, "divepilot.stderr")).read())
+        with open(os.path.join(out, "divepilot.stderr")) as f:
+            self.assertIn("simulated crash", f.read())
 
     def fake_build(self, sim_script: str, fw_script: str) -> str:
         """A build folder whose binaries are shell wrappers around this build's real ones; the
