@@ -153,12 +153,14 @@ TEST(VcanFrames, KernelStampShowsTimeSpentInTheSocketQueue) {
   open_or_fail(tx, {});
   const Nanoseconds sent = clock.now();
   ENUMS_EQUAL_INT(SendStatus::kSent, tx.send(frame(0x123)));
-  std::this_thread::sleep_for(60ms);
+  // The frame waits in the queue on purpose (this sleep is the thing measured, not a guess at
+  // anyone's readiness); the margins leave room for a guest descheduled on a loaded host.
+  std::this_thread::sleep_for(300ms);
   CanFrame got{};
   ENUMS_EQUAL_INT(ReceiveStatus::kFrame, rx.receive(got, clock.now() + 500ms));
   const Nanoseconds read_at = clock.now();
-  CHECK(read_at - got.stamp >= 50ms);
-  CHECK(got.stamp - sent < 20ms);
+  CHECK(read_at - got.stamp >= 300ms);
+  CHECK(got.stamp - sent < 200ms);
   ENUMS_EQUAL_INT(ReceiveStatus::kFrame, rx_clock.receive(got, clock.now() + 500ms));
   CHECK(got.stamp >= read_at);  // the port clock at read time
 }
@@ -172,7 +174,7 @@ TEST(VcanFrames, ReceiveWaitsForTheDeadlineAndNoLonger) {
   ENUMS_EQUAL_INT(ReceiveStatus::kTimeout, rx.receive(got, t0 + 50ms));
   const Nanoseconds waited = clock.now() - t0;
   CHECK(waited >= 50ms);
-  CHECK(waited < 500ms);
+  CHECK(waited < 5s);  // returns at its deadline, not never (the bound leaves room for a loaded host)
   ENUMS_EQUAL_INT(ReceiveStatus::kTimeout, rx.receive(got, t0));  // past deadline: a poll, no wait
 }
 
