@@ -7,6 +7,7 @@ add_library(divepilot_sim_physics STATIC
   actuator_faults.cpp
   linearise.cpp
   open_loop.cpp
+  scenario_document.cpp
   scenario_loader.cpp
   simulation.cpp
   stern_plane_servo.cpp

@@ -50,6 +50,7 @@ struct ScenarioExpect {
 
 struct Scenario {
   std::string file;
+  std::vector<std::string> bases;  // [scenario] base chain, nearest first (physics/scenario_document.hpp)
   std::string name;
   double duration_s = 60.0;
   double control_rate_hz = 50.0;
@@ -81,8 +82,10 @@ struct Scenario {
   std::string autopilot_law;     // [autopilot] law; empty: the configuration's own
 };
 
-// Throws ConfigError with file:line, key, value and the allowed range on any problem. Relative
-// paths inside (vehicle file, seabed CSV) are taken relative to the scenario file's folder.
+// Throws ConfigError with file:line, key, value and the allowed range on any problem. The file may
+// build on base files ([scenario] base, physics/scenario_document.hpp); relative paths inside
+// (vehicle file, seabed CSV, autopilot config) are taken relative to the folder of the file that
+// sets them, and messages name the file and line a value came from.
 [[nodiscard]] Scenario load_scenario(const std::string& path);
 // Same, with [scenario] seed replaced by `seed_override` (divepilot-sim --seed) before any random
 // stream is derived from it.

@@ -6,6 +6,7 @@
 
 #include "physics/fault_loader.hpp"
 #include "physics/scenario.hpp"
+#include "physics/scenario_document.hpp"
 #include "physics/toml_reader.hpp"
 // The fault catalogue only (header-only, no firmware library): [expect] faults are its names.
 #include "safety/fault_id.hpp"
@@ -16,10 +17,11 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string relative_to(const std::string& scenario_file, const std::string& path) {
+// `path` as written in `defining_file` (the scenario or the base file that sets it).
+std::string relative_to(const std::string& defining_file, const std::string& path) {
   const std::filesystem::path p(path);
   if (p.is_absolute()) return path;
-  return (std::filesystem::path(scenario_file).parent_path() / p).lexically_normal().string();
+  return (std::filesystem::path(defining_file).parent_path() / p).lexically_normal().string();
 }
 
 // Common measurement keys, with the unit suffix of this sensor (e.g. "m", "rad_s").
@@ -149,7 +151,7 @@ void read_environment(TomlReader& root, Scenario& s, double& water_density, doub
   s.current.seed = derived_seed(s.seed, 2);
   if (auto b = env->optional_table("seabed")) {
     if (b->has("csv")) {
-      s.seabed = Seabed::from_csv(relative_to(s.file, b->text("csv")));
+      s.seabed = Seabed::from_csv(relative_to(b->defining_file("csv"), b->text("csv")));
     } else {
       const toml::array* pts = b->array("points");
       if (!pts || pts->empty()) b->fail("points", "is missing: give points = [[x_m, depth_m], ...] or csv = \"file\"");
@@ -173,7 +175,7 @@ void read_environment(TomlReader& root, Scenario& s, double& water_density, doub
 
 void read_vehicle(TomlReader& root, Scenario& s) {
   TomlReader v = root.table("vehicle");
-  const std::string file = relative_to(s.file, v.text("file"));
+  const std::string file = relative_to(v.defining_file("file"), v.text("file"));
   try {
     s.nominal_vehicle = load_vehicle_file(file);
   } catch (const ConfigError& e) {
@@ -257,10 +259,11 @@ std::uint64_t derived_seed(std::uint64_t seed, std::uint64_t stream) noexcept {
 Scenario load_scenario(const std::string& path) { return load_scenario(path, std::nullopt); }
 
 Scenario load_scenario(const std::string& path, std::optional<std::uint64_t> seed_override) {
-  const toml::table table = TomlReader::parse_file(path);
-  TomlReader root(table, path, "");
+  const ScenarioDocument doc = load_scenario_document(path);
+  TomlReader root(doc.table, path, "");
   Scenario s;
   s.file = path;
+  s.bases = doc.bases;
   {
     TomlReader t = root.table("scenario");
     s.name = t.text("name");
@@ -345,9 +348,9 @@ Scenario load_scenario(const std::string& path, std::optional<std::uint64_t> see
   // by tools/sil and by divepilot-sim --bus memory; the simulator itself does not use it.
   if (auto a = root.optional_table("autopilot")) {
     const std::string cfg = a->text("config");
-    s.autopilot_config = (std::filesystem::path(path).parent_path() / cfg).lexically_normal().string();
+    s.autopilot_config = (std::filesystem::path(a->defining_file("config")).parent_path() / cfg).lexically_normal().string();
     if (!std::filesystem::exists(s.autopilot_config)) {
-      a->fail("config", "= \"" + cfg + "\": no such file (relative to the scenario's folder)");
+      a->fail("config", "= \"" + cfg + "\": no such file (relative to the folder of the file that sets it)");
     }
     s.autopilot_law = a->choice_or("law", "", {"", "smc", "adaptive_smc", "self_tuning_smc"});
     a->finish();

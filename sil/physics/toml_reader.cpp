@@ -18,7 +18,9 @@ std::string format_number(double v) {
   return os.str();
 }
 
-std::string render(const toml::node& n) {
+}  // namespace
+
+std::string TomlReader::render(const toml::node& n) {
   std::ostringstream os;
   if (n.is_string()) {
     os << '"' << n.as_string()->get() << '"';
@@ -31,8 +33,6 @@ std::string render(const toml::node& n) {
   }
   return os.str();
 }
-
-}  // namespace
 
 TomlReader::TomlReader(const toml::table& table, std::string file, std::string prefix)
     : table_(&table), file_(std::move(file)), prefix_(std::move(prefix)) {}
@@ -51,10 +51,20 @@ std::string TomlReader::full_key(std::string_view key) const {
   return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
 }
 
+std::string TomlReader::file_of(const toml::node& n) const {
+  const auto& path = n.source().path;
+  return path && !path->empty() ? *path : file_;
+}
+
+std::string TomlReader::defining_file(std::string_view key) const {
+  const toml::node* n = table_->get(key);
+  return file_of(n ? *n : *table_);
+}
+
 std::string TomlReader::location(std::string_view key) const {
   const toml::node* n = table_->get(key);
-  const std::string line = n ? line_of(*n) : (table_->source().begin.line > 0 ? line_of(*table_) : "?");
-  return file_ + ":" + line + ": key '" + full_key(key) + "'";
+  const toml::node& at = n ? *n : *table_;
+  return file_of(at) + ":" + line_of(at) + ": key '" + full_key(key) + "'";
 }
 
 void TomlReader::fail(std::string_view key, const std::string& what) const {
@@ -196,14 +206,14 @@ const toml::array* TomlReader::array(std::string_view key) {
 
 void TomlReader::finish() const {
   std::string unknown;
-  std::string first_line;
+  std::string first_at;
   for (auto&& [k, v] : *table_) {
     if (read_.find(k.str()) == read_.end()) {
-      if (unknown.empty()) first_line = line_of(v);
+      if (unknown.empty()) first_at = file_of(v) + ":" + line_of(v);
       unknown += (unknown.empty() ? "'" : ", '") + full_key(k.str()) + "'";
     }
   }
-  if (!unknown.empty()) throw ConfigError(file_ + ":" + first_line + ": unknown key(s) " + unknown);
+  if (!unknown.empty()) throw ConfigError(first_at + ": unknown key(s) " + unknown);
 }
 
 }  // namespace divepilot::sil

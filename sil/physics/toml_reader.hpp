@@ -1,6 +1,9 @@
 #pragma once
 // Strict reading of one TOML table: every key read is range-checked, and finish() rejects any key
 // that was not read, so a misspelt key is an error instead of a silently ignored default.
+// Messages name the file a node was parsed from (its source region), so in a scenario merged from
+// base files (physics/scenario_document.hpp) they point at the file that wrote the value; `file`
+// is the fallback for nodes without one.
 
 #include <initializer_list>
 #include <optional>
@@ -49,12 +52,18 @@ class TomlReader {
 
   [[nodiscard]] std::string location(std::string_view key) const;  // "file:line: key 'a.b'"
   [[nodiscard]] const std::string& file() const noexcept { return file_; }
+  // The file that defines `key` (this table's, if the key is absent): relative paths in a value
+  // are taken relative to its folder.
+  [[nodiscard]] std::string defining_file(std::string_view key) const;
+  // A value as messages show it: "text" for a string, <table>, <array>, else its TOML form.
+  [[nodiscard]] static std::string render(const toml::node& n);
   [[nodiscard]] std::string full_key(std::string_view key) const;
   [[noreturn]] void fail(std::string_view key, const std::string& what) const;
 
  private:
   const toml::node* node(std::string_view key, bool required);
   double checked_number(std::string_view key, const toml::node& n, double lo, double hi) const;
+  [[nodiscard]] std::string file_of(const toml::node& n) const;
 
   const toml::table* table_;
   std::string file_;
