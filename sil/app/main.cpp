@@ -16,6 +16,7 @@
 #include "open_loop_mode.hpp"
 #include "physics/config_error.hpp"
 #include "physics/scenario.hpp"
+#include "physics/scenario_json.hpp"
 #include "sim_options.hpp"
 
 namespace sil_app = divepilot::sil::app;
@@ -57,7 +58,12 @@ int main(int argc, char** argv) {
   cli.add_option("--law", o.law, "--bus memory: control law instead of the configuration's (or the scenario's)")
       ->check(CLI::IsMember({"smc", "adaptive_smc", "self_tuning_smc"}));
   bool check = false;
-  cli.add_flag("--check", check, "load and validate the scenario, then exit (0 valid, 2 not)");
+  bool check_json = false;
+  auto* check_flag = cli.add_flag("--check", check, "load and validate the scenario, then exit (0 valid, 2 not)");
+  cli.add_flag("--json", check_json,
+               "with --check: print the fully resolved scenario (base files merged, defaults filled in) as JSON "
+               "on stdout instead of the one-line verdict")
+      ->needs(check_flag);
   cli.add_option("--out", o.out_dir,
                  "output folder (created): truth.csv (one row per step) and sim.json (counters); with --bus memory "
                  "also firmware.csv; with --open-loop open_loop.csv");
@@ -94,7 +100,11 @@ int main(int argc, char** argv) {
   if (check) {
     try {
       const auto sc = divepilot::sil::load_scenario(o.scenario, o.seed);
-      std::printf("divepilot-sim: %s: scenario valid (%s, %g s)\n", o.scenario.c_str(), sc.name.c_str(), sc.duration_s);
+      if (check_json) {
+        std::fputs(divepilot::sil::scenario_json(sc).c_str(), stdout);
+      } else {
+        std::printf("divepilot-sim: %s: scenario valid (%s, %g s)\n", o.scenario.c_str(), sc.name.c_str(), sc.duration_s);
+      }
       return sil_app::kExitOk;
     } catch (const divepilot::sil::ConfigError& e) {
       std::fprintf(stderr, "divepilot-sim: %s\n", e.what());

@@ -8,6 +8,7 @@ add_library(divepilot_sim_physics STATIC
   linearise.cpp
   open_loop.cpp
   scenario_document.cpp
+  scenario_json.cpp
   scenario_loader.cpp
   simulation.cpp
   stern_plane_servo.cpp

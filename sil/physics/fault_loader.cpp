@@ -219,6 +219,11 @@ const char* fault_kind_name(FaultKind k) noexcept {
   return i < kKindNames.size() ? kKindNames[i] : "?";
 }
 
+const char* fault_node_name(FaultNode n) noexcept {
+  const auto i = static_cast<std::size_t>(n);
+  return i < kNodeNames.size() ? kNodeNames[i].data() : "none";
+}
+
 const char* fault_channel_name(FaultChannel c) noexcept {
   const auto i = static_cast<std::size_t>(c);
   return i < kChannelNames.size() ? kChannelNames[i] : "none";

@@ -39,6 +39,9 @@ inline constexpr std::size_t kFaultKindCount = 14;
 // The device nodes a fault can name, in the order (and with the names) of devices::Device.
 enum class FaultNode : std::uint8_t { pressure, attitude, stern_servo, thruster, echo_forward, echo_aft, mission, none };
 
+// The device's --no-device name ("pressure" ... "mission"); "none" for FaultNode::none.
+[[nodiscard]] const char* fault_node_name(FaultNode n) noexcept;
+
 // The value a channel fault (stuck is per device, not per channel) acts on, in the device's units:
 // depth m (pressure), pitch_rate rad/s and pitch rad (attitude), range m (echo sounders),
 // angle rad (stern servo feedback), speed rpm (thruster feedback).

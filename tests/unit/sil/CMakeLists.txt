@@ -9,6 +9,7 @@ divepilot_add_cpputest(test_sil_physics
     scenario_loader_test.cpp
     fault_loader_test.cpp
     expect_loader_test.cpp
+    scenario_json_test.cpp
     scenario_base_test.cpp
     actuator_faults_test.cpp
     linear_vehicle_test.cpp
