@@ -1,8 +1,13 @@
 # Python host tools (metrics, plots), tested with unittest under Debian's /usr/bin/python3,
 # which has numpy (the python3 first on a developer's PATH may not).
 find_program(DIVEPILOT_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
-foreach(suite step_metrics run_metrics plot fault_campaign)
+foreach(suite step_metrics run_metrics plot fault_campaign scenario_info)
   add_test(NAME tools.${suite}
     COMMAND "${DIVEPILOT_DEBIAN_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py" -v)
   set_tests_properties(tools.${suite} PROPERTIES LABELS unit TIMEOUT 120)
 endforeach()
+# The scenario readers ask divepilot-sim (--check --json): this build's.
+if(TARGET divepilot-sim)
+  set_tests_properties(tools.fault_campaign tools.scenario_info PROPERTIES
+    ENVIRONMENT "DIVEPILOT_SIM=$<TARGET_FILE:divepilot-sim>")
+endif()

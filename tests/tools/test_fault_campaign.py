@@ -6,8 +6,8 @@ import sys
 import tempfile
 import unittest
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
-                                "tools", "lib"))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "tools", "lib"))
 
 from divepilot_tools.fault_campaign import (CampaignError, ScenarioInfo, cycles, evaluate, format_table,  # noqa: E402
                                             read_scenario, summary)
@@ -186,29 +186,51 @@ class Report(unittest.TestCase):
         self.assertAlmostEqual(s["worst_max_depth_margin"]["margin_m"], 90.0)
 
 
+# read_scenario() asks divepilot-sim (--check --json): CTest passes this build's in DIVEPILOT_SIM.
+SIM = os.environ.get("DIVEPILOT_SIM", os.path.join(ROOT, "build", "dev", "sil", "app", "divepilot-sim"))
+MINIMAL = (f'[scenario]\nname = "s"\nduration_s = 50.0\nseed = 1\n'
+           f'[vehicle]\nfile = "{os.path.join(ROOT, "sil", "vehicles", "remus100.toml")}"\n[initial]\nz_m = 10.0\n')
+
+
+@unittest.skipUnless(os.access(SIM, os.X_OK) or "DIVEPILOT_SIM" in os.environ, f"no divepilot-sim at {SIM} (set DIVEPILOT_SIM)")
 class ReadScenario(unittest.TestCase):
-    def write(self, text):
-        d = tempfile.mkdtemp()
-        p = os.path.join(d, "s.toml")
+    def write(self, text, name="s.toml", d=None):
+        d = d or tempfile.mkdtemp()
+        p = os.path.join(d, name)
         with open(p, "w") as f:
             f.write(text)
         return p
 
     def test_reads_rate_faults_and_expect(self):
-        i = read_scenario(self.write('[scenario]\ncontrol_rate_hz = 100.0\nduration_s = 50.0\n'
-                                     '[[fault]]\nkind = "servo_jam"\nstart_s = 30.0\n'
-                                     '[[fault]]\nkind = "emcy"\nstart_s = 20.0\n'
-                                     '[expect]\nmode = "ABORT"\n'))
+        i = read_scenario(self.write(MINIMAL.replace("seed = 1\n", "seed = 1\ncontrol_rate_hz = 100.0\n")
+                                     + '[[fault]]\nkind = "servo_jam"\nstart_s = 30.0\n'
+                                     '[[fault]]\nkind = "emcy"\nnode = "thruster"\nerror_code = 1\nstart_s = 20.0\n'
+                                     'duration_s = 5.0\n[expect]\nmode = "ABORT"\n'), SIM)
         self.assertEqual((i.name, i.period_s, i.t_ref, i.first_fault["kind"]), ("s", 0.01, 20.0, "emcy"))
+        self.assertEqual(i.duration_s, 50.0)
         self.assertEqual(i.expect, {"mode": "ABORT"})
+        self.assertEqual((i.first_fault["end_s"], i.faults[0]["end_s"]), (25.0, None))  # None: to the end
 
-    def test_unknown_expect_key_and_mode_are_usage_errors(self):
-        with self.assertRaisesRegex(CampaignError, "unknown key\\(s\\) max_depth_m"):
-            read_scenario(self.write('[scenario]\n[expect]\nmax_depth_m = 3.0\n'))
-        with self.assertRaisesRegex(CampaignError, "mode = 'abort' \\(accepted: DEPTH"):
-            read_scenario(self.write('[scenario]\n[expect]\nmode = "abort"\n'))
+    def test_keys_from_a_base_file(self):
+        d = tempfile.mkdtemp()
+        self.write(MINIMAL + '[[fault]]\nkind = "servo_jam"\nstart_s = 30.0\n'
+                   '[expect]\nfaults = ["servo_jammed"]\ndetect_within_cycles = 100\n', "base.toml", d)
+        i = read_scenario(self.write('[scenario]\nbase = "base.toml"\n[expect]\nmode = "ABORT"\n', "d.toml", d), SIM)
+        self.assertEqual(i.name, "d")
+        self.assertEqual(i.t_ref, 30.0)
+        self.assertEqual(i.expect, {"faults": ["servo_jammed"], "detect_within_cycles": 100, "mode": "ABORT"})
+        e = evaluate(i, tempfile.mkdtemp(), run_status=1)
+        self.assertEqual(e["fault"], {"kind": "servo_jam", "start_s": 30.0, "end_s": None})
+
+    def test_what_the_loader_rejects_is_a_usage_error(self):
+        with self.assertRaisesRegex(CampaignError, "unknown key\\(s\\) 'expect.max_depth_m'"):
+            read_scenario(self.write(MINIMAL + '[expect]\nmax_depth_m = 3.0\n'), SIM)
+        with self.assertRaisesRegex(CampaignError, "'expect.mode' = \"abort\" is not allowed; allowed values: \"DEPTH\""):
+            read_scenario(self.write(MINIMAL + '[expect]\nmode = "abort"\n'), SIM)
         with self.assertRaisesRegex(CampaignError, "TOML syntax error"):
-            read_scenario(self.write('[scenario\n'))
+            read_scenario(self.write('[scenario\n'), SIM)
+        with self.assertRaisesRegex(CampaignError, "key 'scenario.base' = \"nope.toml\": no such file"):
+            read_scenario(self.write('[scenario]\nbase = "nope.toml"\n'), SIM)
 
 
 if __name__ == "__main__":

@@ -15,8 +15,12 @@ scenario, fault kind and start, first detection with its latency in control cycl
 [[fault]]'s start_s (from the scenario's start when it has none), mode reached with time and cause,
 degraded-flag time, max depth / limit / margin, verdict naming each failed expectation).
 
+Each scenario is read as divepilot-sim resolves it (--check --json: base files merged, every key
+validated), so build/release is bootstrapped and built first when --build-dir is not given and its
+binaries are missing.
+
 Exit status: 0 every scenario passes, 1 some scenario fails (or its run fails), 2 usage error (bad
-option, missing or unparseable scenario file, unknown [expect] key), nothing run.
+option, missing scenario file or one the loader rejects, e.g. an unknown [expect] key), nothing run.
 """
 import argparse
 import datetime
@@ -67,14 +71,23 @@ def main() -> int:
                                                      + sorted(glob.glob(os.path.join(FAULTS_DIR, "variants", "*.toml"))))
     if not files:
         raise CampaignError(f"no scenario files in {FAULTS_DIR}")
-    infos = [read_scenario(f) for f in files]  # every file read before anything flies
+    build = os.path.abspath(args.build_dir) if args.build_dir else DEFAULT_BUILD
+    if args.build_dir and not built(build):
+        raise CampaignError(f"--build-dir: {build} lacks sil/app/divepilot-sim or firmware/app/divepilot")
+    if not args.build_dir and not built(build):
+        # The scenarios are read through divepilot-sim (a file may build on a base): bootstrap and
+        # build it first, as tools/sil would on its first run.
+        from sil_main import SilError, ensure_built
+        try:
+            ensure_built(quiet=False)
+        except SilError as e:
+            raise CampaignError(str(e))
+    sim = os.path.join(build, "sil", "app", "divepilot-sim")
+    infos = [read_scenario(f, sim) for f in files]  # every file read before anything flies
     names = [i.name for i in infos]
     dup = sorted({n for n in names if names.count(n) > 1})
     if dup:
         raise CampaignError(f"two scenario files named {', '.join(dup)}: their run directories would collide")
-    build = os.path.abspath(args.build_dir) if args.build_dir else DEFAULT_BUILD
-    if args.build_dir and not built(build):
-        raise CampaignError(f"--build-dir: {build} lacks sil/app/divepilot-sim or firmware/app/divepilot")
 
     stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
     out = os.path.abspath(args.out or os.path.join(ROOT, "out", "fault-campaign", stamp))
@@ -84,9 +97,7 @@ def main() -> int:
     t_all = time.monotonic()
     for k, info in enumerate(infos, 1):
         run_dir = os.path.join(out, info.name)
-        # Without --build-dir the first run may bootstrap and build; the rest reuse that build.
-        build_args = ["--build-dir", build] if args.build_dir or built(build) else []
-        cmd = [SIL, "--bus", args.bus, "--no-plot", "--timeout", str(args.timeout), *build_args,
+        cmd = [SIL, "--bus", args.bus, "--no-plot", "--timeout", str(args.timeout), "--build-dir", build,
                info.path, "--out", run_dir]
         t0 = time.monotonic()
         with open(os.path.join(out, f"{info.name}.log"), "w") as log:

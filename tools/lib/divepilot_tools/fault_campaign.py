@@ -2,9 +2,11 @@
 
 A scenario (sil/scenarios/faults/*.toml) says what the autopilot must do in an [expect] table
 (validated by divepilot-sim's scenario loader; the keys are documented in
-sil/scenarios/faults/README.md). tools/fault-campaign flies each scenario with tools/sil and hands
-the run directory to evaluate(), which reads metrics.json, firmware.csv, truth.csv and returns the
-measured reaction and one check per expectation. No numpy: the CSVs are read with csv.
+sil/scenarios/faults/README.md). read_scenario() takes the scenario as the simulator resolves it
+(divepilot-sim --check --json, scenario_info.py: a file built on a base need not hold [expect],
+[[fault]] or the control rate itself). tools/fault-campaign flies each scenario with tools/sil and
+hands the run directory to evaluate(), which reads metrics.json, firmware.csv, truth.csv and
+returns the measured reaction and one check per expectation. No numpy: the CSVs are read with csv.
 
 The reference time t_ref of a scenario is its first [[fault]]'s start_s (the earliest one), or 0
 for a fault-free provocation (max depth, min altitude): detection latency, "after the fault" and
@@ -16,12 +18,10 @@ import csv
 import json
 import math
 import os
-import tomllib
 from dataclasses import dataclass, field
 
-EXPECT_KEYS = {"faults", "no_faults", "mode", "degraded", "detect_within_cycles", "max_depth_margin_m",
-               "min_altitude_m"}
-MODES = ("DEPTH", "PITCH", "ALTITUDE", "SURFACE", "ABORT")
+from divepilot_tools.scenario_info import ScenarioError, expect_table, resolve
+
 FLYING_MODES = ("DEPTH", "PITCH", "ALTITUDE")
 TERMINAL_MODES = ("SURFACE", "ABORT")
 # Fault times are cycle stamps (k * dt printed to 0.01 s): a fault raised "at" t_ref may print a
@@ -39,8 +39,8 @@ class ScenarioInfo:
     name: str                 # the file's stem (the run directory's name)
     control_rate_hz: float
     duration_s: float
-    faults: list[dict]        # the [[fault]] tables as written
-    expect: dict              # the [expect] table ({} if absent)
+    faults: list[dict]        # the [[fault]] tables as resolved (kind, start_s, end_s: None to the end, ...)
+    expect: dict              # the [expect] keys the scenario sets ({} without [expect])
 
     @property
     def t_ref(self) -> float:
@@ -55,30 +55,18 @@ class ScenarioInfo:
         return 1.0 / self.control_rate_hz
 
 
-def read_scenario(path: str) -> ScenarioInfo:
-    """The parts of a scenario the campaign needs; a light check of [expect] (the full validation,
-    with the fault names, is the scenario loader's: tools/sil runs divepilot-sim --check first)."""
+def read_scenario(path: str, sim: str | None = None) -> ScenarioInfo:
+    """The parts of a scenario the campaign needs, from the scenario as divepilot-sim `sim`
+    (default: build/release's) resolves it: base files merged, every key validated (an unknown
+    [expect] key or mode, a misspelt fault name is the loader's file:line message)."""
     try:
-        with open(path, "rb") as f:
-            doc = tomllib.load(f)
-    except OSError as e:
-        raise CampaignError(f"{path}: {e.strerror}")
-    except tomllib.TOMLDecodeError as e:
-        raise CampaignError(f"{path}: TOML syntax error: {e}")
-    sc = doc.get("scenario", {})
-    expect = doc.get("expect", {})
-    if not isinstance(expect, dict):
-        raise CampaignError(f"{path}: [expect] must be a table")
-    unknown = sorted(set(expect) - EXPECT_KEYS)
-    if unknown:
-        raise CampaignError(f"{path}: [expect] unknown key(s) {', '.join(unknown)} "
-                            f"(accepted: {', '.join(sorted(EXPECT_KEYS))})")
-    if "mode" in expect and expect["mode"] not in MODES:
-        raise CampaignError(f"{path}: [expect] mode = {expect['mode']!r} (accepted: {', '.join(MODES)})")
-    faults = doc.get("fault", [])
+        doc = resolve(path, sim)
+    except ScenarioError as e:
+        raise CampaignError(str(e))
+    sc = doc["scenario"]
     return ScenarioInfo(path=path, name=os.path.splitext(os.path.basename(path))[0],
-                        control_rate_hz=float(sc.get("control_rate_hz", 50.0)),
-                        duration_s=float(sc.get("duration_s", 0.0)), faults=faults, expect=expect)
+                        control_rate_hz=float(sc["control_rate_hz"]), duration_s=float(sc["duration_s"]),
+                        faults=doc["faults"], expect=expect_table(doc))
 
 
 # ---- the run's files ------------------------------------------------------------------------
@@ -252,8 +240,7 @@ def evaluate(info: ScenarioInfo, run_dir: str, run_status: int = 0) -> dict:
     ff = info.first_fault
     entry = {"scenario": info.name, "file": info.path,
              "fault": None if ff is None else {"kind": ff.get("kind"), "start_s": float(ff["start_s"]),
-                                               "end_s": float(ff["start_s"]) + float(ff["duration_s"])
-                                               if "duration_s" in ff else None},
+                                               "end_s": None if ff.get("end_s") is None else float(ff["end_s"])},
              "faults_scheduled": len(info.faults), "expect": info.expect,
              "run_dir": run_dir, "measured": None, "checks": [], "verdict": "FAIL", "failed": []}
     if run_status != 0 or not os.path.exists(os.path.join(run_dir, "metrics.json")):

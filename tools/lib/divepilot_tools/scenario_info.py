@@ -1,0 +1,102 @@
+"""A scenario as divepilot-sim resolves it: `divepilot-sim --scenario FILE --check --json`.
+
+A scenario file may build on another (`[scenario] base = "FILE"`, sil/scenarios/README.md), so the
+keys a tool needs ([scenario] name and duration_s, [autopilot] config and law, [[fault]], [expect])
+need not be in the file itself: only the simulator's loader merges the chain, fills in the
+defaults and resolves relative paths against the file that sets them. The tools ask it instead of
+reading the TOML themselves.
+
+  resolve(path, sim)     the whole resolved scenario (a dict of the JSON: keys in
+                         sil/physics/scenario_json.hpp), ScenarioError if the loader rejects it
+  expect_table(doc)      the [expect] keys the scenario sets, as written in TOML
+  sil_info(path, sim)    what tools/sil needs to fly a scenario (its scenario_info() dict)
+"""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import tomllib
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__)))))
+# AutopilotConfig's defaults, for an autopilot configuration that does not set them.
+DEFAULT_PLANE_LIMIT_RAD = 0.4
+DEFAULT_MAX_DEPTH_M = 100.0
+
+
+class ScenarioError(Exception):
+    """The scenario (or the simulator asked about it) cannot be used: one line, for exit status 2."""
+
+
+def sim_path(build_dir: str | None = None) -> str:
+    """divepilot-sim of a CMake build folder (default: build/release, the one tools/sil flies)."""
+    return os.path.join(build_dir or os.path.join(ROOT, "build", "release"), "sil", "app", "divepilot-sim")
+
+
+def resolve(path: str, sim: str | None = None) -> dict:
+    """The resolved scenario: divepilot-sim's `--check --json` output, parsed. Raises ScenarioError
+    with the loader's own message (file:line, key, value, accepted range) if it rejects the file."""
+    sim = sim or sim_path()
+    if not os.access(sim, os.X_OK):
+        raise ScenarioError(f"{sim}: no divepilot-sim there (build the divepilot-sim target)")
+    try:
+        r = subprocess.run([sim, "--scenario", path, "--check", "--json"], capture_output=True, text=True,
+                           timeout=60)
+    except (OSError, subprocess.TimeoutExpired) as e:
+        raise ScenarioError(f"{path}: divepilot-sim --check --json failed: {e}")
+    if r.returncode != 0:
+        msg = (r.stderr or r.stdout).strip()
+        raise ScenarioError(msg.removeprefix("divepilot-sim: ") or f"{path}: rejected by divepilot-sim "
+                                                                   f"(exit status {r.returncode})")
+    try:
+        doc = json.loads(r.stdout)
+    except json.JSONDecodeError as e:
+        raise ScenarioError(f"{path}: divepilot-sim --check --json printed no JSON ({e})")
+    if not isinstance(doc, dict) or "scenario" not in doc:
+        raise ScenarioError(f"{path}: divepilot-sim --check --json printed no scenario")
+    return doc
+
+
+def expect_table(doc: dict) -> dict:
+    """The [expect] keys the scenario sets, with their TOML values ({} without [expect]): the JSON
+    has every key, null (faults: []) where the table does not set it."""
+    e = doc.get("expect") or {}
+    return {k: v for k, v in e.items() if k != "present" and v is not None and v != []}
+
+
+def first_comment(path: str) -> str:
+    """The first line of the file's header comment (a scenario's one-line description)."""
+    try:
+        with open(path) as f:
+            for line in f:
+                if line.startswith("#"):
+                    return line.lstrip("# ").strip()
+                if line.strip():
+                    break
+    except OSError:
+        pass
+    return ""
+
+
+def sil_info(path: str, sim: str | None = None) -> dict:
+    """What tools/sil needs from a scenario (the dict of tools/lib/sil_main.py's scenario_info()):
+    name, duration_s, autopilot_config (absolute), law (None: the configuration's own),
+    plane_limit_rad and max_depth_limit_m (from the autopilot configuration, defaults if it cannot
+    be read: divepilot --check reports that file properly) and description."""
+    doc = resolve(os.path.abspath(path), sim)
+    config = doc["autopilot"]["config"]
+    if config is None:
+        raise ScenarioError(f"{path}: [autopilot] config: missing (accepted: the autopilot TOML file the "
+                            "scenario is flown with, relative to the file that sets it)")
+    limit = DEFAULT_PLANE_LIMIT_RAD
+    max_depth = DEFAULT_MAX_DEPTH_M
+    try:
+        with open(config, "rb") as f:
+            cfg = tomllib.load(f)
+        limit = float(cfg.get("smc", {}).get("plane_limit_rad", limit))
+        max_depth = float(cfg.get("envelope", {}).get("max_depth_m", max_depth))
+    except (OSError, tomllib.TOMLDecodeError, ValueError):
+        pass
+    return {"name": doc["scenario"]["name"], "plane_limit_rad": limit, "max_depth_limit_m": max_depth,
+            "duration_s": float(doc["scenario"]["duration_s"]), "autopilot_config": config,
+            "law": doc["autopilot"]["law"], "description": first_comment(path)}
