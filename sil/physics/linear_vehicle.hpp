@@ -1,5 +1,5 @@
 #pragma once
-// The dive-plane linear model ẋ = A x + b δ on [w, q, θ, z] at a constant speed U0 (seed 1's
+// The dive-plane linear model ẋ = A x + b δ on [w, q, θ, z] at a constant speed U0 (Cristi1990's
 // linear cases, or a Jacobian linearisation). Surge is held at U0 and x advances at U0.
 
 #include <Eigen/Core>
@@ -14,7 +14,7 @@ struct LinearModelMatrices {
   double speed_m_s = 0.0;                       // U0
 };
 
-// Seed 1 eq. 2: q̇ = −a1 q − a2 θ + b δ, θ̇ = q, ż = −U0 θ, heave w absent (stays 0).
+// Cristi1990 eq. 2: q̇ = −a1 q − a2 θ + b δ, θ̇ = q, ż = −U0 θ, heave w absent (stays 0).
 [[nodiscard]] LinearModelMatrices linear_model_from_pitch(double a1, double a2, double b,
                                                           double speed_m_s);
 

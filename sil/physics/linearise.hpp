@@ -1,6 +1,6 @@
 #pragma once
 // Jacobian linearisation of the nonlinear vehicle about straight, level flight at speed U, for
-// controller design from the same vehicle file the simulator flies (issue 4, item 8).
+// controller design from the same vehicle file the simulator flies.
 
 #include <complex>
 #include <string>
@@ -11,7 +11,7 @@
 
 namespace divepilot::sil {
 
-// Seed 1's design model q̇ = −a1 q − a2 θ + b δ, ż = −U0 θ (controller configs use these names).
+// Cristi1990's design model q̇ = −a1 q − a2 θ + b δ, ż = −U0 θ (controller configs use these names).
 struct ReducedPitchModel {
   double a1 = 0.0;
   double a2 = 0.0;

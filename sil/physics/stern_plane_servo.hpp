@@ -1,5 +1,5 @@
 #pragma once
-// Stern-plane servo: commanded angle → actual angle through a first-order lag (seed 4 eq. 9,
+// Stern-plane servo: commanded angle → actual angle through a first-order lag (Jia2012 eq. 9,
 // T_E δ̇ + δ = K_E δ_r), a rate limit and a position limit.
 //
 // REMUS-class defaults: T = 0.1 s is the lag of Fossen's REMUS 100 models (PVS/MSS); ±15° is the

@@ -1,5 +1,5 @@
 #pragma once
-// Thruster shaft-speed dynamics, seed 4 eq. 8: T_M Ṅ + N = K_M N_r, with the commanded speed
+// Thruster shaft-speed dynamics, Jia2012 eq. 8: T_M Ṅ + N = K_M N_r, with the commanded speed
 // clipped to ±rpm_max. Defaults: T_M = 1 s and 1525 rpm are the propeller time constant and rpm
 // limit of Fossen's REMUS 100 model (PVS); the thrust it makes is the vehicle's n|n| law.
 

@@ -122,7 +122,7 @@ std::span<const CoefficientName> remus100_coefficient_names() noexcept {
       {"Zuw", &Remus100Parameters::Zuw},     {"Zuq", &Remus100Parameters::Zuq},
       {"Muw", &Remus100Parameters::Muw},     {"Muq", &Remus100Parameters::Muq},
       {"Zuuds", &Remus100Parameters::Zuuds}, {"Muuds", &Remus100Parameters::Muuds},
-      // seed 1 perturbs (zG − zB) in its robustness runs; scale-only (random_percent leaves it)
+      // Cristi1990 perturbs (zG − zB) in its robustness runs; scale-only (random_percent leaves it)
       {"zG_m", &Remus100Parameters::zG_m}};
   return names;
 }

@@ -24,7 +24,7 @@ struct VehicleDescription {
 
 // How the simulated truth departs from the file: every hydrodynamic coefficient × factor, then
 // each × (1 + U(−p, p)/100) drawn with its own seed, then named coefficients × their own factor
-// (e.g. seed 1's "Muuds × 2"). For the linear model the dynamic rows of A and b are the
+// (e.g. Cristi1990's "Muuds × 2"). For the linear model the dynamic rows of A and b are the
 // coefficients (named A_w_w ... b_q).
 struct Perturbation {
   double factor = 1.0;
