@@ -360,7 +360,7 @@ Row pipeline_row(const Sizes& z, int decimation) {
 
 bool same_outputs(const autopilot::Outputs& a, const autopilot::Outputs& b) {
   return same_bits(a.plane_cmd_rad, b.plane_cmd_rad) && same_bits(a.thruster_cmd_rpm, b.thruster_cmd_rpm) &&
-         a.mode == b.mode && a.faults == b.faults && same_bits(a.sigma, b.sigma) &&
+         a.mode == b.mode && a.faults == b.faults && same_bits(a.law_diagnostic, b.law_diagnostic) &&
          same_bits(a.est_depth_m, b.est_depth_m) && same_bits(a.depth_reference_m, b.depth_reference_m) &&
          same_bits(a.plane_expected_rad, b.plane_expected_rad);
 }
@@ -528,6 +528,7 @@ std::vector<Case> all_cases() {
       {"autopilot.smc", [](const Sizes& z) { return autopilot_row(z, Law::smc); }},
       {"autopilot.adaptive_smc", [](const Sizes& z) { return autopilot_row(z, Law::adaptive_smc); }},
       {"autopilot.self_tuning_smc", [](const Sizes& z) { return autopilot_row(z, Law::self_tuning_smc); }},
+      {"autopilot.pid_cascade", [](const Sizes& z) { return autopilot_row(z, Law::pid_cascade); }},
       {"flight_cycle.smc", [](const Sizes& z) { return flight_cycle_row(z, Law::smc); }},
       {"flight_cycle.self_tuning_smc", [](const Sizes& z) { return flight_cycle_row(z, Law::self_tuning_smc); }},
       {"flight_cycle.devices", devices_row},
