@@ -77,7 +77,10 @@ def first_comment(path: str) -> str:
 
 def list_laws(fw: str) -> list[str]:
     """The flight binary's law table (divepilot --list-laws): one line per law, its name first."""
-    r = subprocess.run([fw, "--list-laws"], capture_output=True, text=True)
+    try:
+        r = subprocess.run([fw, "--list-laws"], capture_output=True, text=True, timeout=60)
+    except subprocess.TimeoutExpired:
+        raise SilError(f"{fw} --list-laws did not answer within 60 s")
     if r.returncode != 0:
         raise SilError(f"{fw} --list-laws failed: {(r.stderr or r.stdout).strip()}")
     return r.stdout.splitlines()

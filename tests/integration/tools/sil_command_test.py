@@ -1,5 +1,5 @@
 """tools/sil end to end on a short mission: the run directory has every file, metrics.json has
-every key of the issue with plausible values, and bad input fails before anything starts.
+every key of the tools' contract with plausible values, and bad input fails before anything starts.
 
 Usage: sil_command_test.py BUILD_DIR {can|memory}"""
 import json
@@ -100,10 +100,13 @@ class SilCommand(unittest.TestCase):
         fake = tempfile.mkdtemp()
         os.makedirs(os.path.join(fake, "sil", "app"))
         os.makedirs(os.path.join(fake, "firmware", "app"))
-        os.symlink(os.path.join(BUILD, "sil", "app", "divepilot-sim"), os.path.join(fake, "sil", "app", "divepilot-sim"))
+        os.symlink(os.path.join(os.path.abspath(BUILD), "sil", "app", "divepilot-sim"),
+                   os.path.join(fake, "sil", "app", "divepilot-sim"))
         fw = os.path.join(fake, "firmware", "app", "divepilot")
         with open(fw, "w") as f:
-            f.write('#!/bin/sh\ncase " $* " in *" --check "*) exit 0;; esac\necho "divepilot: simulated crash" >&2\nexit 5\n')
+            real = os.path.join(os.path.abspath(BUILD), "firmware", "app", "divepilot")
+            f.write(f'#!/bin/sh\ncase " $* " in *" --check "*) exit 0;; *" --list-laws "*) exec "{real}" "$@";; esac\n'
+                    'echo "divepilot: simulated crash" >&2\nexit 5\n')
         os.chmod(fw, 0o755)
         out = os.path.join(fake, "run")
         r = subprocess.run([SIL, "--build-dir", fake, os.path.join(ROOT, "sil", "scenarios", "default.toml"),
@@ -121,14 +124,15 @@ class SilCommand(unittest.TestCase):
 
     def fake_build(self, sim_script: str, fw_script: str) -> str:
         """A build folder whose binaries are shell wrappers around this build's real ones; the
-        wrappers pass --check straight through (tools/sil validates the inputs first)."""
+        wrappers pass --check and --list-laws straight through (tools/sil validates the inputs and
+        the law first)."""
         fake = tempfile.mkdtemp()
         for rel, body in ((os.path.join("sil", "app", "divepilot-sim"), sim_script),
                           (os.path.join("firmware", "app", "divepilot"), fw_script)):
             os.makedirs(os.path.dirname(os.path.join(fake, rel)), exist_ok=True)
-            real = os.path.join(BUILD, rel)
+            real = os.path.join(os.path.abspath(BUILD), rel)
             with open(os.path.join(fake, rel), "w") as f:
-                f.write(f'#!/bin/sh\ncase " $* " in *" --check "*) exec "{real}" "$@";; esac\n'
+                f.write(f'#!/bin/sh\ncase " $* " in *" --check "*|*" --list-laws "*) exec "{real}" "$@";; esac\n'
                         + body.replace("REAL", f'"{real}"') + "\n")
             os.chmod(os.path.join(fake, rel), 0o755)
         return fake
