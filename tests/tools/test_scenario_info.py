@@ -51,7 +51,7 @@ class ScenarioInfo(unittest.TestCase):
         b025 = sil_info(os.path.join(SCENARIOS, "cristi1990-dive-100ft-b025.toml"), SIM)
         self.assertEqual((b025["name"], b025["duration_s"], b025["law"]), ("cristi1990-dive-100ft-b025", 300.0, None))
         self.assertEqual(b025["autopilot_config"], os.path.join(SCENARIOS, "cristi1990-fig4.autopilot.toml"))
-        # law = "" (the configuration's own) is None, as an absent law.
+        # No [autopilot] law: None (the configuration's own), as tools/sil expects.
         self.assertIsNone(sil_info(os.path.join(SCENARIOS, "yang2016-step-10-15m.toml"), SIM)["law"])
 
     def test_keys_a_derived_file_does_not_hold_come_from_its_base(self):
