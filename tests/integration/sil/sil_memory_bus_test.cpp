@@ -112,7 +112,8 @@ TEST(SimCommandLine, BadInputExitsTwoAndSaysWhere) {
   const std::string dir = make_temp_dir();
   const std::string bad = dir + "/bad.toml";
   (void)run_command("sed 's/^duration_s = 90.0/duration_s = -3.0/' " + shell_quote(kScenario) + " > " + shell_quote(bad) +
-                    "; sed -i 's#../vehicles/#" + kSource + "/sil/vehicles/#' " + shell_quote(bad));
+                    "; sed -i 's#../vehicles/#" + kSource + "/sil/vehicles/#; s#^base = \"#base = \"" + kSource +
+                    "/sil/scenarios/#' " + shell_quote(bad));
   r = sim("--scenario " + shell_quote(bad) + " --bus memory --autopilot-config " + shell_quote(kConfig));
   remove_tree(dir);
   LONGS_EQUAL(2, r.exit_status);
