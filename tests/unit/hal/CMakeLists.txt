@@ -15,9 +15,10 @@ divepilot_add_cpputest(test_hal
     service_notify_test.cpp
   LIBRARIES divepilot_hal divepilot_hal_dbc divepilot_hal_memory divepilot_hal_posix divepilot_hal_socketcan
   LABELS unit)
-# A test that starts a thread runs natively only: qemu-aarch64 7.2 (Debian 12) on our build machines
-# hangs in thread creation (even a bare std::thread), so under the aarch64 preset it is left out.
+# Tests that start a thread or fork a child run natively only: under qemu-aarch64 7.2 (Debian 12)
+# on our build machines both hang (even a bare std::thread, or fork() then _exit()), so the aarch64
+# preset leaves them out.
 if(NOT CMAKE_CROSSCOMPILING)
-  target_sources(test_hal PRIVATE memory_bus_thread_test.cpp)
+  target_sources(test_hal PRIVATE memory_bus_thread_test.cpp service_notify_child_test.cpp)
 endif()
 target_compile_definitions(test_hal PRIVATE DIVEPILOT_DBC_FILE="${CMAKE_SOURCE_DIR}/tools/can/divepilot.dbc")

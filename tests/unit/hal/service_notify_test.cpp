@@ -2,7 +2,6 @@
 // send, and what a harness (the vcan tests, divepilot-latency) listens for.
 #include <sys/socket.h>
 #include <sys/un.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -82,19 +81,4 @@ TEST(ServiceNotify, NobodyListeningOrABadNameIsAnErrorThatNamesTheSocket) {
   r = notify_service("READY=1");
   ENUMS_EQUAL_INT(NotifyStatus::kFailed, r.status);
   CHECK_TEXT(r.error_text.find("not a usable socket name") != std::string::npos, r.error_text.c_str());
-}
-
-TEST(ServiceNotify, AChildThatExitsBeforeItIsReadyEndsTheWaitAtOnce) {
-  ReadinessListener l;
-  std::string error;
-  CHECK_TEXT(l.open(error), error.c_str());
-  const pid_t pid = fork();
-  if (pid == 0) _exit(3);
-  // Well before the 60 s deadline: the child's exit ends the wait.
-  const auto t0 = std::chrono::steady_clock::now();
-  ENUMS_EQUAL_INT(ReadinessListener::Wait::kExited, l.wait_ready(60s, pid));
-  CHECK(std::chrono::steady_clock::now() - t0 < 50s);
-  int status = 0;
-  LONGS_EQUAL(pid, waitpid(pid, &status, 0));  // not reaped by the wait: the status is still ours
-  LONGS_EQUAL(3, WEXITSTATUS(status));
 }
