@@ -23,6 +23,11 @@ if(EXISTS /proc/net/protocols)
   endif()
 endif()
 
+# vcan-tests: everything the tests labelled vcan need. tools/test builds only this target in the dev
+# build, whose one job there is the vcan label (ASan cannot run in User-Mode Linux); every other
+# label runs in the sanitizer build. A vcan test outside divepilot_add_cpputest adds its binaries.
+add_custom_target(vcan-tests)
+
 function(divepilot_add_cpputest target)
   cmake_parse_arguments(ARG "PER_GROUP" "TIMEOUT" "SOURCES;LIBRARIES;LABELS;WRAPPER" ${ARGN})
   if(NOT ARG_SOURCES)
@@ -38,6 +43,9 @@ function(divepilot_add_cpputest target)
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE divepilot_test_main ${ARG_LIBRARIES})
   divepilot_warnings(${target})
+  if("vcan" IN_LIST ARG_LABELS)
+    add_dependencies(vcan-tests ${target})
+  endif()
 
   set(_include "${CMAKE_CURRENT_BINARY_DIR}/${target}_tests.cmake")
   # Lists travel to the script '|'-separated: a ';' inside one COMMAND argument is not portable.
