@@ -75,7 +75,8 @@ namespace {
 
 // Eigenvalues, z/δ zeros and gain of a 4-state model (shared by both vehicle kinds).
 void analyse(Linearisation& lin) {
-  const Eigen::EigenSolver<Eigen::Matrix4d> es(lin.model.A);
+  // Dynamic size: the one EigenSolver instantiation of this file (a fixed 4x4 one doubles its build time).
+  const Eigen::EigenSolver<Eigen::MatrixXd> es{Eigen::MatrixXd(lin.model.A)};
   lin.eigenvalues.clear();
   for (int i = 0; i < 4; ++i) lin.eigenvalues.push_back(es.eigenvalues()[i]);
   sort_by_real(lin.eigenvalues);

@@ -114,7 +114,7 @@ std::string fmt_poles(const Range& poles, bool json) {
 }
 
 std::vector<std::complex<double>> eigenvalues(const model::StateMatrix& m) {
-  Eigen::EigenSolver<model::StateMatrix> es(m);
+  const Eigen::EigenSolver<Eigen::MatrixXd> es{Eigen::MatrixXd(m)};  // dynamic size builds far faster
   std::vector<std::complex<double>> v;
   for (int i = 0; i < 3; ++i) v.push_back(es.eigenvalues()(i));
   return v;

@@ -17,7 +17,7 @@ constexpr double kPeriod = 0.02;
 // The error of x_hat(k) evolves as e(k) = (I - M c) Ad e(k-1); its eigenvalues must be e^(p T).
 void check_error_poles(const ObserverDesign& d, const core::Poles<3>& poles) {
   const model::StateMatrix e = (model::StateMatrix::Identity() - d.m * d.c) * d.ad;
-  Eigen::EigenSolver<model::StateMatrix> es(e);
+  const Eigen::EigenSolver<Eigen::MatrixXd> es{Eigen::MatrixXd(e)};
   for (const auto& p : poles) {
     const double want = std::exp(p.real() * kPeriod);
     double best = 1.0;
@@ -43,7 +43,7 @@ TEST(LuenbergerObserver, InitialErrorDecaysModeByModeAtTheDesignedRate) {
   CHECK(design_observer(kNominal, MeasuredChannels{}, poles, kPeriod, d).ok());
   const model::StateMatrix e = (model::StateMatrix::Identity() - d.m * d.c) * d.ad;
   // Left eigenvectors w_i of the error map: w_i^T e(k) = e^(p_i k T) w_i^T e(0) exactly.
-  Eigen::EigenSolver<model::StateMatrix> es(e.transpose());
+  const Eigen::EigenSolver<Eigen::MatrixXd> es{Eigen::MatrixXd(e.transpose())};
   model::StateVector x(0.01, -0.02, 50.0);             // the vehicle
   LuenbergerObserver obs(d, model::StateVector(0.0, 0.0, 45.0));  // 5 ft and the attitude wrong
   obs.update(model::StateVector(0.0, 0.0, x(2)), 0.0);

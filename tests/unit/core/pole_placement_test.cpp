@@ -14,7 +14,8 @@ using namespace divepilot::core;
 namespace {
 template <int N>
 std::vector<std::complex<double>> sorted_eigenvalues(const Eigen::Matrix<double, N, N>& m) {
-  Eigen::EigenSolver<Eigen::Matrix<double, N, N>> es(m);
+  // Dynamic size: one EigenSolver instantiation for every N (fixed sizes triple the build time).
+  const Eigen::EigenSolver<Eigen::MatrixXd> es{Eigen::MatrixXd(m)};
   std::vector<std::complex<double>> v;
   for (int i = 0; i < N; ++i) v.push_back(es.eigenvalues()(i));
   std::sort(v.begin(), v.end(), [](auto x, auto y) {
