@@ -5,7 +5,9 @@ binary over virtual CAN, then print the metrics and draw the plot.
   tools/sil SCENARIO [options]   another scenario (see --list)
 
 The run goes to out/sil/<scenario>-<time>/: firmware.csv (the autopilot's log), truth.csv (the
-simulator's), bus.log (candump -l, replayable with canplayer), run.json, metrics.json, plot.png.
+simulator's), bus.log (candump -l, replayable with canplayer), scenario.toml (as given) and
+scenario.json (as the simulator resolved it, base chain merged), autopilot.toml, run.json,
+metrics.json, plot.png.
 Over CAN the two processes run under tools/with-vcan: directly on vcan where the kernel has CAN,
 in User-Mode Linux where it has not (the line saying which is printed). --bus memory runs both in
 one process on an in-memory bus instead (no CAN, no candump: for fast batch runs).
@@ -35,44 +37,27 @@ def say(msg: str) -> None:
     print(f"sil: {msg}", file=sys.stderr, flush=True)
 
 
-def scenario_info(path: str) -> dict:
-    """The few things tools/sil needs from a scenario; full validation is divepilot-sim --check's."""
+def precheck(path: str) -> None:
+    """Cheap checks before any build: the file is there and is TOML. The loader (divepilot-sim
+    --check, after the build) validates the rest and resolves its [scenario] base chain."""
     try:
         with open(path, "rb") as f:
-            doc = tomllib.load(f)
+            tomllib.load(f)
     except OSError as e:
         raise SilError(f"{path}: {e.strerror}")
-    except tomllib.TOMLDecodeError as e:
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
         raise SilError(f"{path}: TOML syntax error: {e}")
-    sc = doc.get("scenario", {})
-    ap = doc.get("autopilot", {})
-    if "config" not in ap:
-        raise SilError(f"{path}: [autopilot] config: missing (accepted: the autopilot TOML file the "
-                       "scenario is flown with, relative to the scenario)")
-    config = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(path)), ap["config"]))
-    limit = 0.4
-    max_depth = 100.0  # AutopilotConfig's default envelope
+
+
+def scenario_info(path: str, sim: str) -> tuple[dict, dict]:
+    """The scenario as divepilot-sim resolves it (base chain merged, defaults filled in) and the few
+    things tools/sil needs from it (scenario_info.sil_info_of)."""
+    from divepilot_tools.scenario_info import ScenarioError, resolve, sil_info_of
     try:
-        with open(config, "rb") as f:
-            cfg = tomllib.load(f)
-        limit = float(cfg.get("smc", {}).get("plane_limit_rad", 0.4))
-        max_depth = float(cfg.get("envelope", {}).get("max_depth_m", max_depth))
-    except (OSError, tomllib.TOMLDecodeError, ValueError):
-        pass  # divepilot --check reports the file properly
-    return {"name": sc.get("name", os.path.splitext(os.path.basename(path))[0]), "plane_limit_rad": limit,
-            "max_depth_limit_m": max_depth,
-            "duration_s": float(sc.get("duration_s", 60.0)), "autopilot_config": config,
-            "law": ap.get("law"), "description": first_comment(path)}
-
-
-def first_comment(path: str) -> str:
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#"):
-                return line.lstrip("# ").strip()
-            if line.strip():
-                break
-    return ""
+        doc = resolve(path, sim)
+        return doc, sil_info_of(doc, path)
+    except ScenarioError as e:
+        raise SilError(str(e))
 
 
 def list_laws(fw: str) -> list[str]:
@@ -86,7 +71,8 @@ def list_laws(fw: str) -> list[str]:
     return r.stdout.splitlines()
 
 
-def list_everything(fw: str) -> int:
+def list_everything(fw: str, sim: str) -> int:
+    from divepilot_tools.scenario_info import ScenarioError, first_comment, resolve
     print("scenarios (tools/sil FILE):")
     base = os.path.join(ROOT, "sil", "scenarios")
     for dirpath, _, files in sorted(os.walk(base)):
@@ -94,12 +80,11 @@ def list_everything(fw: str) -> int:
             if not name.endswith(".toml") or name.endswith(".autopilot.toml"):
                 continue
             p = os.path.join(dirpath, name)
-            with open(p, "rb") as f:
-                try:
-                    doc = tomllib.load(f)
-                except tomllib.TOMLDecodeError:
-                    continue
-            if "autopilot" not in doc:
+            try:
+                doc = resolve(p, sim)
+            except ScenarioError:
+                continue  # not a scenario this simulator flies (its --check says why)
+            if doc["autopilot"]["config"] is None:
                 continue  # open-loop scenarios: divepilot-sim --open-loop, not tools/sil
             print(f"  {os.path.relpath(p, ROOT):<55} {first_comment(p)}")
     print("control laws (--law NAME; from divepilot --list-laws):")
@@ -174,15 +159,16 @@ def main() -> int:
     if args.list:
         if not args.build_dir:
             ensure_built(quiet=False)
-        return list_everything(fw)
+        return list_everything(fw, sim)
     scenario = os.path.abspath(args.scenario)
-    info = scenario_info(scenario)
-    law = args.law or info["law"]
+    precheck(scenario)
     if not args.build_dir:
         ensure_built(quiet=False)
     for exe in (sim, fw):
         if not os.access(exe, os.X_OK):
             raise SilError(f"--build-dir: {exe} is missing (build the divepilot and divepilot-sim targets there)")
+    resolved, info = scenario_info(scenario, sim)
+    law = args.law or info["law"]
     if law is not None:
         names = [line.split()[0] for line in list_laws(fw) if line.strip()]
         if law not in names:
@@ -194,6 +180,10 @@ def main() -> int:
     os.makedirs(run_dir, exist_ok=True)
     shutil.copyfile(info["autopilot_config"], os.path.join(run_dir, "autopilot.toml"))
     shutil.copyfile(scenario, os.path.join(run_dir, "scenario.toml"))
+    # The file may build on a base the run directory does not hold: keep the resolved whole too.
+    with open(os.path.join(run_dir, "scenario.json"), "w") as f:
+        json.dump(resolved, f, indent=2)
+        f.write("\n")
     duration = args.duration or info["duration_s"]
     run_info = {"name": os.path.basename(run_dir), "scenario": os.path.relpath(scenario, ROOT),
                 "autopilot_config": os.path.relpath(info["autopilot_config"], ROOT),

@@ -39,9 +39,15 @@ class SilCommand(unittest.TestCase):
 
     def test_run_directory_holds_every_file(self):
         expected = ["firmware.csv", "truth.csv", "run.json", "metrics.json", "plot.png", "autopilot.toml",
-                    "scenario.toml"] + (["bus.log", "processes.json"] if BUS == "can" else [])
+                    "scenario.toml", "scenario.json"] + (["bus.log", "processes.json"] if BUS == "can" else [])
         for name in expected:
             self.assertTrue(os.path.exists(os.path.join(self.out, name)), name)
+        # The scenario as the simulator resolved it (what a file built on a base flew with).
+        with open(os.path.join(self.out, "scenario.json")) as f:
+            resolved = json.load(f)
+        self.assertEqual(resolved["scenario"]["name"], "default")
+        self.assertEqual(resolved["environment"]["waves"]["significant_height_m"], 0.5)
+        self.assertTrue(resolved["autopilot"]["config"].endswith("remus100-default.autopilot.toml"))
 
     def test_metrics_keys_and_plausible_values(self):
         with open(os.path.join(self.out, "metrics.json")) as f:

@@ -9,7 +9,7 @@ reading the TOML themselves.
   resolve(path, sim)     the whole resolved scenario (a dict of the JSON: keys in
                          sil/physics/scenario_json.hpp), ScenarioError if the loader rejects it
   expect_table(doc)      the [expect] keys the scenario sets, as written in TOML
-  sil_info(path, sim)    what tools/sil needs to fly a scenario (its scenario_info() dict)
+  sil_info(path, sim)    what tools/sil needs to fly a scenario (sil_info_of(resolve(path, sim), path))
 """
 from __future__ import annotations
 
@@ -79,11 +79,14 @@ def first_comment(path: str) -> str:
 
 
 def sil_info(path: str, sim: str | None = None) -> dict:
-    """What tools/sil needs from a scenario (the dict of tools/lib/sil_main.py's scenario_info()):
-    name, duration_s, autopilot_config (absolute), law (None: the configuration's own),
-    plane_limit_rad and max_depth_limit_m (from the autopilot configuration, defaults if it cannot
+    """What tools/sil needs from a scenario: sil_info_of() of its resolution."""
+    return sil_info_of(resolve(os.path.abspath(path), sim), path)
+
+
+def sil_info_of(doc: dict, path: str) -> dict:
+    """What tools/sil needs from a resolved scenario `doc` (of the file `path`): name, duration_s,
+    autopilot_config (absolute), law (None: the configuration's own), plane_limit_rad and max_depth_limit_m (from the autopilot configuration, defaults if it cannot
     be read: divepilot --check reports that file properly) and description."""
-    doc = resolve(os.path.abspath(path), sim)
     config = doc["autopilot"]["config"]
     if config is None:
         raise ScenarioError(f"{path}: [autopilot] config: missing (accepted: the autopilot TOML file the "
