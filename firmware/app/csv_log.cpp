@@ -3,10 +3,10 @@
 #include <array>
 #include <cinttypes>
 
-#include "autopilot/mode.hpp"
-#include "autopilot/transition.hpp"
+#include "cycle/mode.hpp"
+#include "cycle/transition.hpp"
 #include "divepilot/hal/can_port.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/fault_id.hpp"
 
 namespace divepilot::app {
 namespace {

@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "app/spsc_ring.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/fault_id.hpp"
 
 namespace divepilot::app {
 
@@ -16,7 +16,7 @@ struct CycleRecord {
   double time_s{0.0};  // slot start on the flight clock, seconds since the first slot
   std::uint32_t cycle{0};
   std::uint8_t mode{0};      // autopilot::Mode by value
-  std::uint32_t faults{0};   // safety::FaultSet (safety/fault_id.hpp)
+  std::uint32_t faults{0};   // safety::FaultSet (cycle/fault_id.hpp)
   // Safety: what changed this cycle, by value (the logging thread names them and writes the
   // human-readable lines from these; see app/event_log.hpp).
   bool degraded{false};

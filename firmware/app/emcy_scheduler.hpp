@@ -15,9 +15,9 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "autopilot/autopilot_io.hpp"
+#include "cycle/autopilot_io.hpp"
 #include "divepilot/hal/device_data.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/fault_id.hpp"
 
 namespace divepilot::app {
 

@@ -1,8 +1,8 @@
 #include "app/event_log.hpp"
 
-#include "autopilot/mode.hpp"
-#include "autopilot/transition.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/mode.hpp"
+#include "cycle/transition.hpp"
+#include "cycle/fault_id.hpp"
 
 namespace divepilot::app {
 namespace {

@@ -1,5 +1,5 @@
 #pragma once
-// AUTOPILOT_STATUS.faults: the 31 faults of safety/fault_id.hpp folded into the 12 groups of the
+// AUTOPILOT_STATUS.faults: the 31 faults of cycle/fault_id.hpp folded into the 12 groups of the
 // status frame (hal::can::StatusFaultGroup; the grouping is documented in message_set.hpp). In
 // safety terms the groups follow what the vehicle loses: its depth, its attitude, its plane, its
 // propulsion, its seabed reference, its operator, a node, the bus, its timing, its envelope, a
@@ -9,7 +9,7 @@
 #include <cstdint>
 
 #include "divepilot/hal/can/message_set.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/fault_id.hpp"
 
 namespace divepilot::app {
 

@@ -26,7 +26,7 @@
 #include "app/flight_timing.hpp"
 #include "app/health_report.hpp"
 #include "autopilot/autopilot.hpp"
-#include "autopilot/autopilot_io.hpp"
+#include "cycle/autopilot_io.hpp"
 #include "divepilot/hal/can_port.hpp"
 #include "divepilot/hal/clock.hpp"
 #include "divepilot/hal/drivers/autopilot_devices.hpp"

@@ -5,7 +5,7 @@
 // is held until a request is accepted (a change with cause request), so it never outlives the
 // operator's next successful command.
 
-#include "autopilot/autopilot_io.hpp"
+#include "cycle/autopilot_io.hpp"
 #include "divepilot/hal/device_data.hpp"
 
 namespace divepilot::app {

@@ -32,7 +32,7 @@ constexpr bool node_order_matches() noexcept {
 static_assert(node_order_matches(), "NodeMonitor::kWatched must follow autopilot::NodeSlot");
 
 autopilot::ModeRequest request_of(hal::ModeRequestCode m) noexcept {
-  // Same numbering on the bus and in the core (autopilot/mode.hpp); the codec range-checks 0..8.
+  // Same numbering on the bus and in the core (cycle/mode.hpp); the codec range-checks 0..8.
   return static_cast<autopilot::ModeRequest>(static_cast<std::uint8_t>(m));
 }
 

@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-#include "autopilot/autopilot_io.hpp"
+#include "cycle/autopilot_io.hpp"
 #include "divepilot/hal/can_port.hpp"
 #include "divepilot/hal/drivers/autopilot_devices.hpp"
 #include "divepilot/hal/time.hpp"

@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-#include "autopilot/autopilot_io.hpp"
+#include "cycle/autopilot_io.hpp"
 #include "divepilot/hal/device_data.hpp"
 
 namespace divepilot::app {

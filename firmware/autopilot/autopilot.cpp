@@ -5,7 +5,7 @@
 
 #include "control/smc/sliding_mode_design.hpp"
 #include "core/saturation.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/fault_id.hpp"
 
 namespace divepilot::autopilot {
 namespace {

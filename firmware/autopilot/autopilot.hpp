@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "autopilot/autopilot_config.hpp"
-#include "autopilot/autopilot_io.hpp"
+#include "cycle/autopilot_io.hpp"
 #include "autopilot/control_law.hpp"
 #include "autopilot/mode_manager.hpp"
 #include "autopilot/observer_bank.hpp"

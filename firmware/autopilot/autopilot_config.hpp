@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "autopilot/law_table.hpp"
-#include "autopilot/mode.hpp"
+#include "cycle/mode.hpp"
 #include "control/actuator_model/stern_plane_servo.hpp"
 #include "control/actuator_model/thruster_shaft.hpp"
 #include "control/adaptive_smc/adaptive_sliding_mode.hpp"

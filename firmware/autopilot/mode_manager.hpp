@@ -31,11 +31,11 @@
 
 #include <cstdint>
 
-#include "autopilot/mode.hpp"
-#include "autopilot/transition.hpp"
+#include "cycle/mode.hpp"
+#include "cycle/transition.hpp"
 #include "guidance/mission.hpp"
 #include "safety/failsafe_policy.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/fault_id.hpp"
 
 namespace divepilot::autopilot {
 

@@ -28,9 +28,9 @@
 #include <array>
 #include <cstdint>
 
-#include "autopilot/mode.hpp"
-#include "autopilot/transition.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/mode.hpp"
+#include "cycle/transition.hpp"
+#include "cycle/fault_id.hpp"
 
 namespace divepilot::safety {
 

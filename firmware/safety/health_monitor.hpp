@@ -14,8 +14,8 @@
 #include <cstdint>
 #include <initializer_list>
 
-#include "autopilot/autopilot_io.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/autopilot_io.hpp"
+#include "cycle/fault_id.hpp"
 #include "safety/fault_latch.hpp"
 #include "safety/jump_gate.hpp"
 #include "safety/signal_monitor.hpp"

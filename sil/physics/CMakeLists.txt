@@ -23,7 +23,7 @@ add_library(divepilot_sim_physics STATIC
   waves.cpp
 )
 target_include_directories(divepilot_sim_physics PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
-# The [expect] table names faults by the firmware's catalogue (header-only: safety/fault_id.hpp).
+# The [expect] table names faults by the firmware's catalogue (header-only: cycle/fault_id.hpp).
 target_include_directories(divepilot_sim_physics PRIVATE "${PROJECT_SOURCE_DIR}/firmware")
 target_link_libraries(divepilot_sim_physics PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus)
 # The scenario's [autopilot] law is checked against the firmware's law table.

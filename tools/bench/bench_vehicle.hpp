@@ -34,7 +34,7 @@
 #include "app/flight_timing.hpp"
 #include "autopilot/autopilot.hpp"
 #include "autopilot/autopilot_config.hpp"
-#include "autopilot/autopilot_io.hpp"
+#include "cycle/autopilot_io.hpp"
 #include "control/actuator_model/stern_plane_servo.hpp"
 #include "control/actuator_model/thruster_shaft.hpp"
 #include "control/observer/luenberger_observer.hpp"

@@ -15,7 +15,7 @@
 
 #include "model/arx_model.hpp"
 #include "safety/failsafe_policy.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/fault_id.hpp"
 
 namespace divepilot::app::config {
 

@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "app/csv_log.hpp"
-#include "safety/fault_id.hpp"
-#include "autopilot/mode.hpp"
-#include "autopilot/transition.hpp"
+#include "cycle/fault_id.hpp"
+#include "cycle/mode.hpp"
+#include "cycle/transition.hpp"
 
 #include <CppUTest/TestHarness.h>
 

@@ -20,7 +20,7 @@
 
 #include "app/spsc_ring.hpp"
 #include "flight_rig.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/fault_id.hpp"
 
 #include "allocation_scope.hpp"
 

@@ -8,7 +8,7 @@
 
 #include "app/fault_summary.hpp"
 #include "app/flight_loop.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/fault_id.hpp"
 #include "divepilot/hal/can/error_frame.hpp"
 #include "flight_rig.hpp"
 

@@ -11,7 +11,7 @@
 #include <chrono>
 #include <memory>
 
-#include "autopilot/mode.hpp"
+#include "cycle/mode.hpp"
 #include "divepilot/hal/autopilot_mode.hpp"
 #include "app/cycle_record.hpp"
 #include "app/flight_cycle.hpp"

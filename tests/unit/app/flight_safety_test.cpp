@@ -11,7 +11,7 @@
 #include "app/event_log.hpp"
 #include "divepilot/hal/can/message_set.hpp"
 #include "flight_rig.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/fault_id.hpp"
 
 #include <CppUTest/TestHarness.h>
 

@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "app/output_frames.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/fault_id.hpp"
 
 #include <CppUTest/TestHarness.h>
 

@@ -8,7 +8,7 @@
 #include "app/event_log.hpp"
 #include "app/fault_summary.hpp"
 #include "app/health_report.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/fault_id.hpp"
 
 #include <CppUTest/TestHarness.h>
 

@@ -3,7 +3,7 @@
 
 #include "autopilot/autopilot.hpp"
 #include "autopilot_bench.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/fault_id.hpp"
 
 #include <CppUTest/TestHarness.h>
 

@@ -8,7 +8,7 @@
 #include <array>
 #include <cmath>
 
-#include "autopilot/autopilot_io.hpp"
+#include "cycle/autopilot_io.hpp"
 #include "safety/health_monitor.hpp"
 
 namespace divepilot::safety::test {

@@ -101,7 +101,7 @@ struct AutopilotHealth {
 // EMCY_AUTOPILOT: one raised fault (or the error reset, error_code 0).
 struct AutopilotEmergency {
   Nanoseconds stamp{0};
-  std::uint16_t error_code{0};     // CiA 301 code of the fault (safety/fault_id.hpp); 0 error reset
+  std::uint16_t error_code{0};     // CiA 301 code of the fault (cycle/fault_id.hpp); 0 error reset
   std::uint8_t error_register{0};  // CiA 301 0x1001 of the faults active when sent
   std::uint8_t fault_id{0xFF};     // 0xFF with the error reset
   std::uint8_t times_raised{0};    // saturating at 255

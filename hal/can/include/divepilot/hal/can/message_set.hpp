@@ -52,7 +52,7 @@ inline constexpr MessageDefinition kSync{
 
 // ---- autopilot -------------------------------------------------------------------------------
 // AUTOPILOT_STATUS.faults is a SUMMARY: one bit per group of the 31 faults of
-// firmware/safety/fault_id.hpp (a bit is set while any fault of its group is active), so a
+// firmware/cycle/fault_id.hpp (a bit is set while any fault of its group is active), so a
 // listener that reads only the status frame still knows which part of the vehicle is in trouble;
 // AUTOPILOT_HEALTH carries every fault. The app maps fault -> group (firmware/app/fault_summary.hpp).
 //   bit 0 depth       depth_stale, depth_frame_errors, depth_out_of_range, depth_jump, depth_stuck
@@ -94,7 +94,7 @@ inline constexpr MessageDefinition kAutopilotStatus{
 // AUTOPILOT_HEALTH (TPDO2 of the autopilot), every cycle after AUTOPILOT_STATUS: the whole fault
 // set and the latest transition and rejection, so a monitor that missed the one cycle in which
 // they happened still reads why. 64 bits, all used:
-//   0..31   faults            FaultSet: bit n = FaultId n (firmware/safety/fault_id.hpp)
+//   0..31   faults            FaultSet: bit n = FaultId n (firmware/cycle/fault_id.hpp)
 //   32      degraded          running on a reduced configuration
 //   33..36  cause             TransitionCause of the LAST mode change (sticky)
 //   37..40  rejected          RejectReason of the last refused request (sticky until a request is accepted)
@@ -104,7 +104,7 @@ inline constexpr MessageDefinition kAutopilotStatus{
 //   60..63  previous_mode     the mode before the last change
 inline constexpr std::uint8_t kNoCauseFault = 127;
 inline constexpr std::array<SignalDefinition, 8> kAutopilotHealthSignals{{
-    {"faults", 0, 32, false, 1, 0, 0, 4294967295.0, "", SignalRole::kData, "Active faults, bit n = FaultId n (firmware/safety/fault_id.hpp)"},
+    {"faults", 0, 32, false, 1, 0, 0, 4294967295.0, "", SignalRole::kData, "Active faults, bit n = FaultId n (firmware/cycle/fault_id.hpp)"},
     {"degraded", 32, 1, false, 1, 0, 0, 1, "", SignalRole::kData, "Running on a reduced configuration"},
     {"cause", 33, 4, false, 1, 0, 0, 15, "", SignalRole::kData, "Cause of the last mode change (TransitionCause)"},
     {"rejected", 37, 4, false, 1, 0, 0, 15, "", SignalRole::kData, "Reason the last mode request was refused (RejectReason)"},
@@ -244,7 +244,7 @@ inline constexpr std::array<SignalDefinition, 3> kEmcySignals{{
     {"error_register", 16, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "CiA 301 object 0x1001"},
     {"vendor_data", 24, 40, false, 1, 0, 0, 1099511627775.0, "", SignalRole::kData, "Device specific"},
 }};
-// The autopilot's own EMCY: one per raised fault, the CiA 301 code of firmware/safety/fault_id.hpp,
+// The autopilot's own EMCY: one per raised fault, the CiA 301 code of firmware/cycle/fault_id.hpp,
 // and the vendor bytes split into the fault id (byte 3) and how often it was raised (byte 4,
 // saturating at 255); an error reset (code 0) when the last fault cleared. Bytes 5..7 are 0.
 inline constexpr std::uint8_t kErrorRegisterGeneric = 0x01;        // CiA 301 0x1001 bit 0: any error
@@ -254,7 +254,7 @@ inline constexpr std::array<SignalDefinition, 4> kAutopilotEmcySignals{{
     {"error_code", 0, 16, false, 1, 0, 0, 65535, "", SignalRole::kData, "CiA 301 emergency error code (0 = reset)"},
     {"error_register", 16, 8, false, 1, 0, 0, 255, "", SignalRole::kData,
      "CiA 301 object 0x1001 of the active faults: bit0 generic, bit4 communication, bit7 manufacturer (envelope)"},
-    {"fault_id", 24, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "FaultId (firmware/safety/fault_id.hpp); 255 with the error reset"},
+    {"fault_id", 24, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "FaultId (firmware/cycle/fault_id.hpp); 255 with the error reset"},
     {"times_raised", 32, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "How often this fault was raised so far (saturates at 255)"},
 }};
 

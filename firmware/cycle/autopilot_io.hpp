@@ -8,9 +8,9 @@
 #include <array>
 #include <cstdint>
 
-#include "autopilot/mode.hpp"
-#include "autopilot/transition.hpp"
-#include "safety/fault_id.hpp"
+#include "cycle/mode.hpp"
+#include "cycle/transition.hpp"
+#include "cycle/fault_id.hpp"
 
 namespace divepilot::autopilot {
 
@@ -108,7 +108,7 @@ struct Outputs {
   // Status (AUTOPILOT_STATUS frame) and log.
   Mode mode{Mode::boot};
   bool degraded{false};           // running on a reduced configuration (see mode.hpp)
-  safety::FaultSet faults{0};     // active faults (safety/fault_id.hpp)
+  safety::FaultSet faults{0};     // active faults (cycle/fault_id.hpp)
   safety::FaultSet faults_raised{0};   // raised this cycle: one EMCY each and a log line
   safety::FaultSet faults_cleared{0};  // cleared this cycle: a log line
   // Mode change this cycle (previous_mode != mode) and why; cause_fault names the fault when
