@@ -30,7 +30,7 @@ double saturate(std::string_view signal, double value, std::uint32_t& counter) n
 
 DeviceReadings::DeviceReadings(const Scenario& scenario)
     : depth_(scenario.sensors.depth),
-      servo_rate_limit_rad_s_(scenario.servo.rate_limit_rad_s),
+      servo_rate_limit_rad_s_(scenario.servo.rate_limit_rad_per_s),
       rpm_max_(scenario.thruster.rpm_max),
       echo_max_range_m_{scenario.sensors.echo[0].max_range_m, scenario.sensors.echo[1].max_range_m},
       previous_plane_rad_(scenario.initial_plane_rad) {}

@@ -39,7 +39,7 @@ struct MissionSetpoint {
 // itself ignores it; the loader only validates it, so a misspelt fault name fails at load time.
 struct ScenarioExpect {
   bool present = false;                       // the scenario has an [expect] table
-  std::vector<std::string> faults;            // FaultId names (firmware/safety/fault_id.hpp) that must be raised
+  std::vector<std::string> faults;            // FaultId names (firmware/cycle/fault_id.hpp) that must be raised
   std::optional<bool> no_faults;              // true: no fault at all may be raised
   std::optional<std::string> mode;            // DEPTH, PITCH, ALTITUDE (stays), SURFACE, ABORT (reached)
   std::optional<bool> degraded;               // the degraded flag must come up (true) / must not (false)
@@ -61,8 +61,8 @@ struct Scenario {
   Perturbation perturbation;
   VehicleDescription vehicle;          // the perturbed truth the simulator flies
 
-  SternPlaneServoConfig servo;
-  ThrusterConfig thruster;
+  control::SternPlaneServoParams servo;
+  control::ThrusterShaftParams thruster;
 
   StateVector initial_state = StateVector::Zero();
   double initial_plane_rad = 0.0;

@@ -10,7 +10,7 @@
 #include "physics/scenario_document.hpp"
 #include "physics/toml_reader.hpp"
 // The fault catalogue only (header-only, no firmware library): [expect] faults are its names.
-#include "safety/fault_id.hpp"
+#include "cycle/fault_id.hpp"
 
 namespace divepilot::sil {
 namespace {
@@ -278,17 +278,26 @@ Scenario load_scenario(const std::string& path, std::optional<std::uint64_t> see
   }
   read_vehicle(root, s);
   if (auto a = root.optional_table("actuators")) {
+    // The keys, units, ranges and defaults of the autopilot configuration's [actuators]: both
+    // sides step the same model (control/actuator_model/).
     if (auto p = a->optional_table("stern_plane")) {
-      s.servo.time_constant_s = p->number_or("time_constant_s", s.servo.time_constant_s, 0.0, 10.0);
-      s.servo.gain = p->number_or("gain", 1.0, 0.0, 10.0);
-      s.servo.rate_limit_rad_s = p->number_or("rate_limit_deg_s", 60.0, 0.1, 1000.0) * kDeg;
-      s.servo.limit_rad = p->number_or("limit_deg", 15.0, 0.1, 60.0) * kDeg;
+      auto& v = s.servo;
+      v.limit_rad = p->number_or("limit_rad", v.limit_rad, 0.0, 1.6);
+      v.rate_limit_rad_per_s = p->number_or("rate_limit_rad_per_s", v.rate_limit_rad_per_s, 0.0, 100.0);
+      v.time_constant_s = p->number_or("time_constant_s", v.time_constant_s, 0.0, 10.0);
+      v.gain = p->number_or("gain", v.gain, 0.0, 10.0);
+      v.deadband_rad = p->number_or("deadband_rad", v.deadband_rad, 0.0, 0.2);
       p->finish();
     }
     if (auto p = a->optional_table("thruster")) {
-      s.thruster.time_constant_s = p->number_or("time_constant_s", s.thruster.time_constant_s, 0.0, 100.0);
-      s.thruster.gain = p->number_or("gain", 1.0, 0.0, 10.0);
-      s.thruster.rpm_max = p->number_or("rpm_max", s.thruster.rpm_max, 1.0, 1e5);
+      auto& v = s.thruster;
+      v.time_constant_s = p->number_or("time_constant_s", v.time_constant_s, 0.0, 60.0);
+      v.gain = p->number_or("gain", v.gain, 0.0, 10.0);
+      v.rpm_min = p->number_or("rpm_min", v.rpm_min, -1e5, 1e5);
+      v.rpm_max = p->number_or("rpm_max", v.rpm_max, -1e5, 1e5);
+      if (!(v.rpm_max > v.rpm_min)) {
+        p->fail("rpm_max", "= " + std::to_string(v.rpm_max) + " is not above rpm_min = " + std::to_string(v.rpm_min));
+      }
       p->finish();
     }
     a->finish();
@@ -308,7 +317,7 @@ Scenario load_scenario(const std::string& path, std::optional<std::uint64_t> see
     s.initial_state[z] = t.number("z_m", -1.0, 11000.0);
     s.initial_state[theta] = t.number_or("theta_rad", 0.0, -1.5, 1.5);
     s.initial_plane_rad = t.number_or("plane_rad", 0.0, -s.servo.limit_rad, s.servo.limit_rad);
-    s.initial_rpm = t.number_or("rpm", 0.0, -s.thruster.rpm_max, s.thruster.rpm_max);
+    s.initial_rpm = t.number_or("rpm", 0.0, s.thruster.rpm_min, s.thruster.rpm_max);
     t.finish();
   }
   double water_density = 0, atmosphere = 0;

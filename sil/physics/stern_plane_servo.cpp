@@ -1,21 +1,19 @@
 #include "physics/stern_plane_servo.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace divepilot::sil {
 
-SternPlaneServo::SternPlaneServo(const SternPlaneServoConfig& c, double initial_rad) noexcept
-    : c_(c), angle_(std::clamp(initial_rad, -c.limit_rad, c.limit_rad)) {}
+SternPlaneServo::SternPlaneServo(const control::SternPlaneServoParams& p, double initial_rad) noexcept
+    : p_(p), angle_(std::clamp(initial_rad, -p.limit_rad, p.limit_rad)) {}
 
 void SternPlaneServo::step(double command_rad, double h) noexcept {
   if (jammed_) return;
-  const double target = std::isfinite(command_rad) ? c_.gain * command_rad : angle_;
-  double next = target;
-  if (c_.time_constant_s > 0.0) next = target + (angle_ - target) * std::exp(-h / c_.time_constant_s);
-  const double max_change = rate_limit_rad_s() * h;
-  next = std::clamp(next, angle_ - max_change, angle_ + max_change);
-  angle_ = std::clamp(next, -c_.limit_rad, c_.limit_rad);
+  if (h != h_) {
+    h_ = h;
+    lag_ = control::servo_lag_fraction(p_.time_constant_s, h);
+  }
+  angle_ = control::servo_step(p_, lag_, rate_limit_rad_s(), angle_, command_rad, h).angle_rad;
 }
 
 }  // namespace divepilot::sil

@@ -57,9 +57,9 @@ TEST(ActuatorFaults, ASlowServoMovesAtTheRateDividedByTheFactor) {
   Simulation sim(s);
   const double p0 = sim.plane_rad();
   sim.step(Commands{0.2, 1500.0});
-  DOUBLES_EQUAL(s.servo.rate_limit_rad_s / 20.0, sim.servo().rate_limit_rad_s(), 1e-15);
+  DOUBLES_EQUAL(s.servo.rate_limit_rad_per_s / 20.0, sim.servo().rate_limit_rad_s(), 1e-15);
   DOUBLES_EQUAL(60.0 * 3.141592653589793 / 180.0 / 20.0 * 0.02, sim.plane_rad() - p0, 1e-6);
-  DOUBLES_EQUAL(s.servo.rate_limit_rad_s / 20.0 * 0.02, sim.plane_rad() - p0, 1e-12);
+  DOUBLES_EQUAL(s.servo.rate_limit_rad_per_s / 20.0 * 0.02, sim.plane_rad() - p0, 1e-12);
 }
 
 // No torque from t = 2 s: N(t) = N(2 s) e^-(t - 2)/T with T = 1 s, to 1e-9 rpm, whatever the command.

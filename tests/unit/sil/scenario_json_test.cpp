@@ -203,7 +203,7 @@ TEST(ScenarioJson, AKnownScenarioGivesItsValues) {
   CHECK(nominal["file"].text.find("vehicles/cristi1990-nominal-linear.toml") != std::string::npos);
   DOUBLES_EQUAL(6.0 * 0.3048, nominal["linear"]["speed_m_s"].num(), 1e-12);  // Cristi1990's U0 = 6 ft/s
   LONGS_EQUAL(4, nominal["linear"]["A"].items.size());
-  // limit_deg = 22.92 -> rad, printed so it reads back to the loader's double exactly.
+  // limit_rad = 22.92 deg as written to 17 digits, printed so it reads back to the same double.
   CHECK(same_bits(22.92 * std::numbers::pi / 180.0, j["actuators"]["stern_plane"]["limit_rad"].num()));
   STRCMP_EQUAL("0", j["actuators"]["stern_plane"]["time_constant_s"].text.c_str());
   STRCMP_EQUAL("0", j["initial"]["z_m"].text.c_str());

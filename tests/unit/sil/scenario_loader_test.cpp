@@ -67,12 +67,12 @@ TEST(ScenarioLoader, MinimalScenarioTakesDefaults) {
 }
 
 TEST(ScenarioLoader, OutOfRangeNamesFileLineKeyValueAndRange) {
-  const std::string path = write_scenario("range.toml", kMinimal + "[actuators.stern_plane]\nlimit_deg = 75.0\n");
+  const std::string path = write_scenario("range.toml", kMinimal + "[actuators.stern_plane]\nlimit_rad = 2.0\n");
   const std::string e = error_of(path);
   CHECK_TEXT(contains(e, path + ":10:"), e.c_str());
-  CHECK_TEXT(contains(e, "'actuators.stern_plane.limit_deg'"), e.c_str());
-  CHECK_TEXT(contains(e, "= 75"), e.c_str());
-  CHECK_TEXT(contains(e, "[0.1, 60]"), e.c_str());
+  CHECK_TEXT(contains(e, "'actuators.stern_plane.limit_rad'"), e.c_str());
+  CHECK_TEXT(contains(e, "= 2"), e.c_str());
+  CHECK_TEXT(contains(e, "[0, 1.6]"), e.c_str());
 }
 
 TEST(ScenarioLoader, UnknownKeyIsNamed) {
