@@ -8,9 +8,9 @@
 
 namespace divepilot::app {
 
-CoreConfigResult load_core_config(const std::string& path, autopilot::AutopilotConfig& out) {
-  const config::LoadResult r = config::load_autopilot_config(path, out);
-  return {r.ok, r.message};
+CoreConfigResult load_core_config(const std::string& path, autopilot::AutopilotConfig& out, const std::string& law) {
+  config::LoadResult r = config::load_autopilot_config(path, out, law);
+  return {r.ok, std::move(r.message), std::move(r.resolved_json)};
 }
 
 CoreConfigResult override_law(const std::string& name, autopilot::AutopilotConfig& out) {
@@ -19,7 +19,7 @@ CoreConfigResult override_law(const std::string& name, autopilot::AutopilotConfi
     out.law = e->id;
     return {};
   }
-  return {false, "--law: value \"" + name + "\" (accepted: " + law_names() + ")"};
+  return {false, "--law: value \"" + name + "\" (accepted: " + law_names() + ")", {}};
 }
 
 std::string law_names() {

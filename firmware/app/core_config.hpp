@@ -12,9 +12,12 @@ namespace divepilot::app {
 struct CoreConfigResult {
   bool ok{true};
   std::string message;  // "FILE:LINE: KEY = VALUE: allowed RANGE" on failure
+  std::string resolved_json;  // on success: every key as read or defaulted (--check --json)
 };
 
-[[nodiscard]] CoreConfigResult load_core_config(const std::string& path, autopilot::AutopilotConfig& out);
+/// A non-empty `law` (--law) replaces the file's autopilot.law.
+[[nodiscard]] CoreConfigResult load_core_config(const std::string& path, autopilot::AutopilotConfig& out,
+                                                const std::string& law = {});
 
 /// The law named on a command line (--law) in place of the file's autopilot.law: a name of the
 /// law table (autopilot/law_table.hpp); an empty name changes nothing.

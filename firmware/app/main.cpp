@@ -59,6 +59,7 @@ struct Options {
   bool quiet{false};
   std::string law;
   bool check{false};
+  bool json{false};
 };
 
 int fail(int code, const std::string& message) {
@@ -68,8 +69,8 @@ int fail(int code, const std::string& message) {
 
 int fly(const Options& opt) {
   autopilot::AutopilotConfig core;
-  if (const auto r = app::load_core_config(opt.config, core); !r.ok) return fail(kExitUsage, r.message);
-  if (const auto r = app::override_law(opt.law, core); !r.ok) return fail(kExitUsage, r.message);
+  const app::CoreConfigResult loaded = app::load_core_config(opt.config, core, opt.law);
+  if (!loaded.ok) return fail(kExitUsage, loaded.message);
   app::AppSettings settings;
   if (const auto r = app::load_app_settings(opt.config, core.cycle_period_s, settings); !r.ok) {
     return fail(kExitUsage, r.message);
@@ -82,8 +83,12 @@ int fly(const Options& opt) {
     return fail(kExitUsage, opt.config + ": the control law cannot be designed from this configuration: " + st.message);
   }
   if (opt.check) {
-    std::printf("divepilot: %s: configuration valid, law %s designed\n", opt.config.c_str(),
-                autopilot::to_string(core.law));
+    if (opt.json) {
+      std::fputs(loaded.resolved_json.c_str(), stdout);
+    } else {
+      std::printf("divepilot: %s: configuration valid, law %s designed\n", opt.config.c_str(),
+                  autopilot::to_string(core.law));
+    }
     return kExitOk;
   }
 
@@ -213,6 +218,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(app::law_name_list()))
       ->type_name("NAME");
   cli.add_flag("--check", opt.check, "Load the configuration and design the law, then exit (0 valid, 2 not)");
+  cli.add_flag("--json", opt.json,
+               "With --check: print the configuration as loaded instead, as JSON (every key the loader reads, "
+               "with the file's value or the default; --law applied)")
+      ->needs("--check");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

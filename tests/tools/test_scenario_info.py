@@ -3,7 +3,8 @@
 values, a file built on a base gets the base's keys (its paths relative to the base), and the
 loader's refusals come through as one-line ScenarioErrors.
 
-divepilot-sim is this build's (CTest sets DIVEPILOT_SIM), else build/dev's."""
+divepilot-sim and divepilot are this build's (CTest sets DIVEPILOT_SIM, DIVEPILOT_FW), else
+build/dev's."""
 import os
 import sys
 import tempfile
@@ -12,9 +13,11 @@ import unittest
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "tools", "lib"))
 
-from divepilot_tools.scenario_info import ScenarioError, expect_table, resolve, sil_info, sim_path  # noqa: E402
+from divepilot_tools.scenario_info import (ScenarioError, config_json, expect_table, resolve, sil_info,  # noqa: E402
+                                           sim_path)
 
 SIM = os.environ.get("DIVEPILOT_SIM", sim_path(os.path.join(ROOT, "build", "dev")))
+FW = os.environ.get("DIVEPILOT_FW", os.path.join(ROOT, "build", "dev", "firmware", "app", "divepilot"))
 SCENARIOS = os.path.join(ROOT, "sil", "scenarios")
 VEHICLE = os.path.join(ROOT, "sil", "vehicles", "remus100.toml")
 
@@ -28,6 +31,7 @@ def write(d, name, text):
 
 
 @unittest.skipUnless(os.access(SIM, os.X_OK) or "DIVEPILOT_SIM" in os.environ, f"no divepilot-sim at {SIM}")
+@unittest.skipUnless(os.access(FW, os.X_OK) or "DIVEPILOT_FW" in os.environ, f"no divepilot at {FW}")
 class ScenarioInfo(unittest.TestCase):
     def test_a_fault_scenario_resolves_with_its_fault_and_expect(self):
         doc = resolve(os.path.join(SCENARIOS, "faults", "depth-bad-crc.toml"), SIM)
@@ -41,18 +45,18 @@ class ScenarioInfo(unittest.TestCase):
         self.assertEqual(expect_table(resolve(os.path.join(SCENARIOS, "default.toml"), SIM)), {})
 
     def test_sil_info_of_shipped_scenarios(self):
-        info = sil_info(os.path.join(SCENARIOS, "faults", "depth-dropout.toml"), SIM)
+        info = sil_info(os.path.join(SCENARIOS, "faults", "depth-dropout.toml"), SIM, FW)
         self.assertEqual(info["name"], "fault-depth-dropout")
         self.assertEqual(info["duration_s"], 150.0)
         self.assertEqual(info["autopilot_config"], os.path.join(SCENARIOS, "remus100-default.autopilot.toml"))
         self.assertEqual(info["law"], "self_tuning_smc")
         self.assertEqual(info["max_depth_limit_m"], 100.0)
         self.assertTrue(info["description"].startswith("Fault class: depth sensor lost"), info["description"])
-        b025 = sil_info(os.path.join(SCENARIOS, "cristi1990-dive-100ft-b025.toml"), SIM)
+        b025 = sil_info(os.path.join(SCENARIOS, "cristi1990-dive-100ft-b025.toml"), SIM, FW)
         self.assertEqual((b025["name"], b025["duration_s"], b025["law"]), ("cristi1990-dive-100ft-b025", 300.0, None))
         self.assertEqual(b025["autopilot_config"], os.path.join(SCENARIOS, "cristi1990-fig4.autopilot.toml"))
         # No [autopilot] law: None (the configuration's own), as tools/sil expects.
-        self.assertIsNone(sil_info(os.path.join(SCENARIOS, "yang2016-step-10-15m.toml"), SIM)["law"])
+        self.assertIsNone(sil_info(os.path.join(SCENARIOS, "yang2016-step-10-15m.toml"), SIM, FW)["law"])
 
     def test_keys_a_derived_file_does_not_hold_come_from_its_base(self):
         d = tempfile.mkdtemp()
@@ -62,11 +66,23 @@ class ScenarioInfo(unittest.TestCase):
                                      '[autopilot]\nconfig = "ap.autopilot.toml"\nlaw = "smc"\n')
         derived = write(d, "derived.toml", '# A file with a base and nothing else.\n'
                                            '[scenario]\nbase = "common/base.toml"\nname = "derived"\n')
-        info = sil_info(derived, SIM)
+        info = sil_info(derived, SIM, FW)
         self.assertEqual(info, {"name": "derived", "plane_limit_rad": 0.3, "max_depth_limit_m": 50.0,
                                 "duration_s": 75.0, "autopilot_config": os.path.join(d, "common", "ap.autopilot.toml"),
                                 "law": "smc", "description": "A file with a base and nothing else."})
         self.assertEqual(resolve(derived, SIM)["bases"], [os.path.join(d, "common", "base.toml")])
+
+    def test_the_configuration_comes_from_the_flight_binary_with_its_defaults(self):
+        d = tempfile.mkdtemp()
+        cfg = write(d, "ap.autopilot.toml", "[smc]\nplane_limit_rad = 0.3\n")
+        j = config_json(FW, cfg)
+        self.assertEqual(j["smc"]["plane_limit_rad"], 0.3)           # the file's
+        self.assertEqual(j["envelope"]["max_depth_m"], 100.0)        # AutopilotConfig's default
+        self.assertEqual(j["autopilot"]["law"], "smc")
+        self.assertEqual(j["smc"]["poles_per_s"], [0.0, -0.25, -0.27])  # Cristi1990's
+        self.assertEqual(config_json(FW, cfg, "pid_cascade")["autopilot"]["law"], "pid_cascade")
+        with self.assertRaisesRegex(ScenarioError, r"^[^\n]*bad\.autopilot\.toml:2: smc\.plane_limit_rad: value 9 out of range"):
+            config_json(FW, write(d, "bad.autopilot.toml", "[smc]\nplane_limit_rad = 9.0\n"))
 
     def test_refusals_are_one_line_errors(self):
         d = tempfile.mkdtemp()
@@ -75,7 +91,7 @@ class ScenarioInfo(unittest.TestCase):
         no_ap = write(d, "no_ap.toml", f'[scenario]\nname = "n"\nduration_s = 1.0\nseed = 1\n'
                                        f'[vehicle]\nfile = "{VEHICLE}"\n[initial]\nz_m = 3.0\n')
         with self.assertRaisesRegex(ScenarioError, r"no_ap\.toml: \[autopilot\] config: missing"):
-            sil_info(no_ap, SIM)
+            sil_info(no_ap, SIM, FW)
         with self.assertRaisesRegex(ScenarioError, "no divepilot-sim there"):
             resolve(no_ap, os.path.join(d, "missing", "divepilot-sim"))
 

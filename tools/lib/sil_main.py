@@ -49,13 +49,13 @@ def precheck(path: str) -> None:
         raise SilError(f"{path}: TOML syntax error: {e}")
 
 
-def scenario_info(path: str, sim: str) -> tuple[dict, dict]:
+def scenario_info(path: str, sim: str, fw: str) -> tuple[dict, dict]:
     """The scenario as divepilot-sim resolves it (base chain merged, defaults filled in) and the few
     things tools/sil needs from it (scenario_info.sil_info_of)."""
     from divepilot_tools.scenario_info import ScenarioError, resolve, sil_info_of
     try:
         doc = resolve(path, sim)
-        return doc, sil_info_of(doc, path)
+        return doc, sil_info_of(doc, path, fw)
     except ScenarioError as e:
         raise SilError(str(e))
 
@@ -167,7 +167,7 @@ def main() -> int:
     for exe in (sim, fw):
         if not os.access(exe, os.X_OK):
             raise SilError(f"--build-dir: {exe} is missing (build the divepilot and divepilot-sim targets there)")
-    resolved, info = scenario_info(scenario, sim)
+    resolved, info = scenario_info(scenario, sim, fw)
     law = args.law or info["law"]
     if law is not None:
         names = [line.split()[0] for line in list_laws(fw) if line.strip()]

@@ -26,6 +26,33 @@ struct Reader {
   std::string source;
   std::string error;
   std::set<std::string, std::less<>> known{};  // every key this loader reads
+  // Every key read, with the file's value or the default: what `divepilot --check --json` prints
+  // (the tools take limits and laws from it instead of re-reading the TOML with copied defaults).
+  toml::table resolved{};
+
+  // Records `v` at a dotted path ("a.b.c", "mission.leg[2].depth_m").
+  template <class V>
+  void put(std::string_view key, V v) {
+    toml::table* t = &resolved;
+    for (;;) {
+      const std::size_t dot = key.find('.');
+      std::string_view seg = key.substr(0, dot);
+      const std::size_t bracket = seg.find('[');
+      if (dot == std::string_view::npos) {
+        if (bracket == std::string_view::npos) t->insert_or_assign(seg, std::move(v));
+        return;
+      }
+      if (bracket == std::string_view::npos) {
+        t = t->emplace<toml::table>(seg).first->second.as_table();
+      } else {
+        const std::size_t index = static_cast<std::size_t>(std::stoul(std::string(seg.substr(bracket + 1))));
+        toml::array* a = t->emplace<toml::array>(seg.substr(0, bracket)).first->second.as_array();
+        while (a->size() <= index) a->push_back(toml::table{});
+        t = a->get(index)->as_table();
+      }
+      key.remove_prefix(dot + 1);
+    }
+  }
 
   // Looks a key up and records it as known (so that unknown_keys() can name the rest).
   [[nodiscard]] toml::node_view<const toml::node> at(std::string_view key) {
@@ -37,14 +64,19 @@ struct Reader {
   template <class Enum, std::size_t N>
   void choice(std::string_view key, Enum& value, const std::array<std::pair<const char*, Enum>, N>& names) {
     const auto node = at(key);
-    if (!node) return;
+    const auto record = [&] {
+      for (const auto& [name, e] : names) {
+        if (e == value) put(key, std::string(name));
+      }
+    };
+    if (!node) return record();
     std::string accepted;
     for (const auto& [name, e] : names) accepted += (accepted.empty() ? "\"" : ", \"") + std::string(name) + "\"";
     const auto v = node.value<std::string>();
     for (const auto& [name, e] : names) {
       if (v && *v == name) {
         value = e;
-        return;
+        return record();
       }
     }
     fail(key, "value " + (v ? ("\"" + *v + "\"") : std::string("non-string")), accepted);
@@ -53,13 +85,13 @@ struct Reader {
   // The name of a law of the table (autopilot/law_table.hpp); absent keeps `value`.
   void law(std::string_view key, autopilot::Law& value) {
     const auto node = at(key);
-    if (!node) return;
+    if (!node) return put(key, std::string(autopilot::to_string(value)));
     std::string accepted;
     for (const auto& e : autopilot::kLaws) accepted += (accepted.empty() ? "\"" : ", \"") + std::string(e.name) + "\"";
     const auto v = node.value<std::string>();
     if (const autopilot::LawEntry* e = v ? autopilot::find_law(*v) : nullptr; e != nullptr) {
       value = e->id;
-      return;
+      return put(key, std::string(e->name));
     }
     fail(key, "value " + (v ? ("\"" + *v + "\"") : std::string("non-string")), accepted);
   }
@@ -93,7 +125,7 @@ struct Reader {
   // A number (integer or float) at a dotted path; absent keeps `value`.
   void number(std::string_view key, double& value, double lo, double hi, std::string_view accepted) {
     const toml::node_view<const toml::node> node = at(key);
-    if (!node) return;
+    if (!node) return put(key, value);
     const std::optional<double> v = node.value<double>();
     if (!v) {
       fail(key, "not a number", accepted);
@@ -106,13 +138,19 @@ struct Reader {
       return;
     }
     value = *v;
+    put(key, value);
   }
 
   // An array of exactly N numbers, each in [lo, hi].
   template <int N, class Vec>
   void numbers(std::string_view key, Vec& value, double lo, double hi, std::string_view accepted) {
     const toml::node_view<const toml::node> node = at(key);
-    if (!node) return;
+    const auto record = [&] {
+      toml::array a;
+      for (int i = 0; i < N; ++i) a.push_back(static_cast<double>(value(i)));
+      put(key, std::move(a));
+    };
+    if (!node) return record();
     const toml::array* arr = node.as_array();
     if (arr == nullptr || arr->size() != static_cast<std::size_t>(N)) {
       fail(key, "not an array of " + std::to_string(N) + " numbers", accepted);
@@ -128,13 +166,15 @@ struct Reader {
       v(i) = *x;
     }
     value = v;
+    record();
   }
 
   void boolean(std::string_view key, bool& value) {
     const auto node = at(key);
-    if (!node) return;
+    if (!node) return put(key, value);
     if (const auto v = node.value<bool>(); v && node.is_boolean()) {
       value = *v;
+      put(key, value);
     } else {
       fail(key, "not a boolean", "true or false");
     }
@@ -151,19 +191,31 @@ struct Reader {
 
   void integer(std::string_view key, int& value, int lo, int hi, std::string_view accepted) {
     const toml::node_view<const toml::node> node = at(key);
-    if (!node) return;
+    if (!node) return put(key, static_cast<std::int64_t>(value));
     const std::optional<std::int64_t> v = node.value<std::int64_t>();
     if (!v || *v < lo || *v > hi) {
       fail(key, v ? "value " + std::to_string(*v) + " out of range" : std::string("not an integer"), accepted);
       return;
     }
     value = static_cast<int>(*v);
+    put(key, static_cast<std::int64_t>(value));
   }
 
   // Poles: an array of 3 entries, each a number or a [re, im] pair.
   void poles(std::string_view key, core::Poles<3>& value) {
     const toml::node_view<const toml::node> node = at(key);
-    if (!node) return;
+    const auto record = [&] {
+      toml::array a;
+      for (const auto& pole : value) {
+        if (pole.imag() == 0.0) {
+          a.push_back(pole.real());
+        } else {
+          a.push_back(toml::array{pole.real(), pole.imag()});
+        }
+      }
+      put(key, std::move(a));
+    };
+    if (!node) return record();
     constexpr std::string_view accepted = "array of 3 poles in 1/s, each a number or [re, im]";
     const toml::array* arr = node.as_array();
     if (arr == nullptr || arr->size() != 3) {
@@ -189,6 +241,7 @@ struct Reader {
       }
     }
     value = p;
+    record();
   }
 };
 
@@ -410,14 +463,14 @@ void read_mission(Reader& r, AutopilotConfig& c) {
 }  // namespace
 
 LoadResult parse_autopilot_config(const std::string& toml_text, const std::string& source_name,
-                                  AutopilotConfig& out) {
+                                  AutopilotConfig& out, std::string_view law_override) {
   toml::table root;
   try {
     root = toml::parse(toml_text, source_name);
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
     os << source_name << ":" << e.source().begin.line << ": TOML syntax error: " << e.description();
-    return {false, os.str()};
+    return {false, os.str(), {}};
   }
   AutopilotConfig c = out;
   Reader r{root, source_name, {}};
@@ -439,6 +492,16 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
            std::array<std::pair<const char*, StateSource>, 2>{{{"measured", StateSource::measured},
                                                                {"observed", StateSource::observed}}});
   r.law("autopilot.law", c.law);
+  if (!law_override.empty()) {
+    const autopilot::LawEntry* e = autopilot::find_law(law_override);
+    if (e == nullptr) {
+      std::string accepted;
+      for (const auto& l : autopilot::kLaws) accepted += (accepted.empty() ? "" : ", ") + std::string(l.name);
+      return {false, "--law: value \"" + std::string(law_override) + "\" (accepted: " + accepted + ")", {}};
+    }
+    c.law = e->id;
+    r.put("autopilot.law", std::string(e->name));
+  }
   r.law("failsafe.fallback_law", c.fallback_law);
   r.poles("observer.poles_per_s", c.observer_poles);
   if (const auto m = r.at("observer.measured"); m) {
@@ -575,17 +638,19 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
     r.fail("start.mode", "value \"mission\" without [[mission.leg]]", "\"mission\" only with at least one [[mission.leg]]");
   }
   if (!r.failed()) r.unknown_keys(root, "", "app");
-  if (r.failed()) return {false, r.error};
+  if (r.failed()) return {false, r.error, {}};
   out = c;
-  return {};
+  std::ostringstream json;
+  json << toml::json_formatter{r.resolved} << "\n";
+  return {true, {}, json.str()};
 }
 
-LoadResult load_autopilot_config(const std::string& path, AutopilotConfig& out) {
+LoadResult load_autopilot_config(const std::string& path, AutopilotConfig& out, std::string_view law_override) {
   std::ifstream in(path);
-  if (!in) return {false, path + ": cannot open file"};
+  if (!in) return {false, path + ": cannot open file", {}};
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_autopilot_config(text.str(), path, out);
+  return parse_autopilot_config(text.str(), path, out, law_override);
 }
 
 }  // namespace divepilot::app::config

@@ -7,6 +7,7 @@
 // The [app] table belongs to the flight binary (app/app_settings) and is not read here.
 
 #include <string>
+#include <string_view>
 
 #include "autopilot/autopilot_config.hpp"
 
@@ -20,14 +21,19 @@ using control::StateSource;
 struct LoadResult {
   bool ok{true};
   std::string message;  // "file:key: value ... (accepted: ...)" on failure
+  // On success: every key the loader reads, as JSON in the file's own keys and units, with the
+  // file's value or the default (a key read only when present, abort.rpm, only then).
+  std::string resolved_json;
 };
 
-/// Reads `path` over the defaults in `out`. On failure `out` is left as it was.
-[[nodiscard]] LoadResult load_autopilot_config(const std::string& path, AutopilotConfig& out);
+/// Reads `path` over the defaults in `out`. On failure `out` is left as it was. A non-empty
+/// `law_override` (a name of the law table, as --law) replaces autopilot.law.
+[[nodiscard]] LoadResult load_autopilot_config(const std::string& path, AutopilotConfig& out,
+                                               std::string_view law_override = {});
 
 /// Same, from TOML text (`source_name` is used in messages).
 [[nodiscard]] LoadResult parse_autopilot_config(const std::string& toml_text,
                                                 const std::string& source_name,
-                                                AutopilotConfig& out);
+                                                AutopilotConfig& out, std::string_view law_override = {});
 
 }  // namespace divepilot::app::config

@@ -386,3 +386,31 @@ TEST(AutopilotConfig, BadMissionLegsNameTheLegAndTheKey) {
   STRCMP_CONTAINS("start.mode: value \"mission\" without [[mission.leg]]", r.message.c_str());
   CHECK(c.mission.empty());  // every failure left the config as it was
 }
+
+// `divepilot --check --json`: every key the loader reads, the file's value or the default, in the
+// file's keys and units; --law applied; nothing on failure.
+TEST(AutopilotConfig, ResolvedJsonHoldsTheFilesValuesAndTheDefaults) {
+  AutopilotConfig c;
+  const auto r = parse_autopilot_config(
+      "[smc]\nplane_limit_rad = 0.3\npoles_per_s = [0.0, [-0.3, 0.2], [-0.3, -0.2]]\n"
+      "[[mission.leg]]\ndepth_m = 10\nduration_s = 60\n[[mission.leg]]\npitch_deg = -5\nduration_s = 20\n",
+      "inline", c, "pid_cascade");
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  const std::string& j = r.resolved_json;
+  const auto has = [&j](const char* text) { return j.find(text) != std::string::npos; };
+  CHECK_TEXT(has("\"plane_limit_rad\" : 0.29999999999999999"), j.c_str());  // the file's 0.3, 17 digits
+  CHECK_TEXT(has("\"max_depth_m\" : 100.0"), j.c_str());                     // the default envelope
+  CHECK_TEXT(has("\"law\" : \"pid_cascade\""), j.c_str());                   // --law over the file's smc
+  CHECK_TEXT(has("\"fallback_law\" : \"smc\""), j.c_str());
+  CHECK_TEXT(has("-0.29999999999999999,\n                0.20000000000000001"), j.c_str());  // [re, im]
+  CHECK_TEXT(has("\"depth_m\" : 10.0"), j.c_str());                          // mission.leg[0]
+  CHECK_TEXT(has("\"pitch_deg\" : -5.0"), j.c_str());                        // mission.leg[1]
+  CHECK(c.law == Law::pid_cascade);
+
+  const auto bad = parse_autopilot_config("[smc]\nplane_limit_rad = 9.0\n", "inline", c);
+  CHECK_FALSE(bad.ok);
+  CHECK(bad.resolved_json.empty());
+  const auto unknown_law = parse_autopilot_config("", "inline", c, "no_such_law");
+  CHECK_FALSE(unknown_law.ok);
+  CHECK_TEXT(unknown_law.message.find("--law: value \"no_such_law\" (accepted: smc,") == 0, unknown_law.message.c_str());
+}

@@ -9,19 +9,16 @@ reading the TOML themselves.
   resolve(path, sim)     the whole resolved scenario (a dict of the JSON: keys in
                          sil/physics/scenario_json.hpp), ScenarioError if the loader rejects it
   expect_table(doc)      the [expect] keys the scenario sets, as written in TOML
-  sil_info(path, sim)    what tools/sil needs to fly a scenario (sil_info_of(resolve(path, sim), path))
+  config_json(fw, cfg)   the autopilot configuration as divepilot loads it (--check --json)
+  sil_info(path, sim, fw)  what tools/sil needs to fly a scenario
 """
 from __future__ import annotations
 
 import json
 import os
 import subprocess
-import tomllib
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__)))))
-# AutopilotConfig's defaults, for an autopilot configuration that does not set them.
-DEFAULT_PLANE_LIMIT_RAD = 0.4
-DEFAULT_MAX_DEPTH_M = 100.0
 
 
 class ScenarioError(Exception):
@@ -78,28 +75,40 @@ def first_comment(path: str) -> str:
     return ""
 
 
-def sil_info(path: str, sim: str | None = None) -> dict:
+def config_json(fw: str, config: str, law: str | None = None) -> dict:
+    """The autopilot configuration as the flight binary loads it (`divepilot --config F --check
+    --json`: every key, the file's value or the default, --law applied); ScenarioError with
+    divepilot's own message if it rejects the file."""
+    cmd = [fw, "--config", config, "--check", "--json"] + (["--law", law] if law else [])
+    try:
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    except (OSError, subprocess.TimeoutExpired) as e:
+        raise ScenarioError(f"{config}: divepilot --check --json failed: {e}")
+    if r.returncode != 0:
+        msg = (r.stderr or r.stdout).strip()
+        raise ScenarioError(msg.removeprefix("divepilot: ") or f"{config}: rejected by divepilot "
+                                                               f"(exit status {r.returncode})")
+    try:
+        return json.loads(r.stdout)
+    except json.JSONDecodeError as e:
+        raise ScenarioError(f"{config}: divepilot --check --json printed no JSON ({e})")
+
+
+def sil_info(path: str, sim: str, fw: str) -> dict:
     """What tools/sil needs from a scenario: sil_info_of() of its resolution."""
-    return sil_info_of(resolve(os.path.abspath(path), sim), path)
+    return sil_info_of(resolve(os.path.abspath(path), sim), path, fw)
 
 
-def sil_info_of(doc: dict, path: str) -> dict:
+def sil_info_of(doc: dict, path: str, fw: str) -> dict:
     """What tools/sil needs from a resolved scenario `doc` (of the file `path`): name, duration_s,
-    autopilot_config (absolute), law (None: the configuration's own), plane_limit_rad and max_depth_limit_m (from the autopilot configuration, defaults if it cannot
-    be read: divepilot --check reports that file properly) and description."""
+    autopilot_config (absolute), law (None: the configuration's own), plane_limit_rad and
+    max_depth_limit_m (as the flight binary `fw` loads the configuration) and description."""
     config = doc["autopilot"]["config"]
     if config is None:
         raise ScenarioError(f"{path}: [autopilot] config: missing (accepted: the autopilot TOML file the "
                             "scenario is flown with, relative to the file that sets it)")
-    limit = DEFAULT_PLANE_LIMIT_RAD
-    max_depth = DEFAULT_MAX_DEPTH_M
-    try:
-        with open(config, "rb") as f:
-            cfg = tomllib.load(f)
-        limit = float(cfg.get("smc", {}).get("plane_limit_rad", limit))
-        max_depth = float(cfg.get("envelope", {}).get("max_depth_m", max_depth))
-    except (OSError, tomllib.TOMLDecodeError, ValueError):
-        pass
-    return {"name": doc["scenario"]["name"], "plane_limit_rad": limit, "max_depth_limit_m": max_depth,
+    cfg = config_json(fw, config)
+    return {"name": doc["scenario"]["name"], "plane_limit_rad": cfg["smc"]["plane_limit_rad"],
+            "max_depth_limit_m": cfg["envelope"]["max_depth_m"],
             "duration_s": float(doc["scenario"]["duration_s"]), "autopilot_config": config,
             "law": doc["autopilot"]["law"], "description": first_comment(path)}
