@@ -15,7 +15,7 @@ TEST_GROUP(LinearVehicle){};
 // Cristi1990's nominal model: a constant plane gives the steady pitch θ = b·δ/a2 (q̇ = 0), here
 // −0.035/0.03 · 0.01 = −0.011667 rad, and the depth rate ż = −U0·θ = +0.021336 m/s (dives).
 // Poles −0.0486 and −0.6514: 400 s is 19 time constants of the slow one.
-TEST(LinearVehicle, SeedOneNominalModelSettlesToTheClosedFormPitch) {
+TEST(LinearVehicle, Cristi1990NominalModelSettlesToTheClosedFormPitch) {
   const VehicleDescription d = load_vehicle_file(sil_path("vehicles/cristi1990-nominal-linear.toml"));
   STRCMP_EQUAL("linear", d.kind.c_str());
   const auto v = make_vehicle(d);
