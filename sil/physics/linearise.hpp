@@ -24,7 +24,7 @@ struct Linearisation {
   std::vector<std::complex<double>> eigenvalues;   // of A, sorted by real part
   std::vector<std::complex<double>> depth_zeros;   // of z/δ = c(sI − A)⁻¹b, sorted by real part
   double depth_gain = 0.0;                         // leading numerator coefficient of z/δ
-  ReducedPitchModel pitch;                         // pitch row alone, heave dropped (VEHICLES.md §4)
+  ReducedPitchModel pitch;                         // pitch row alone, heave dropped
   // The linearisation point: level flight (ż = 0, q = 0) at u = U, trimmed in pitch and plane so
   // that ẇ = q̇ = 0. With W = B and x_G = 0 that is θ = w = δ = 0. If no trim exists within
   // |δ| ≤ 0.5 rad, |θ| ≤ 0.5 rad, the point stays at θ = w = δ = 0 and trimmed is false.

@@ -1,6 +1,7 @@
 #pragma once
-// Nonlinear surge/heave/pitch model in Prestero's (2001) form, see VEHICLES.md §2-3 of the shared
-// data for the equations; the constant 3×3 mass matrix (rigid body + added mass) is inverted once.
+// Nonlinear surge/heave/pitch model in the form of Prestero's REMUS model (MIT MS thesis, 2001;
+// docs/references.md), restricted to the vertical plane; the constant 3×3 mass matrix (rigid body
+// + added mass) is inverted once.
 
 #include <Eigen/Core>
 

@@ -29,8 +29,8 @@
 //   a_n(ξ) = a ω² Re[(cos θ − i cos β sin θ) E₀ e^{sξ}],
 // the integrals are closed-form: I₀ = ∫e^{sξ}dξ = 2 sinh(sL/2)/s, I₁ = ∫ξ e^{sξ}dξ = (L cosh(sL/2) − I₀)/s,
 // evaluated by their Taylor series in sL/2 (finite as s → 0; see hull series below) and in closed
-// form for waves so short that the series would need more than 24 terms. The depth attenuation e^{−kz} of the
-// issue is exactly the |E₀| factor. The encounter frequency ω_e = ω − k U cos β appears by itself
+// form for waves so short that the series would need more than 24 terms. The depth attenuation e^{−kz}
+// is exactly the |E₀| factor. The encounter frequency ω_e = ω − k U cos β appears by itself
 // because φ is evaluated at the moving x.
 
 namespace divepilot::sil {

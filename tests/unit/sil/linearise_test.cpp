@@ -44,9 +44,10 @@ TEST(Linearise, DepthFromPlaneHasZerosAtPlusSixPointSevenFiveAndMinusOnePointNin
   DOUBLES_EQUAL(0.0, lin.depth_zeros[0].imag(), 1e-9);
 }
 
-// VEHICLES.md §4: q̇ ≈ −0.370 q − 0.704 θ − 1.751 δ at 1.54 m/s, i.e. a1 = Muq·U/(Iyy − Mq̇)
-// negated = 2·1.54/8.33 = 0.3697, a2 = zG·W/8.33 = 0.7035, b = Muuδ·U²/8.33 = −1.7510.
-TEST(Linearise, ReducedPitchModelMatchesVehiclesMdSectionFour) {
+// The pitch row of Prestero's model at 1.54 m/s, by hand: q̇ ≈ −0.370 q − 0.704 θ − 1.751 δ, i.e.
+// a1 = Muq·U/(Iyy − Mq̇) negated = 2·1.54/8.33 = 0.3697, a2 = zG·W/8.33 = 0.7035,
+// b = Muuδ·U²/8.33 = −1.7510.
+TEST(Linearise, ReducedPitchModelMatchesTheHandDerivedPitchRow) {
   const Linearisation lin = linearise(Remus100Vehicle(neutral_remus100()), 1.54);
   // 1e-5: the central difference of Mqq·q|q| at q = 0 is Mqq·h (h = 1e-7), not 0.
   DOUBLES_EQUAL(2.0 * 1.54 / 8.33, lin.pitch.a1, 1e-5);

@@ -12,7 +12,7 @@ namespace {
 
 const double kShaft1500 = 1500.0 * kRpmToRadS;
 // Steady surge: thrust_coeff·n² = −Xuu·u², so u = n·sqrt(1.569759e-4/1.62) = 157.08·0.009844
-// = 1.5463 m/s at 1500 rpm, "about 1.5" (VEHICLES.md's 1.54 uses the rounded 3.86 N).
+// = 1.5463 m/s at 1500 rpm, "about 1.5" (the 1.54 m/s quoted elsewhere uses a rounded 3.86 N).
 const double kTrimSpeed = kShaft1500 * std::sqrt(1.569759e-4 / 1.62);
 
 StateVector fly(const Remus100Vehicle& v, StateVector s, double seconds) {
