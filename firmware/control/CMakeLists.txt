@@ -2,6 +2,7 @@ target_sources(divepilot_firmware PRIVATE
   smc/sliding_mode_design.cpp
   smc/sliding_mode_controller.cpp
   observer/luenberger_observer.cpp
+  observer/full_order_observer.cpp
   adaptive_smc/adaptive_sliding_mode.cpp
   self_tuning/self_tuning_smc.cpp
   actuator_model/stern_plane_servo.cpp

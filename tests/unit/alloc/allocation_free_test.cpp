@@ -1,6 +1,7 @@
 // Proof that the per-cycle code allocates nothing: 1e5 steps of each law, the observer, RLS,
 // the self-tuning SMC with its on-line re-design, the actuator models and the default pipeline,
 // with every malloc counted (allocation_counter) and Eigen's run-time malloc check armed.
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 
@@ -10,6 +11,7 @@
 #include "control/actuator_model/stern_plane_servo.hpp"
 #include "control/actuator_model/thruster_shaft.hpp"
 #include "control/adaptive_smc/adaptive_sliding_mode.hpp"
+#include "control/observer/full_order_observer.hpp"
 #include "control/observer/luenberger_observer.hpp"
 #include "control/self_tuning/self_tuning_smc.hpp"
 #include "control/smc/sliding_mode_controller.hpp"
@@ -99,6 +101,22 @@ TEST(AllocationFree, ObserverBasedSmc) {
     p.step(delta);
   }
   LONGS_EQUAL(0, disarm());
+}
+
+// The 4-state observer with its depth-only twin, switching between them (gyro lost and back).
+TEST(AllocationFree, FullOrderObserverAndItsTwin) {
+  model::HeavePitchModel m;  // a stable 4-state model: heave and pitch damped, z' = w - U theta
+  m.a << -1.0, 0.5, 0.0, 0.0, 0.3, -0.7, -0.03, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, -1.5, 0.0;
+  m.b << 0.1, -0.035, 0.0, 0.0;
+  FullOrderChannels ch;
+  ch.pitch = true;
+  FullOrderObserver obs;
+  CHECK(obs.init(m, ch, {-1.0, -1.2, -1.4, -1.6}, kPeriod).ok());
+  double sum = 0.0;
+  arm();
+  for (int k = 0; k < kSteps; ++k) sum += obs.update(0.0, 0.01, 10.0, 0.01, (k / 100) % 2 == 0)(3);
+  LONGS_EQUAL(0, disarm());
+  CHECK(std::isfinite(sum));
 }
 
 TEST(AllocationFree, AdaptiveSmc) {

@@ -5,6 +5,7 @@ divepilot_add_cpputest(test_sil_physics
     remus100_hydrostatics_test.cpp
     remus100_energy_test.cpp
     linearise_test.cpp
+    full_order_observer_test.cpp
     actuators_test.cpp
     scenario_loader_test.cpp
     fault_loader_test.cpp

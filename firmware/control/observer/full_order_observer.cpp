@@ -1,0 +1,101 @@
+#include "control/observer/full_order_observer.hpp"
+
+#include <cmath>
+
+#include <Eigen/LU>
+
+#include "core/discretise.hpp"
+#include "core/observer_gain.hpp"
+
+namespace divepilot::control {
+
+using core::DesignError;
+using core::DesignStatus;
+
+DesignStatus design_full_order_observer(const model::HeavePitchModel& model, const FullOrderChannels& channels,
+                                        const core::Poles<4>& continuous_poles, double period_s,
+                                        FullOrderDesign& out) noexcept {
+  if (!model.finite()) return DesignStatus::failure(DesignError::not_finite, "4-state model not finite");
+  if (!(period_s > 0.0)) return DesignStatus::failure(DesignError::bad_argument, "period must be > 0");
+  FullOrderDesign d;
+  d.period_s = period_s;
+  d.c = model::HeavePitchRow::Zero();
+  if (channels.pitch_rate) d.c(model::kHpPitchRate) = channels.weights[0];
+  if (channels.pitch) d.c(model::kHpPitch) = channels.weights[1];
+  if (channels.depth) d.c(model::kHpDepth) = channels.weights[2];
+  if (!d.c.allFinite() || d.c.isZero(0.0)) {
+    return DesignStatus::failure(DesignError::bad_argument, "observer needs a measured channel");
+  }
+  // Observability is tested on the continuous pair (A, c): at 50 Hz the discrete observability
+  // matrix of 4 states has rows differing by O(T), a Hadamard ratio of order T^6 (~6e-11 at
+  // 0.02 s), below the rank test's 1e-10, though sampling keeps (Ad, c) as observable as (A, c)
+  // unless two eigenvalues of A differ by a multiple of 2 pi i / T. Ackermann on (Ad, c) then
+  // loses ~5 of its ~16 digits, which the pole test of the unit tests checks.
+  if (core::hadamard_ratio<4>(core::controllability_matrix<4>(model.a.transpose(), d.c.transpose())) <
+      core::kRankRatioTolerance) {
+    return DesignStatus::failure(DesignError::not_observable, "(A, c) is not observable");
+  }
+  core::DiscreteModel<4> disc;
+  if (const auto st = core::discretise_zoh<4>(model.a, model.b, period_s, disc); !st.ok()) return st;
+  d.ad = disc.ad;
+  d.bd = disc.bd;
+  core::Poles<4> z_poles;
+  for (std::size_t i = 0; i < z_poles.size(); ++i) z_poles[i] = std::exp(continuous_poles[i] * period_s);
+  if (const auto st = core::observer_gain<4>(d.ad, d.c, z_poles, d.lp, 0.0); !st.ok()) return st;
+  d.m = d.ad.partialPivLu().solve(d.lp);
+  if (!d.m.allFinite()) return DesignStatus::failure(DesignError::not_finite, "observer gain overflowed");
+  out = d;
+  return DesignStatus::success();
+}
+
+DesignStatus FullOrderObserver::init(const model::HeavePitchModel& model, const FullOrderChannels& channels,
+                                     const core::Poles<4>& continuous_poles, double period_s) noexcept {
+  FullOrderDesign configured;
+  if (const auto st = design_full_order_observer(model, channels, continuous_poles, period_s, configured); !st.ok()) {
+    return st;
+  }
+  FullOrderDesign twin;
+  const bool has_twin = channels.pitch_rate || channels.pitch;
+  if (has_twin) {
+    FullOrderChannels depth_only;
+    depth_only.weights = channels.weights;
+    if (const auto st = design_full_order_observer(model, depth_only, continuous_poles, period_s, twin); !st.ok()) {
+      return st;
+    }
+  }
+  configured_ = configured;
+  twin_ = twin;
+  has_twin_ = has_twin;
+  on_twin_ = false;
+  started_ = false;
+  x_hat_.setZero();
+  return DesignStatus::success();
+}
+
+const model::HeavePitchVector& FullOrderObserver::update(double q, double theta, double z, double previous_delta,
+                                                         bool attitude_valid) noexcept {
+  on_twin_ = has_twin_ && !attitude_valid;
+  const FullOrderDesign& d = on_twin_ ? twin_ : configured_;
+  if (!started_) {
+    // The first measurements are the estimate: nothing to converge from.
+    if (!std::isfinite(z)) return x_hat_;
+    x_hat_ << 0.0, (attitude_valid && std::isfinite(q)) ? q : 0.0, (attitude_valid && std::isfinite(theta)) ? theta : 0.0,
+        z;
+    started_ = true;
+    return x_hat_;
+  }
+  if (std::isfinite(previous_delta)) x_hat_ = d.ad * x_hat_ + d.bd * previous_delta;
+  const double y[3] = {q, theta, z};
+  double innovation = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const double w = d.c(i + 1);
+    if (w == 0.0) continue;
+    if (!std::isfinite(y[i])) return x_hat_;
+    innovation += w * y[i];
+  }
+  innovation -= d.c.dot(x_hat_);
+  x_hat_ += d.m * innovation;
+  return x_hat_;
+}
+
+}  // namespace divepilot::control

@@ -1,0 +1,68 @@
+#pragma once
+// Full-order Luenberger observer on the 4-state model [w, q, theta, z] (model/heave_pitch_model):
+// the heave velocity w is estimated too, and the pitch a depth-only observer infers includes the
+// heave-pitch coupling the 3-state observer (luenberger_observer.hpp) drops.
+//
+// Same structure as the 3-state observer (Cristi1990 sec. V, current-estimator form): the measured
+// channels among q, theta, z form one weighted innovation y_c = c_c x, all four poles are placed on
+// (Ad, c_c) by duality (prediction gain Lp at e^(p_i T), M = Ad^-1 Lp). A depth-only twin, designed
+// for the same poles, takes over while the attitude is invalid (a lost gyro): depth alone keeps the
+// 4-state model observable. Hand-over is exact (the incoming observer continues from the outgoing
+// one's prediction). The first update initialises the estimate from the measurements (w = 0,
+// unmeasured q, theta = 0), so there is no start-up transient from a zero state.
+
+#include <array>
+
+#include "core/design_status.hpp"
+#include "core/poles.hpp"
+#include "model/heave_pitch_model.hpp"
+
+namespace divepilot::control {
+
+struct FullOrderChannels {
+  bool pitch_rate{false};
+  bool pitch{false};
+  bool depth{true};
+  std::array<double, 3> weights{1.0, 1.0, 1.0};  // innovation weights of q, theta, z
+};
+
+struct FullOrderDesign {
+  model::HeavePitchMatrix ad;
+  model::HeavePitchVector bd;
+  model::HeavePitchRow c;       // combined output row (zero for w and unmeasured channels)
+  model::HeavePitchVector lp;   // eig(Ad - lp c) = e^(p_i T)
+  model::HeavePitchVector m;    // Ad^-1 lp
+  double period_s{0.0};
+};
+
+[[nodiscard]] core::DesignStatus design_full_order_observer(const model::HeavePitchModel& model,
+                                                            const FullOrderChannels& channels,
+                                                            const core::Poles<4>& continuous_poles,
+                                                            double period_s, FullOrderDesign& out) noexcept;
+
+class FullOrderObserver {
+ public:
+  /// Designs the configured observer and, when it measures q or theta, its depth-only twin.
+  [[nodiscard]] core::DesignStatus init(const model::HeavePitchModel& model, const FullOrderChannels& channels,
+                                        const core::Poles<4>& continuous_poles, double period_s) noexcept;
+
+  /// y = [q, theta, z] (NaN where invalid this cycle); `attitude_valid` false runs the depth-only
+  /// twin. Returns [w, q, theta, z]. A non-finite depth skips the correction (prediction only).
+  const model::HeavePitchVector& update(double q, double theta, double z, double previous_delta,
+                                        bool attitude_valid) noexcept;
+
+  [[nodiscard]] const model::HeavePitchVector& estimate() const noexcept { return x_hat_; }
+  [[nodiscard]] bool on_depth_only() const noexcept { return on_twin_; }
+  [[nodiscard]] const FullOrderDesign& design() const noexcept { return configured_; }
+  [[nodiscard]] const FullOrderDesign& depth_only_design() const noexcept { return twin_; }
+
+ private:
+  FullOrderDesign configured_{};
+  FullOrderDesign twin_{};
+  bool has_twin_{false};
+  bool on_twin_{false};
+  bool started_{false};
+  model::HeavePitchVector x_hat_{model::HeavePitchVector::Zero()};
+};
+
+}  // namespace divepilot::control
