@@ -41,6 +41,19 @@ core::DesignStatus Autopilot::init(const AutopilotConfig& config) noexcept {
   config_.health.min_altitude_m = config.envelope.min_altitude_m;
 
   if (auto st = observer_.init(config.model, config.measured, config.observer_poles, period); !st.ok()) return st;
+  four_state_ = config.observer_model == ObserverModel::four_state;
+  if (four_state_) {
+    if (!config.heave_pitch_model.valid_at(config.model.u0)) {
+      return core::DesignStatus::failure(core::DesignError::bad_argument,
+                                         "the 4-state model is not valid at the cruise speed u0 (its min/max speed)");
+    }
+    control::FullOrderChannels ch;
+    ch.pitch_rate = config.measured.pitch_rate;
+    ch.pitch = config.measured.pitch;
+    ch.depth = config.measured.depth;
+    ch.weights = {config.measured.weights(0), config.measured.weights(1), config.measured.weights(2)};
+    if (auto st = full_observer_.init(config.heave_pitch_model, ch, config.observer_poles_4, period); !st.ok()) return st;
+  }
 
   // The fallback first: its design failing stops the start whatever the law flown.
   if (auto st = law_entry(config.fallback_law).make(config_, fallback_); !st.ok()) return st;
@@ -222,7 +235,13 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   const double depth = depth_ok ? h.depth_m : kNaN;
   const double q = attitude_ok ? in.attitude.pitch_rate_rad_s : kNaN;
   const double theta = attitude_ok ? in.attitude.pitch_rad : kNaN;
-  const model::StateVector& x_hat = observer_.update(model::StateVector{q, theta, depth}, previous_plane_rad_, attitude_ok);
+  model::StateVector x_hat = observer_.update(model::StateVector{q, theta, depth}, previous_plane_rad_, attitude_ok);
+  double heave_velocity = kNaN;
+  if (four_state_) {
+    const model::HeavePitchVector& x4 = full_observer_.update(q, theta, depth, previous_plane_rad_, attitude_ok);
+    x_hat = model::StateVector(x4(model::kHpPitchRate), x4(model::kHpPitch), x4(model::kHpDepth));
+    heave_velocity = x4(model::kHpHeave);
+  }
 
   // 4. Mode.
   ModeCycleInput mi;
@@ -271,6 +290,7 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   li.error(model::kDepth) = tg.depth_style ? x(model::kDepth) - depth_reference : 0.0;
   li.measured = model::StateVector{q, theta, depth};
   li.estimated = x_hat;
+  li.heave_velocity_m_s = heave_velocity;
   li.depth_rate_m_s = h.depth_rate_m_s;
   li.reference.z_m = depth_reference;
   if (config_.guidance.enabled && generator_primed_) {

@@ -12,6 +12,7 @@
 #include "autopilot/control_law.hpp"
 #include "autopilot/mode_manager.hpp"
 #include "autopilot/observer_bank.hpp"
+#include "control/observer/full_order_observer.hpp"
 #include "control/actuator_model/stern_plane_servo.hpp"
 #include "control/actuator_model/thruster_shaft.hpp"
 #include "core/design_status.hpp"
@@ -56,6 +57,8 @@ class Autopilot {
   safety::HealthMonitor monitor_{};
   ModeManager modes_{};
   ObserverBank observer_{};
+  control::FullOrderObserver full_observer_{};  // observer.model = "4state"
+  bool four_state_{false};
   ControlLaw law_;       // autopilot.law
   ControlLaw fallback_;  // failsafe.fallback_law, flown while the policy asks for it
   bool on_fallback_{false};

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 // Everything the core needs to design its laws at start-up, in SI units (metres, seconds,
 // radians): the design model, the selected law and its parameters, the observer, the actuator
 // models, the water and the envelope. Plain values; loaded from TOML by app/config
@@ -19,6 +20,7 @@
 #include "core/poles.hpp"
 #include "guidance/mission.hpp"
 #include "model/dive_plane_model.hpp"
+#include "model/heave_pitch_model.hpp"
 #include "safety/failsafe_policy.hpp"
 #include "safety/health_monitor.hpp"
 
@@ -93,6 +95,8 @@ struct MissionStartConfig {
   double cruise_rpm{0.0};            // thruster command in the active modes
 };
 
+enum class ObserverModel : std::uint8_t { three_state, four_state };
+
 struct AutopilotConfig {
   double cycle_period_s{0.02};
   Law law{Law::smc};
@@ -101,6 +105,12 @@ struct AutopilotConfig {
   core::Poles<3> smc_poles{0.0, -0.25, -0.27};
   control::SlidingModeGains smc{};
   core::Poles<3> observer_poles{-4.5, -4.75, -4.95};
+  // observer.model: the 3-state observer on `model` (Cristi1990, the default) or the full-order
+  // one on the 4-state heave-pitch model (control/observer/full_order_observer.hpp), which also
+  // estimates the heave velocity w. Either way `observer_poles`' 3-state observer runs.
+  ObserverModel observer_model{ObserverModel::three_state};
+  model::HeavePitchModel heave_pitch_model{};          // [vehicle.heave_pitch_model]
+  core::Poles<4> observer_poles_4{-1.0, -1.2, -1.4, -1.6};  // observer.poles_4state_per_s
   control::MeasuredChannels measured{};
   core::Poles<3> adaptive_poles{-0.5, -0.25, -0.27};  // first: lambda of the surface
   control::AdaptiveSmcGains adaptive{};

@@ -33,7 +33,16 @@ add_test(NAME design_cli.VehicleDesignJson
           --poles 0,-0.4,-0.45 --json)
 set_tests_properties(design_cli.VehicleDesignJson PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "\"linearisation\": .*\"design\": .*\"sTb\"")
+# --emit-config: the same linearisation as an autopilot configuration's 4-state model table; its
+# b(q) = -1.68206 is the coupled heave-pitch inverse mass matrix applied to the fin force and
+# moment, not the reduced pitch row's -1.75094.
+add_test(NAME design_cli.VehicleEmitConfig
+  COMMAND divepilot-design --vehicle ${CMAKE_SOURCE_DIR}/sil/vehicles/remus100.toml --speed 1.54 --emit-config)
+set_tests_properties(design_cli.VehicleEmitConfig PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "\\[vehicle\\.heave_pitch_model\\]\na = \\[\n.*b = \\[-?[0-9.e-]+, -1\\.68205[0-9]*, 0, 0\\]\nspeed_m_s = 1\\.54\n")
 foreach(bad
+    "EmitConfigWithoutVehicle|--emit-config"
+    "EmitConfigWithPoles|--vehicle;${CMAKE_SOURCE_DIR}/sil/vehicles/remus100.toml;--speed;1.54;--emit-config;--poles;0,-0.4,-0.45"
     "NoZeroPole|--poles;-0.1,-0.25,-0.27"
     "NotControllable|--b;0"
     "BadPole|--poles;0,x,-0.27"

@@ -120,6 +120,29 @@ std::vector<std::complex<double>> eigenvalues(const model::StateMatrix& m) {
   return v;
 }
 
+// The 4-state design model as an autopilot configuration table. The speed range is a stated
+// choice: the Jacobian's hydrodynamic terms scale with U and U^2, so at +-15 % of the trim speed
+// they are up to ~30 % off, about what the observer's poles tolerate.
+std::string heave_pitch_section(const sil::Linearisation& lin, const std::string& vehicle_path) {
+  const auto g = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  const double u = lin.model.speed_m_s;
+  std::string s = "# divepilot-design --vehicle " + vehicle_path + " --speed " + g(u) +
+                  " --emit-config\n# x = [w m/s, q rad/s, theta rad, z m down], x' = a x + b delta\n"
+                  "[vehicle.heave_pitch_model]\na = [\n";
+  for (int i = 0; i < 4; ++i) {
+    s += "  [" + g(lin.model.A(i, 0)) + ", " + g(lin.model.A(i, 1)) + ", " + g(lin.model.A(i, 2)) + ", " +
+         g(lin.model.A(i, 3)) + "],\n";
+  }
+  s += "]\nb = [" + g(lin.model.b(0)) + ", " + g(lin.model.b(1)) + ", " + g(lin.model.b(2)) + ", " +
+       g(lin.model.b(3)) + "]\n";
+  s += "speed_m_s = " + g(u) + "\nmin_speed_m_s = " + g(0.85 * u) + "\nmax_speed_m_s = " + g(1.15 * u) + "\n";
+  return s;
+}
+
 [[noreturn]] void design_failure(const char* what, const core::DesignStatus& st) {
   throw BadInput(std::string(what) + ": " + st.message);
 }
@@ -163,6 +186,10 @@ int run(int argc, char** argv) {
                  "and the reduced pitch model; with --poles, design on that reduced model");
   app.add_option("--speed", speed, "trim speed for --vehicle, m/s, > 0");
   app.add_flag("--json", json, "print JSON instead of text");
+  bool emit_config = false;
+  app.add_flag("--emit-config", emit_config,
+               "with --vehicle: print the [vehicle.heave_pitch_model] table of an autopilot configuration "
+               "(observer.model = \"4state\") for that linearisation, valid within +-15 % of --speed");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -181,6 +208,9 @@ int run(int argc, char** argv) {
   // the simulator's own code.
   std::string linearisation;
   if (speed && vehicle_path.empty()) throw BadInput("--speed: only with --vehicle");
+  if (emit_config && (vehicle_path.empty() || json || !poles_text.empty())) {
+    throw BadInput("--emit-config: only with --vehicle and --speed, without --json or --poles");
+  }
   if (!vehicle_path.empty()) {
     if (!speed || !(*speed > 0.0) || !std::isfinite(*speed)) {
       throw BadInput("--speed: " + (speed ? "value " + fmt(*speed) : std::string("missing")) +
@@ -191,6 +221,10 @@ int run(int argc, char** argv) {
       lin = sil::linearise_vehicle_file(vehicle_path, *speed);
     } catch (const sil::ConfigError& e) {
       throw BadInput(e.what());
+    }
+    if (emit_config) {
+      std::cout << heave_pitch_section(lin, vehicle_path);
+      return 0;
     }
     linearisation = json ? sil::format_linearisation_json(lin) : sil::format_linearisation_text(lin);
     while (!linearisation.empty() && linearisation.back() == '\n') linearisation.pop_back();

@@ -201,8 +201,9 @@ struct Reader {
     put(key, static_cast<std::int64_t>(value));
   }
 
-  // Poles: an array of 3 entries, each a number or a [re, im] pair.
-  void poles(std::string_view key, core::Poles<3>& value) {
+  // Poles: an array of N entries, each a number or a [re, im] pair.
+  template <int N = 3>
+  void poles(std::string_view key, core::Poles<N>& value) {
     const toml::node_view<const toml::node> node = at(key);
     const auto record = [&] {
       toml::array a;
@@ -216,14 +217,14 @@ struct Reader {
       put(key, std::move(a));
     };
     if (!node) return record();
-    constexpr std::string_view accepted = "array of 3 poles in 1/s, each a number or [re, im]";
+    const std::string accepted = "array of " + std::to_string(N) + " poles in 1/s, each a number or [re, im]";
     const toml::array* arr = node.as_array();
-    if (arr == nullptr || arr->size() != 3) {
-      fail(key, "not an array of 3", accepted);
+    if (arr == nullptr || arr->size() != static_cast<std::size_t>(N)) {
+      fail(key, "not an array of " + std::to_string(N), accepted);
       return;
     }
-    core::Poles<3> p{};
-    for (std::size_t i = 0; i < 3; ++i) {
+    core::Poles<N> p{};
+    for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
       const toml::node& e = *arr->get(i);
       if (const auto x = e.value<double>()) {
         p[i] = *x;
@@ -376,6 +377,50 @@ void read_abort_and_surface(Reader& r, AutopilotConfig& c) {
 
 // [[mission.leg]]: exactly one of depth_m / altitude_m / pitch_deg; rpm (absent: start.cruise_rpm);
 // either duration_s, or until settled: tolerance_m (tolerance_deg for pitch), hold_s, timeout_s.
+// observer.model and the 4-state heave-pitch model it needs ([vehicle.heave_pitch_model]: the
+// Jacobian `divepilot-design --vehicle` prints, x = [w, q, theta, z], with its speed range).
+void read_four_state_observer(Reader& r, AutopilotConfig& c) {
+  r.choice("observer.model", c.observer_model,
+           std::array<std::pair<const char*, autopilot::ObserverModel>, 2>{
+               {{"3state", autopilot::ObserverModel::three_state}, {"4state", autopilot::ObserverModel::four_state}}});
+  r.poles<4>("observer.poles_4state_per_s", c.observer_poles_4);
+  model::HeavePitchModel& m = c.heave_pitch_model;
+  constexpr double kBig = 1e6;
+  constexpr std::string_view kRows = "array of 4 rows of 4 finite numbers, x = [w, q, theta, z]";
+  if (const auto node = r.at("vehicle.heave_pitch_model.a"); node) {
+    const toml::array* rows = node.as_array();
+    bool ok = rows != nullptr && rows->size() == 4;
+    for (std::size_t i = 0; ok && i < 4; ++i) {
+      const toml::array* row = rows->get(i)->as_array();
+      ok = row != nullptr && row->size() == 4;
+      for (std::size_t j = 0; ok && j < 4; ++j) {
+        const auto x = row->get(j)->value<double>();
+        ok = x && std::isfinite(*x) && std::abs(*x) <= kBig;
+        if (ok) m.a(static_cast<int>(i), static_cast<int>(j)) = *x;
+      }
+    }
+    if (!ok) r.fail("vehicle.heave_pitch_model.a", "not 4 rows of 4 numbers within 1e6", kRows);
+  }
+  {
+    toml::array rows;
+    for (int i = 0; i < 4; ++i) rows.push_back(toml::array{m.a(i, 0), m.a(i, 1), m.a(i, 2), m.a(i, 3)});
+    r.put("vehicle.heave_pitch_model.a", std::move(rows));
+  }
+  r.numbers<4>("vehicle.heave_pitch_model.b", m.b, -kBig, kBig, "array of 4 finite numbers, per rad");
+  r.number("vehicle.heave_pitch_model.speed_m_s", m.speed_m_s, 0.0, 100.0, "0 .. 100 m/s");
+  r.number("vehicle.heave_pitch_model.min_speed_m_s", m.min_speed_m_s, 0.0, 100.0, "0 .. 100 m/s");
+  r.number("vehicle.heave_pitch_model.max_speed_m_s", m.max_speed_m_s, 0.0, 100.0,
+           "0 .. 100 m/s, >= min_speed_m_s");
+  if (r.failed() || c.observer_model != autopilot::ObserverModel::four_state) return;
+  if (m.b.isZero(0.0)) {
+    r.fail("observer.model", "value \"4state\" without [vehicle.heave_pitch_model] b",
+           "\"4state\" with [vehicle.heave_pitch_model] a, b and its speed range");
+  } else if (!(m.min_speed_m_s <= m.speed_m_s && m.speed_m_s <= m.max_speed_m_s)) {
+    r.fail("vehicle.heave_pitch_model.speed_m_s", "outside [min_speed_m_s, max_speed_m_s]",
+           "min_speed_m_s <= speed_m_s <= max_speed_m_s");
+  }
+}
+
 void read_mission(Reader& r, AutopilotConfig& c) {
   const auto node = r.at("mission.leg");
   if (!node) return;
@@ -528,6 +573,14 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
     }
     c.measured = ch;
   }
+  {
+    toml::array names;
+    if (c.measured.pitch_rate) names.push_back("q");
+    if (c.measured.pitch) names.push_back("theta");
+    if (c.measured.depth) names.push_back("z");
+    r.put("observer.measured", std::move(names));
+  }
+  read_four_state_observer(r, c);
   r.number("observer.weight_q", c.measured.weights(0), 0.0, kBig, ">= 0");
   r.number("observer.weight_theta", c.measured.weights(1), 0.0, kBig, ">= 0");
   r.number("observer.weight_z", c.measured.weights(2), 0.0, kBig, ">= 0");

@@ -85,6 +85,50 @@ TEST(Autopilot, GyroLossFallsBackToTheObserverAndStillSettles) {
   DOUBLES_EQUAL(100.0 * kFoot, p.x(2), 0.02 * 100.0 * kFoot);
 }
 
+// observer.model = "4state" on Cristi1990's plant: the 4-state model is the 3-state one with a
+// heave velocity that decays (w' = -w) and enters the depth rate (z' = w - U0 theta), as the true
+// kinematics have it; the plant's w is 0. With the gyro lost at 20 s the full-order observer's
+// estimates fly the law, and the dive still settles.
+TEST(Autopilot, FourStateObserverFliesTheGyroLossToo) {
+  Autopilot ap;
+  AutopilotConfig c = cristi1990_config();
+  c.start.depth_setpoint_m = 100.0 * kFoot;
+  c.observer_model = autopilot::ObserverModel::four_state;
+  model::HeavePitchModel& m = c.heave_pitch_model;
+  m.a << -1.0, 0.0, 0.0, 0.0,                    //
+      0.0, -c.model.a1, -c.model.a2, 0.0,        //
+      0.0, 1.0, 0.0, 0.0,                        //
+      1.0, 0.0, -c.model.u0, 0.0;
+  m.b << 0.0, c.model.b, 0.0, 0.0;
+  m.speed_m_s = c.model.u0;
+  m.min_speed_m_s = 0.5 * c.model.u0;
+  m.max_speed_m_s = 2.0 * c.model.u0;
+  c.observer_poles_4 = {-0.6, -0.65, -0.7, -0.75};
+  CHECK(ap.init(c).ok());
+  LinearPlant p{c.model};
+  Inputs in;
+  Outputs out;
+  double last_attitude_stamp = -1.0;
+  double worst_pitch_error = 0.0;
+  for (std::uint32_t k = 0; k < 400 * 50; ++k) {
+    const double t = k * kPeriod;
+    in = sense(p, c, t, k, true, &out);
+    if (t >= 20.0) in.attitude.stamp_s = last_attitude_stamp;
+    else last_attitude_stamp = t;
+    out = ap.step(in);
+    if (t > 30.0) worst_pitch_error = std::fmax(worst_pitch_error, std::abs(out.est_pitch_rad - p.x(1)));
+    p.step(out.plane_cmd_rad, kPeriod);
+  }
+  CHECK(out.degraded);
+  CHECK(out.mode == Mode::depth);
+  DOUBLES_EQUAL(100.0 * kFoot, p.x(2), 0.02 * 100.0 * kFoot);
+  CHECK(worst_pitch_error < 0.01);  // rad, the estimate the law flew on after the loss
+
+  // Flown outside the model's stated speed range, it is refused at init.
+  c.model.u0 = 3.0 * m.speed_m_s;
+  CHECK_FALSE(ap.init(c).ok());
+}
+
 TEST(Autopilot, IdleCommandsNeutralPlaneAndNoThrust) {
   Autopilot ap;
   AutopilotConfig c = cristi1990_config();

@@ -414,3 +414,36 @@ TEST(AutopilotConfig, ResolvedJsonHoldsTheFilesValuesAndTheDefaults) {
   CHECK_FALSE(unknown_law.ok);
   CHECK_TEXT(unknown_law.message.find("--law: value \"no_such_law\" (accepted: smc,") == 0, unknown_law.message.c_str());
 }
+
+// observer.model = "4state" and [vehicle.heave_pitch_model] (what divepilot-design --emit-config
+// writes: rows with a trailing comma, integer zeros).
+TEST(AutopilotConfig, FourStateObserverModelIsReadWithItsChecks) {
+  const std::string model =
+      "[vehicle.heave_pitch_model]\na = [\n  [-1.14, 0.61, 0.013, 0],\n  [4.79, -0.51, -0.71, 0],\n"
+      "  [0, 1, 0, 0],\n  [0.9986, 0, -1.55, 0],\n]\nb = [-0.30, -1.70, 0, 0]\n"
+      "speed_m_s = 1.55\nmin_speed_m_s = 1.3\nmax_speed_m_s = 1.8\n";
+  AutopilotConfig c;
+  auto r = parse_autopilot_config("[observer]\nmodel = \"4state\"\npoles_4state_per_s = [-1, -1.2, -1.4, -1.6]\n" + model,
+                                  "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  CHECK(c.observer_model == divepilot::autopilot::ObserverModel::four_state);
+  DOUBLES_EQUAL(4.79, c.heave_pitch_model.a(1, 0), 0.0);
+  DOUBLES_EQUAL(-1.55, c.heave_pitch_model.a(3, 2), 0.0);
+  DOUBLES_EQUAL(-1.70, c.heave_pitch_model.b(1), 0.0);
+  DOUBLES_EQUAL(-1.6, c.observer_poles_4[3].real(), 0.0);
+  CHECK(r.resolved_json.find("\"model\" : \"4state\"") != std::string::npos);
+
+  AutopilotConfig d;
+  r = parse_autopilot_config("[observer]\nmodel = \"4state\"\n", "inline", d);
+  CHECK_FALSE(r.ok);
+  CHECK_TEXT(r.message.find("observer.model") != std::string::npos, r.message.c_str());
+  r = parse_autopilot_config("[vehicle.heave_pitch_model]\na = [[1, 2], [3, 4]]\n", "inline", d);
+  CHECK_FALSE(r.ok);
+  CHECK_TEXT(r.message.find("vehicle.heave_pitch_model.a: not 4 rows of 4") != std::string::npos, r.message.c_str());
+  r = parse_autopilot_config("[observer]\nmodel = \"5state\"\n", "inline", d);
+  CHECK_FALSE(r.ok);
+  CHECK_TEXT(r.message.find("\"3state\", \"4state\"") != std::string::npos, r.message.c_str());
+  r = parse_autopilot_config("[observer]\npoles_4state_per_s = [-1, -2, -3]\n", "inline", d);
+  CHECK_FALSE(r.ok);
+  CHECK_TEXT(r.message.find("not an array of 4") != std::string::npos, r.message.c_str());
+}
