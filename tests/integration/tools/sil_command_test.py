@@ -111,7 +111,7 @@ class SilCommand(unittest.TestCase):
         fw = os.path.join(fake, "firmware", "app", "divepilot")
         with open(fw, "w") as f:
             real = os.path.join(os.path.abspath(BUILD), "firmware", "app", "divepilot")
-            f.write(f'#!/bin/sh\ncase " $* " in *" --check "*) exit 0;; *" --list-laws "*) exec "{real}" "$@";; esac\n'
+            f.write(f'#!/bin/sh\ncase " $* " in *" --check "*|*" --list-laws "*) exec "{real}" "$@";; esac\n'
                     'echo "divepilot: simulated crash" >&2\nexit 5\n')
         os.chmod(fw, 0o755)
         out = os.path.join(fake, "run")
