@@ -40,9 +40,10 @@ core::DesignStatus Autopilot::init(const AutopilotConfig& config) noexcept {
   config_.health.max_depth_m = config.envelope.max_depth_m;
   config_.health.min_altitude_m = config.envelope.min_altitude_m;
 
-  if (auto st = observer_.init(config.model, config.measured, config.observer_poles, period); !st.ok()) return st;
   four_state_ = config.observer_model == ObserverModel::four_state;
-  if (four_state_) {
+  if (!four_state_) {
+    if (auto st = observer_.init(config.model, config.measured, config.observer_poles, period); !st.ok()) return st;
+  } else {
     if (!config.heave_pitch_model.valid_at(config.model.u0)) {
       return core::DesignStatus::failure(core::DesignError::bad_argument,
                                          "the 4-state model is not valid at the cruise speed u0 (its min/max speed)");
@@ -235,12 +236,15 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   const double depth = depth_ok ? h.depth_m : kNaN;
   const double q = attitude_ok ? in.attitude.pitch_rate_rad_s : kNaN;
   const double theta = attitude_ok ? in.attitude.pitch_rad : kNaN;
-  model::StateVector x_hat = observer_.update(model::StateVector{q, theta, depth}, previous_plane_rad_, attitude_ok);
+  // One observer runs: the full-order one replaces the 3-state one when configured.
+  model::StateVector x_hat;
   double heave_velocity = kNaN;
   if (four_state_) {
     const model::HeavePitchVector& x4 = full_observer_.update(q, theta, depth, previous_plane_rad_, attitude_ok);
     x_hat = model::StateVector(x4(model::kHpPitchRate), x4(model::kHpPitch), x4(model::kHpDepth));
     heave_velocity = x4(model::kHpHeave);
+  } else {
+    x_hat = observer_.update(model::StateVector{q, theta, depth}, previous_plane_rad_, attitude_ok);
   }
 
   // 4. Mode.

@@ -107,7 +107,7 @@ struct AutopilotConfig {
   core::Poles<3> observer_poles{-4.5, -4.75, -4.95};
   // observer.model: the 3-state observer on `model` (Cristi1990, the default) or the full-order
   // one on the 4-state heave-pitch model (control/observer/full_order_observer.hpp), which also
-  // estimates the heave velocity w. Either way `observer_poles`' 3-state observer runs.
+  // estimates the heave velocity w and then runs instead of the 3-state one.
   ObserverModel observer_model{ObserverModel::three_state};
   model::HeavePitchModel heave_pitch_model{};          // [vehicle.heave_pitch_model]
   core::Poles<4> observer_poles_4{-1.0, -1.2, -1.4, -1.6};  // observer.poles_4state_per_s

@@ -49,13 +49,22 @@ def precheck(path: str) -> None:
         raise SilError(f"{path}: TOML syntax error: {e}")
 
 
-def scenario_info(path: str, sim: str, fw: str) -> tuple[dict, dict]:
-    """The scenario as divepilot-sim resolves it (base chain merged, defaults filled in) and the few
-    things tools/sil needs from it (scenario_info.sil_info_of)."""
-    from divepilot_tools.scenario_info import ScenarioError, resolve, sil_info_of
+def resolved_scenario(path: str, sim: str) -> dict:
+    """The scenario as divepilot-sim resolves and validates it (base chain merged, defaults filled
+    in; file:line, key, value and range if it rejects it)."""
+    from divepilot_tools.scenario_info import ScenarioError, resolve
     try:
-        doc = resolve(path, sim)
-        return doc, sil_info_of(doc, path, fw)
+        return resolve(path, sim)
+    except ScenarioError as e:
+        raise SilError(str(e))
+
+
+def flight_info(doc: dict, path: str, fw: str, law: str | None) -> dict:
+    """What tools/sil needs to fly the resolved scenario; divepilot loads its configuration and
+    designs `law` on it (--check --json), so a bad configuration stops the run here."""
+    from divepilot_tools.scenario_info import ScenarioError, sil_info_of
+    try:
+        return sil_info_of(doc, path, fw, law)
     except ScenarioError as e:
         raise SilError(str(e))
 
@@ -112,17 +121,6 @@ def ensure_built(quiet: bool) -> None:
         raise SilError("the release build failed")
 
 
-def check_inputs(sim: str, fw: str, scenario: str, config: str, law: str | None) -> None:
-    """Both programs validate their files before anything starts (file:line, key, value, range)."""
-    r = subprocess.run([sim, "--scenario", scenario, "--check"], capture_output=True, text=True)
-    if r.returncode != 0:
-        raise SilError((r.stderr or r.stdout).strip() or f"{scenario}: rejected by divepilot-sim")
-    cmd = [fw, "--config", config, "--check"] + (["--law", law] if law else [])
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode != 0:
-        raise SilError((r.stderr or r.stdout).strip() or f"{config}: rejected by divepilot")
-
-
 def main() -> int:
     ap = argparse.ArgumentParser(prog="tools/sil", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -167,13 +165,13 @@ def main() -> int:
     for exe in (sim, fw):
         if not os.access(exe, os.X_OK):
             raise SilError(f"--build-dir: {exe} is missing (build the divepilot and divepilot-sim targets there)")
-    resolved, info = scenario_info(scenario, sim, fw)
-    law = args.law or info["law"]
+    resolved = resolved_scenario(scenario, sim)
+    law = args.law or resolved["autopilot"]["law"]
     if law is not None:
         names = [line.split()[0] for line in list_laws(fw) if line.strip()]
         if law not in names:
             raise SilError(f"--law: value {law!r} (accepted: {', '.join(names)})")
-    check_inputs(sim, fw, scenario, info["autopilot_config"], law)
+    info = flight_info(resolved, scenario, fw, law)
 
     stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
     run_dir = os.path.abspath(args.out or os.path.join(ROOT, "out", "sil", f"{info['name']}-{stamp}"))
