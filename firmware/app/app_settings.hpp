@@ -15,6 +15,7 @@
 
 #include <string>
 
+#include "app/config/toml_reader.hpp"
 #include "app/flight_timing.hpp"
 
 namespace divepilot::app {
@@ -29,8 +30,12 @@ struct AppSettings {
 
 struct SettingsResult {
   bool ok{true};
-  std::string message;  // "FILE:LINE: app.KEY = VALUE: allowed RANGE" on failure
+  std::string message;  // "FILE:LINE: key 'app.KEY' = VALUE: REASON; accepted RANGE" on failure
 };
+
+/// Reads [app] of a parsed file over `out` (the flight binary parses its file once and hands the
+/// same reader to the core's configuration); throws config::ConfigError. On failure `out` is unchanged.
+void read_app_settings(config::TomlReader& root, double period_s, AppSettings& out);
 
 /// Reads [app] of `path` over `out`; `period_s` (the cycle period) bounds the window keys. On
 /// failure `out` is unchanged.

@@ -1,25 +1,30 @@
-// The control-law part of the configuration file is read by app/config (the same loader the
-// design tool uses), so the flight binary and divepilot-design agree on every key.
+// The configuration file is parsed once; the control-law part is read by app/config (the same
+// loader the design tool uses, so the flight binary and divepilot-design agree on every key), the
+// [app] table by app_settings.
 #include "app/core_config.hpp"
 
 #include <algorithm>
 
 #include "app/config/autopilot_config.hpp"
+#include "app/config/toml_reader.hpp"
 
 namespace divepilot::app {
 
-CoreConfigResult load_core_config(const std::string& path, autopilot::AutopilotConfig& out, const std::string& law) {
-  config::LoadResult r = config::load_autopilot_config(path, out, law);
-  return {r.ok, std::move(r.message), std::move(r.resolved_json)};
-}
-
-CoreConfigResult override_law(const std::string& name, autopilot::AutopilotConfig& out) {
-  if (name.empty()) return {};
-  if (const autopilot::LawEntry* e = autopilot::find_law(name); e != nullptr) {
-    out.law = e->id;
-    return {};
+CoreConfigResult load_flight_config(const std::string& path, const std::string& law, autopilot::AutopilotConfig& core,
+                                    AppSettings& settings) {
+  try {
+    const toml::table root = config::TomlReader::parse_file(path);  // once, for both readers
+    autopilot::AutopilotConfig c = core;
+    CoreConfigResult r{true, {}, config::read_autopilot_config(root, path, c, law)};
+    AppSettings s = settings;
+    config::TomlReader file(root, path);
+    read_app_settings(file, c.cycle_period_s, s);
+    core = c;
+    settings = s;
+    return r;
+  } catch (const config::ConfigError& e) {
+    return {false, e.what(), {}};
   }
-  return {false, "--law: value \"" + name + "\" (accepted: " + law_names() + ")", {}};
 }
 
 std::string law_names() {

@@ -5,23 +5,21 @@
 #include <string>
 #include <vector>
 
+#include "app/app_settings.hpp"
 #include "autopilot/autopilot_config.hpp"
 
 namespace divepilot::app {
 
 struct CoreConfigResult {
   bool ok{true};
-  std::string message;  // "FILE:LINE: KEY = VALUE: allowed RANGE" on failure
+  std::string message;  // "FILE:LINE: key 'K' = VALUE: REASON; accepted RANGE" on failure
   std::string resolved_json;  // on success: every key as read or defaulted (--check --json)
 };
 
-/// A non-empty `law` (--law) replaces the file's autopilot.law.
-[[nodiscard]] CoreConfigResult load_core_config(const std::string& path, autopilot::AutopilotConfig& out,
-                                                const std::string& law = {});
-
-/// The law named on a command line (--law) in place of the file's autopilot.law: a name of the
-/// law table (autopilot/law_table.hpp); an empty name changes nothing.
-[[nodiscard]] CoreConfigResult override_law(const std::string& name, autopilot::AutopilotConfig& out);
+/// Parses `path` once and reads the core's configuration (a non-empty `law`, --law, replaces the
+/// file's autopilot.law) and the [app] table over `core` and `settings`; on failure neither changes.
+[[nodiscard]] CoreConfigResult load_flight_config(const std::string& path, const std::string& law,
+                                                  autopilot::AutopilotConfig& core, AppSettings& settings);
 
 /// From the law table: "smc, adaptive_smc, ..."; the names as a list (for CLI11's IsMember);
 /// one line per law, "name  description [config section]" (--list-laws).

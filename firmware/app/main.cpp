@@ -69,12 +69,9 @@ int fail(int code, const std::string& message) {
 
 int fly(const Options& opt) {
   autopilot::AutopilotConfig core;
-  const app::CoreConfigResult loaded = app::load_core_config(opt.config, core, opt.law);
-  if (!loaded.ok) return fail(kExitUsage, loaded.message);
   app::AppSettings settings;
-  if (const auto r = app::load_app_settings(opt.config, core.cycle_period_s, settings); !r.ok) {
-    return fail(kExitUsage, r.message);
-  }
+  const app::CoreConfigResult loaded = app::load_flight_config(opt.config, opt.law, core, settings);
+  if (!loaded.ok) return fail(kExitUsage, loaded.message);
   const std::string iface = opt.can.empty() ? settings.can_interface : opt.can;
 
   // The core is designed once, here; a design failure is a configuration error.
@@ -210,7 +207,7 @@ int main(int argc, char** argv) {
   cli.add_option("--duration", opt.duration_s, "Stop after S seconds of flight-clock time (simulated in lockstep)")
       ->check(CLI::PositiveNumber)
       ->type_name("S");
-  cli.add_option("--cycles", opt.cycles, "Stop after N cycles")->check(CLI::PositiveNumber)->type_name("N");
+  cli.add_option("--cycles", opt.cycles, "Stop after N cycles")->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62))->type_name("N");
   cli.add_flag("--quiet", opt.quiet,
                "No start-up, event (mode changes, faults, rejected requests) and summary lines on stderr "
                "(errors and warnings still go there)");
@@ -227,8 +224,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return cli.exit(e);
   } catch (const CLI::ParseError& e) {
-    (void)cli.exit(e);
-    return kExitUsage;
+    return fail(kExitUsage, std::string(e.what()) + " (see --help)");  // one line
   }
   if (list_laws) {
     std::fputs(app::law_table_text().c_str(), stdout);

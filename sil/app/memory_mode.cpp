@@ -94,17 +94,9 @@ int run_memory_mode(const SimOptions& o) {
 
   // The autopilot, configured and designed exactly as divepilot's main() does it.
   autopilot::AutopilotConfig core;
-  if (const auto r = divepilot::app::load_core_config(config_path, core); !r.ok) {
-    std::fprintf(stderr, "divepilot-sim: %s\n", r.message.c_str());
-    return kExitBadInput;
-  }
-  const std::string law = o.law.empty() ? in.scenario.autopilot_law : o.law;
-  if (const auto r = divepilot::app::override_law(law, core); !r.ok) {
-    std::fprintf(stderr, "divepilot-sim: %s\n", r.message.c_str());
-    return kExitBadInput;
-  }
   divepilot::app::AppSettings settings;
-  if (const auto r = divepilot::app::load_app_settings(config_path, core.cycle_period_s, settings); !r.ok) {
+  const std::string law = o.law.empty() ? in.scenario.autopilot_law : o.law;
+  if (const auto r = divepilot::app::load_flight_config(config_path, law, core, settings); !r.ok) {
     std::fprintf(stderr, "divepilot-sim: %s\n", r.message.c_str());
     return kExitBadInput;
   }

@@ -81,7 +81,7 @@ class ScenarioInfo(unittest.TestCase):
         self.assertEqual(j["autopilot"]["law"], "smc")
         self.assertEqual(j["smc"]["poles_per_s"], [0.0, -0.25, -0.27])  # Cristi1990's
         self.assertEqual(config_json(FW, cfg, "pid_cascade")["autopilot"]["law"], "pid_cascade")
-        with self.assertRaisesRegex(ScenarioError, r"^[^\n]*bad\.autopilot\.toml:2: smc\.plane_limit_rad: value 9 out of range"):
+        with self.assertRaisesRegex(ScenarioError, r"^[^\n]*bad\.autopilot\.toml:2: key 'smc\.plane_limit_rad' = 9: out of range; accepted 0 \.\. 1\.6 rad$"):
             config_json(FW, write(d, "bad.autopilot.toml", "[smc]\nplane_limit_rad = 9.0\n"))
 
     def test_refusals_are_one_line_errors(self):

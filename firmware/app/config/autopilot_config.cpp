@@ -16,169 +16,92 @@
 #include "model/arx_model.hpp"
 #include "safety/failsafe_policy.hpp"
 #include "cycle/fault_id.hpp"
+#include "app/config/toml_reader.hpp"
 
 namespace divepilot::app::config {
 
 namespace {
 
+// The loader's view of the shared reader (app/config/toml_reader.hpp): dotted keys from the top of
+// the file, each value read over the default in the struct it goes to, every value used recorded
+// for --check --json. Failures throw config::ConfigError in the one message format.
 struct Reader {
-  const toml::table& root;
-  std::string source;
-  std::string error;
-  std::set<std::string, std::less<>> known{};  // every key this loader reads
-  // Every key read, with the file's value or the default: what `divepilot --check --json` prints
-  // (the tools take limits and laws from it instead of re-reading the TOML with copied defaults).
-  toml::table resolved{};
+  TomlReader top;
 
-  // Records `v` at a dotted path ("a.b.c", "mission.leg[2].depth_m").
+  [[nodiscard]] toml::node_view<const toml::node> at(std::string_view key) {
+    return toml::node_view<const toml::node>(top.node(key));
+  }
+  [[nodiscard]] bool present(std::string_view key) const { return top.has(key); }
+
   template <class V>
   void put(std::string_view key, V v) {
-    toml::table* t = &resolved;
-    for (;;) {
-      const std::size_t dot = key.find('.');
-      std::string_view seg = key.substr(0, dot);
-      const std::size_t bracket = seg.find('[');
-      if (dot == std::string_view::npos) {
-        if (bracket == std::string_view::npos) t->insert_or_assign(seg, std::move(v));
-        return;
-      }
-      if (bracket == std::string_view::npos) {
-        t = t->emplace<toml::table>(seg).first->second.as_table();
-      } else {
-        const std::size_t index = static_cast<std::size_t>(std::stoul(std::string(seg.substr(bracket + 1))));
-        toml::array* a = t->emplace<toml::array>(seg.substr(0, bracket)).first->second.as_array();
-        while (a->size() <= index) a->push_back(toml::table{});
-        t = a->get(index)->as_table();
-      }
-      key.remove_prefix(dot + 1);
-    }
+    top.record(key, std::move(v));
   }
 
-  // Looks a key up and records it as known (so that unknown_keys() can name the rest).
-  [[nodiscard]] toml::node_view<const toml::node> at(std::string_view key) {
-    known.emplace(key);
-    return root.at_path(key);
+  [[noreturn]] void fail(std::string_view key, std::string_view reason, std::string_view accepted) const {
+    top.fail(key, reason, accepted);
   }
 
   // One of `names` (a string key); absent keeps `value`.
   template <class Enum, std::size_t N>
   void choice(std::string_view key, Enum& value, const std::array<std::pair<const char*, Enum>, N>& names) {
     const auto node = at(key);
-    const auto record = [&] {
+    if (node) {
+      std::string accepted;
+      for (const auto& [name, e] : names) accepted += (accepted.empty() ? "\"" : ", \"") + std::string(name) + "\"";
+      const auto v = node.value<std::string>();
+      bool found = false;
       for (const auto& [name, e] : names) {
-        if (e == value) put(key, std::string(name));
+        if (v && node.is_string() && *v == name) {
+          value = e;
+          found = true;
+        }
       }
-    };
-    if (!node) return record();
-    std::string accepted;
-    for (const auto& [name, e] : names) accepted += (accepted.empty() ? "\"" : ", \"") + std::string(name) + "\"";
-    const auto v = node.value<std::string>();
-    for (const auto& [name, e] : names) {
-      if (v && *v == name) {
-        value = e;
-        return record();
-      }
+      if (!found) fail(key, node.is_string() ? "not one of the accepted values" : "not a string", accepted);
     }
-    fail(key, "value " + (v ? ("\"" + *v + "\"") : std::string("non-string")), accepted);
+    for (const auto& [name, e] : names) {
+      if (e == value) put(key, std::string(name));
+    }
   }
 
   // The name of a law of the table (autopilot/law_table.hpp); absent keeps `value`.
   void law(std::string_view key, autopilot::Law& value) {
     const auto node = at(key);
-    if (!node) return put(key, std::string(autopilot::to_string(value)));
+    if (node) {
+      const auto v = node.value<std::string>();
+      const autopilot::LawEntry* e = v && node.is_string() ? autopilot::find_law(*v) : nullptr;
+      if (e == nullptr) fail(key, node.is_string() ? "not a law of this build" : "not a string", law_list());
+      value = e->id;
+    }
+    put(key, std::string(autopilot::to_string(value)));
+  }
+
+  [[nodiscard]] static std::string law_list() {
     std::string accepted;
     for (const auto& e : autopilot::kLaws) accepted += (accepted.empty() ? "\"" : ", \"") + std::string(e.name) + "\"";
-    const auto v = node.value<std::string>();
-    if (const autopilot::LawEntry* e = v ? autopilot::find_law(*v) : nullptr; e != nullptr) {
-      value = e->id;
-      return put(key, std::string(e->name));
-    }
-    fail(key, "value " + (v ? ("\"" + *v + "\"") : std::string("non-string")), accepted);
-  }
-
-  // The first key in the file that this loader does not read (outside `ignored` tables).
-  void unknown_keys(const toml::table& t, const std::string& prefix, std::string_view ignored) {
-    for (const auto& [k, node] : t) {
-      const std::string path = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
-      if (prefix.empty() && k.str() == ignored) continue;
-      if (const toml::table* sub = node.as_table()) {
-        unknown_keys(*sub, path, ignored);
-      } else if (known.find(path) == known.end()) {
-        fail(path, "unknown key", "the keys listed in firmware/app/config/example_autopilot.toml");
-      }
-      if (failed()) return;
-    }
-  }
-
-  [[nodiscard]] bool failed() const { return !error.empty(); }
-
-  // "file:line: key: what (accepted: ...)"; the line is the key's own when it is in the file.
-  void fail(std::string_view key, const std::string& what, std::string_view accepted) {
-    if (failed()) return;
-    std::string where = source;
-    if (const auto node = root.at_path(key); node && node.node()->source().begin.line > 0) {
-      where += ":" + std::to_string(node.node()->source().begin.line);
-    }
-    error = where + ": " + std::string(key) + ": " + what + " (accepted: " + std::string(accepted) + ")";
+    return accepted;
   }
 
   // A number (integer or float) at a dotted path; absent keeps `value`.
   void number(std::string_view key, double& value, double lo, double hi, std::string_view accepted) {
-    const toml::node_view<const toml::node> node = at(key);
-    if (!node) return put(key, value);
-    const std::optional<double> v = node.value<double>();
-    if (!v) {
-      fail(key, "not a number", accepted);
-      return;
-    }
-    if (!std::isfinite(*v) || *v < lo || *v > hi) {
-      std::ostringstream os;
-      os << "value " << *v << " out of range";
-      fail(key, os.str(), accepted);
-      return;
-    }
-    value = *v;
-    put(key, value);
+    value = top.number_or(key, value, lo, hi, accepted);
   }
 
-  // An array of exactly N numbers, each in [lo, hi].
+  // An array of exactly N numbers, each in [lo, hi]; absent keeps `value`.
   template <int N, class Vec>
   void numbers(std::string_view key, Vec& value, double lo, double hi, std::string_view accepted) {
-    const toml::node_view<const toml::node> node = at(key);
-    const auto record = [&] {
-      toml::array a;
-      for (int i = 0; i < N; ++i) a.push_back(static_cast<double>(value(i)));
-      put(key, std::move(a));
-    };
-    if (!node) return record();
-    const toml::array* arr = node.as_array();
-    if (arr == nullptr || arr->size() != static_cast<std::size_t>(N)) {
-      fail(key, "not an array of " + std::to_string(N) + " numbers", accepted);
+    if (present(key)) {
+      const std::vector<double> v = top.numbers(key, N, N, lo, hi, accepted);
+      for (int i = 0; i < N; ++i) value(i) = v[static_cast<std::size_t>(i)];
       return;
     }
-    Vec v = value;
-    for (int i = 0; i < N; ++i) {
-      const auto x = arr->get(static_cast<std::size_t>(i))->value<double>();
-      if (!x || !std::isfinite(*x) || *x < lo || *x > hi) {
-        fail(key, "entry " + std::to_string(i) + " not a number in range", accepted);
-        return;
-      }
-      v(i) = *x;
-    }
-    value = v;
-    record();
+    (void)top.optional_numbers(key, N, N, lo, hi, accepted);  // known, absent
+    toml::array a;
+    for (int i = 0; i < N; ++i) a.push_back(static_cast<double>(value(i)));
+    put(key, std::move(a));
   }
 
-  void boolean(std::string_view key, bool& value) {
-    const auto node = at(key);
-    if (!node) return put(key, value);
-    if (const auto v = node.value<bool>(); v && node.is_boolean()) {
-      value = *v;
-      put(key, value);
-    } else {
-      fail(key, "not a boolean", "true or false");
-    }
-  }
+  void boolean(std::string_view key, bool& value) { value = top.boolean_or(key, value); }
 
   // An angle given in degrees (the key ends in _deg), stored in radians.
   void degrees(std::string_view key, double& value_rad, double lo_deg, double hi_deg, std::string_view accepted) {
@@ -190,59 +113,45 @@ struct Reader {
   }
 
   void integer(std::string_view key, int& value, int lo, int hi, std::string_view accepted) {
-    const toml::node_view<const toml::node> node = at(key);
-    if (!node) return put(key, static_cast<std::int64_t>(value));
-    const std::optional<std::int64_t> v = node.value<std::int64_t>();
-    if (!v || *v < lo || *v > hi) {
-      fail(key, v ? "value " + std::to_string(*v) + " out of range" : std::string("not an integer"), accepted);
-      return;
-    }
-    value = static_cast<int>(*v);
-    put(key, static_cast<std::int64_t>(value));
+    value = static_cast<int>(top.integer_or(key, value, lo, hi, accepted));
   }
 
   // Poles: an array of N entries, each a number or a [re, im] pair.
   template <int N = 3>
   void poles(std::string_view key, core::Poles<N>& value) {
     const toml::node_view<const toml::node> node = at(key);
-    const auto record = [&] {
-      toml::array a;
-      for (const auto& pole : value) {
-        if (pole.imag() == 0.0) {
-          a.push_back(pole.real());
+    if (node) {
+      const std::string accepted = "an array of " + std::to_string(N) + " poles in 1/s, each a number or [re, im]";
+      const toml::array* arr = node.as_array();
+      if (arr == nullptr || arr->size() != static_cast<std::size_t>(N)) {
+        fail(key, "not an array of " + std::to_string(N), accepted);
+      }
+      core::Poles<N> p{};
+      for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
+        const toml::node& e = *arr->get(i);
+        if (const auto x = e.value<double>(); x && e.is_number()) {
+          p[i] = *x;
+        } else if (const toml::array* pair = e.as_array(); pair != nullptr && pair->size() == 2 &&
+                                                          pair->get(0)->is_number() && pair->get(1)->is_number()) {
+          p[i] = {*pair->get(0)->value<double>(), *pair->get(1)->value<double>()};
         } else {
-          a.push_back(toml::array{pole.real(), pole.imag()});
+          fail(key, "element " + std::to_string(i) + " is neither a number nor [re, im]", accepted);
+        }
+        if (!std::isfinite(p[i].real()) || !std::isfinite(p[i].imag())) {
+          fail(key, "element " + std::to_string(i) + " is not finite", accepted);
         }
       }
-      put(key, std::move(a));
-    };
-    if (!node) return record();
-    const std::string accepted = "array of " + std::to_string(N) + " poles in 1/s, each a number or [re, im]";
-    const toml::array* arr = node.as_array();
-    if (arr == nullptr || arr->size() != static_cast<std::size_t>(N)) {
-      fail(key, "not an array of " + std::to_string(N), accepted);
-      return;
+      value = p;
     }
-    core::Poles<N> p{};
-    for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
-      const toml::node& e = *arr->get(i);
-      if (const auto x = e.value<double>()) {
-        p[i] = *x;
-      } else if (const toml::array* pair = e.as_array(); pair != nullptr && pair->size() == 2 &&
-                                                        pair->get(0)->value<double>() &&
-                                                        pair->get(1)->value<double>()) {
-        p[i] = {*pair->get(0)->value<double>(), *pair->get(1)->value<double>()};
+    toml::array a;
+    for (const auto& pole : value) {
+      if (pole.imag() == 0.0) {
+        a.push_back(pole.real());
       } else {
-        fail(key, "entry " + std::to_string(i) + " is neither a number nor [re, im]", accepted);
-        return;
-      }
-      if (!std::isfinite(p[i].real()) || !std::isfinite(p[i].imag())) {
-        fail(key, "entry " + std::to_string(i) + " is not finite", accepted);
-        return;
+        a.push_back(toml::array{pole.real(), pole.imag()});
       }
     }
-    value = p;
-    record();
+    put(key, std::move(a));
   }
 };
 
@@ -253,7 +162,7 @@ void read_envelope_and_safety(Reader& r, AutopilotConfig& c) {
   r.number("envelope.min_altitude_margin_m", c.envelope.min_altitude_margin_m, 0.0, 100.0, "0 .. 100 m");
   safety::HealthConfig& h = c.health;
   // timeouts.sensor_stale_s is the key's former name; both at once would be two answers.
-  if (r.root.at_path("timeouts.sensor_stale_s") && r.root.at_path("safety.sensor_stale_s")) {
+  if (r.present("timeouts.sensor_stale_s") && r.present("safety.sensor_stale_s")) {
     r.fail("timeouts.sensor_stale_s", "given together with safety.sensor_stale_s",
            "one of them (timeouts.sensor_stale_s is the former name of safety.sensor_stale_s)");
     return;
@@ -284,7 +193,7 @@ void read_envelope_and_safety(Reader& r, AutopilotConfig& c) {
   int in_window = h.overruns_in_window;
   r.integer("safety.overruns.window_cycles", window, 1, 65535, "1 .. 65535 cycles");
   r.integer("safety.overruns.in_window", in_window, 1, 65535, "1 .. 65535, <= safety.overruns.window_cycles");
-  if (!r.failed() && in_window > window) {
+  if (in_window > window) {
     r.fail("safety.overruns.in_window", "more than safety.overruns.window_cycles", "<= safety.overruns.window_cycles");
   }
   h.overrun_window_cycles = static_cast<std::uint16_t>(window);
@@ -299,7 +208,7 @@ void read_envelope_and_safety(Reader& r, AutopilotConfig& c) {
     const std::string key = std::string("safety.latch.") + safety::kFaultInfo[i].name;
     Eigen::Vector2d v(h.latch[i].raise_cycles, h.latch[i].clear_cycles);
     r.numbers<2>(key, v, 1.0, 65535.0, "[raise_cycles, clear_cycles], each 1 .. 65535");
-    if (!r.failed() && (v(0) != std::floor(v(0)) || v(1) != std::floor(v(1)))) {
+    if ((v(0) != std::floor(v(0)) || v(1) != std::floor(v(1)))) {
       r.fail(key, "not whole cycles", "[raise_cycles, clear_cycles], integers 1 .. 65535");
     }
     h.latch[i] = {static_cast<std::uint16_t>(v(0)), static_cast<std::uint16_t>(v(1))};
@@ -329,7 +238,7 @@ void read_failsafe(Reader& r, AutopilotConfig& c) {
         found = true;
       }
     }
-    if (!found) r.fail(key, "value " + (v ? ("\"" + *v + "\"") : std::string("non-string")), accepted);
+    if (!found) r.fail(key, v && node.is_string() ? "not a reaction this rule accepts" : "not a string", accepted);
   }
   r.number("failsafe.mission_silent_continue_s", c.failsafe.mission_silent_continue_s, 0.0, 86400.0,
            "0 .. 86400 s");
@@ -350,11 +259,11 @@ void read_pid_cascade(Reader& r, AutopilotConfig& c) {
 void read_abort_and_surface(Reader& r, AutopilotConfig& c) {
   constexpr double kDegPerRad = 57.29577951308232;
   r.degrees("abort.rise_pitch_deg", c.abort.rise_pitch_rad, 1.0, 45.0, "1 .. 45 deg nose up, <= envelope.max_pitch_deg");
-  if (!r.failed() && c.abort.rise_pitch_rad > c.envelope.max_pitch_rad + 1e-12) {
+  if (c.abort.rise_pitch_rad > c.envelope.max_pitch_rad + 1e-12) {
     r.fail("abort.rise_pitch_deg", "above envelope.max_pitch_deg", "<= envelope.max_pitch_deg");
   }
   const double rpm_max = c.thruster.rpm_max;
-  const std::string rpm_range = "0 .. actuators.thruster.rpm_max (" + std::to_string(rpm_max) + ") rpm";
+  const std::string rpm_range = "0 .. actuators.thruster.rpm_max (" + TomlReader::number_text(rpm_max) + ") rpm";
   if (r.at("abort.rpm")) {
     double rpm = 0.0;
     r.number("abort.rpm", rpm, 0.0, std::fmax(0.0, rpm_max), rpm_range);
@@ -364,8 +273,8 @@ void read_abort_and_surface(Reader& r, AutopilotConfig& c) {
   const double limit_deg = c.smc.plane_limit_rad * kDegPerRad;
   r.degrees("abort.fallback_plane_deg", c.abort.fallback_plane_rad, 0.1, 90.0,
             "0.1 .. smc.plane_limit_rad in deg, a magnitude (applied nose up)");
-  if (!r.failed() && c.abort.fallback_plane_rad > c.smc.plane_limit_rad + 1e-12) {
-    r.fail("abort.fallback_plane_deg", "beyond smc.plane_limit_rad (" + std::to_string(limit_deg) + " deg)",
+  if (c.abort.fallback_plane_rad > c.smc.plane_limit_rad + 1e-12) {
+    r.fail("abort.fallback_plane_deg", "beyond smc.plane_limit_rad (" + TomlReader::number_text(limit_deg) + " deg)",
            "0.1 .. smc.plane_limit_rad in deg");
   }
   r.choice("abort.plane_without_gyro", c.failsafe.fixed_plane_without_gyro,
@@ -411,9 +320,9 @@ void read_four_state_observer(Reader& r, AutopilotConfig& c) {
   r.number("vehicle.heave_pitch_model.min_speed_m_s", m.min_speed_m_s, 0.0, 100.0, "0 .. 100 m/s");
   r.number("vehicle.heave_pitch_model.max_speed_m_s", m.max_speed_m_s, 0.0, 100.0,
            "0 .. 100 m/s, >= min_speed_m_s");
-  if (r.failed() || c.observer_model != autopilot::ObserverModel::four_state) return;
+  if (c.observer_model != autopilot::ObserverModel::four_state) return;
   if (m.b.isZero(0.0)) {
-    r.fail("observer.model", "value \"4state\" without [vehicle.heave_pitch_model] b",
+    r.fail("observer.model", "needs [vehicle.heave_pitch_model] b",
            "\"4state\" with [vehicle.heave_pitch_model] a, b and its speed range");
   } else if (!(m.min_speed_m_s <= m.speed_m_s && m.speed_m_s <= m.max_speed_m_s)) {
     r.fail("vehicle.heave_pitch_model.speed_m_s", "outside [min_speed_m_s, max_speed_m_s]",
@@ -430,7 +339,7 @@ void read_mission(Reader& r, AutopilotConfig& c) {
     return;
   }
   if (arr->size() > guidance::kMaxMissionLegs) {
-    r.fail("mission.leg", std::to_string(arr->size()) + " legs", "at most " + std::to_string(guidance::kMaxMissionLegs));
+    r.fail("mission.leg", "has " + std::to_string(arr->size()) + " legs", "at most " + std::to_string(guidance::kMaxMissionLegs));
     return;
   }
   static constexpr std::array<std::string_view, 9> kKeys{"depth_m", "altitude_m",    "pitch_deg", "rpm",      "duration_s",
@@ -438,7 +347,7 @@ void read_mission(Reader& r, AutopilotConfig& c) {
   constexpr std::string_view kKeyList =
       "depth_m | altitude_m | pitch_deg, rpm, duration_s | (tolerance_m | tolerance_deg, hold_s, timeout_s)";
   guidance::Mission m;
-  for (std::size_t i = 0; i < arr->size() && !r.failed(); ++i) {
+  for (std::size_t i = 0; i < arr->size(); ++i) {
     const toml::table& t = *arr->get(i)->as_table();
     const std::string path = "mission.leg[" + std::to_string(i) + "]";
     for (const auto& [k, v] : t) {
@@ -495,37 +404,30 @@ void read_mission(Reader& r, AutopilotConfig& c) {
       }
       r.number(path + ".hold_s", l.hold_s, 0.0, 1e5, "0 .. 1e5 s");
       r.number(path + ".timeout_s", l.timeout_s, 0.0, 1e6, "0 .. 1e6 s, > hold_s");
-      if (!r.failed() && !(l.timeout_s > l.hold_s)) {
+      if (!(l.timeout_s > l.hold_s)) {
         r.fail(path + ".timeout_s", "not above hold_s", "> hold_s");
       }
     }
     m.legs[i] = l;
     m.count = static_cast<std::uint8_t>(i + 1);
   }
-  if (!r.failed()) c.mission = m;
+  c.mission = m;
 }
 
 }  // namespace
 
-LoadResult parse_autopilot_config(const std::string& toml_text, const std::string& source_name,
-                                  AutopilotConfig& out, std::string_view law_override) {
-  toml::table root;
-  try {
-    root = toml::parse(toml_text, source_name);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << source_name << ":" << e.source().begin.line << ": TOML syntax error: " << e.description();
-    return {false, os.str(), {}};
-  }
+std::string read_autopilot_config(const toml::table& root, const std::string& source_name, AutopilotConfig& out,
+                                  std::string_view law_override) {
+  toml::table resolved;
   AutopilotConfig c = out;
-  Reader r{root, source_name, {}};
+  Reader r{TomlReader(root, source_name, {}, &resolved)};
   constexpr double kBig = 1e6;
   r.number("cycle.period_s", c.cycle_period_s, 1e-4, 1.0, "0.0001 .. 1 s");
   r.number("vehicle.linear_model.a1_per_s", c.model.a1, -kBig, kBig, "finite, 1/s");
   r.number("vehicle.linear_model.a2_per_s2", c.model.a2, -kBig, kBig, "finite, 1/s^2");
   r.number("vehicle.linear_model.b_per_s2_rad", c.model.b, -kBig, kBig, "finite, non-zero, 1/(s^2 rad)");
-  if (!r.failed() && c.model.b == 0.0) {
-    r.fail("vehicle.linear_model.b_per_s2_rad", "value 0: the plane has no effect",
+  if (c.model.b == 0.0) {
+    r.fail("vehicle.linear_model.b_per_s2_rad", "zero: the plane would have no effect",
            "finite, non-zero, 1/(s^2 rad)");
   }
   r.number("vehicle.linear_model.u0_length_per_s", c.model.u0, 1e-3, 1e3, "0.001 .. 1000 length unit/s");
@@ -540,9 +442,8 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
   if (!law_override.empty()) {
     const autopilot::LawEntry* e = autopilot::find_law(law_override);
     if (e == nullptr) {
-      std::string accepted;
-      for (const auto& l : autopilot::kLaws) accepted += (accepted.empty() ? "" : ", ") + std::string(l.name);
-      return {false, "--law: value \"" + std::string(law_override) + "\" (accepted: " + accepted + ")", {}};
+      throw ConfigError("--law = \"" + std::string(law_override) + "\": not a law of this build; accepted " +
+                        Reader::law_list());
     }
     c.law = e->id;
     r.put("autopilot.law", std::string(e->name));
@@ -566,7 +467,7 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
         } else if (name && *name == "z") {
           ch.depth = true;
         } else {
-          r.fail("observer.measured", "entry " + (name ? ("\"" + *name + "\"") : std::string("non-string")),
+          r.fail("observer.measured", "element " + (name ? ("\"" + *name + "\"") : std::string("non-string")) + " is not a channel",
                  accepted);
         }
       }
@@ -590,7 +491,7 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
   r.number("adaptive_smc.mu", c.adaptive.mu, 0.0, kBig, ">= 0");
   r.numbers<3>("adaptive_smc.k_lower", c.adaptive.k_lower, -kBig, kBig, "array of 3 numbers [q, theta, z]");
   r.numbers<3>("adaptive_smc.k_upper", c.adaptive.k_upper, -kBig, kBig, "array of 3 numbers, >= k_lower");
-  if (!r.failed() && (c.adaptive.k_upper.array() < c.adaptive.k_lower.array()).any()) {
+  if ((c.adaptive.k_upper.array() < c.adaptive.k_lower.array()).any()) {
     r.fail("adaptive_smc.k_upper", "below k_lower", "k_upper >= k_lower per entry");
   }
   c.adaptive.plane_limit_rad = c.smc.plane_limit_rad;
@@ -623,7 +524,7 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
   id.u0 = c.model.u0;
   id.poles = c.smc_poles;
   // RLS starts from the design model's ZOH equivalent at the identification period.
-  if (!r.failed() && !model::continuous_to_arx(c.model, id.period_s * id.decimation, id.initial).ok()) {
+  if (!model::continuous_to_arx(c.model, id.period_s * id.decimation, id.initial).ok()) {
     r.fail("vehicle.linear_model", "has no ARX equivalent at the identification period", "finite model");
   }
   r.number("actuators.stern_plane.limit_rad", c.stern_plane.limit_rad, 0.0, 1.6, "0 .. 1.6 rad");
@@ -636,7 +537,7 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
   r.number("actuators.thruster.gain", c.thruster.gain, 0.0, 10.0, "0 .. 10");
   r.number("actuators.thruster.rpm_min", c.thruster.rpm_min, -1e5, 1e5, "-1e5 .. 1e5 rpm");
   r.number("actuators.thruster.rpm_max", c.thruster.rpm_max, -1e5, 1e5, "-1e5 .. 1e5 rpm, > rpm_min");
-  if (!r.failed() && !(c.thruster.rpm_max > c.thruster.rpm_min)) {
+  if (!(c.thruster.rpm_max > c.thruster.rpm_min)) {
     r.fail("actuators.thruster.rpm_max", "not above rpm_min", "> actuators.thruster.rpm_min");
   }
   r.number("water.density_kg_m3", c.water.density_kg_m3, 900.0, 1100.0, "900 .. 1100 kg/m^3");
@@ -646,11 +547,11 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
   r.number("envelope.min_depth_m", c.envelope.min_depth_m, 0.0, 11000.0, "0 .. 11000 m, < max_depth_m");
   r.number("envelope.setpoint_margin_m", c.envelope.setpoint_margin_m, 0.0, 11000.0,
            "0 .. 11000 m, max_depth_m - margin > min_depth_m");
-  if (!r.failed() && !(c.envelope.min_depth_m < c.envelope.max_depth_m - c.envelope.setpoint_margin_m)) {
+  if (!(c.envelope.min_depth_m < c.envelope.max_depth_m - c.envelope.setpoint_margin_m)) {
     r.fail("envelope.setpoint_margin_m", "leaves no depth between envelope.min_depth_m and max_depth_m - margin",
            "max_depth_m - setpoint_margin_m > min_depth_m");
   }
-  if (!r.failed() && !(c.envelope.min_depth_m < c.envelope.max_depth_m)) {
+  if (!(c.envelope.min_depth_m < c.envelope.max_depth_m)) {
     r.fail("envelope.min_depth_m", "not below envelope.max_depth_m", "< envelope.max_depth_m");
   }
   r.boolean("guidance.enabled", c.guidance.enabled);
@@ -660,7 +561,7 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
   read_pid_cascade(r, c);
   r.number("timeouts.setpoint_stale_s", c.timeouts.setpoint_stale_s, 0.0, 3600.0, "0 .. 3600 s");
   read_envelope_and_safety(r, c);
-  if (!r.failed() && root.at_path("guidance.max_pitch_deg") && c.guidance.max_pitch_rad > c.envelope.max_pitch_rad + 1e-12) {
+  if (r.present("guidance.max_pitch_deg") && c.guidance.max_pitch_rad > c.envelope.max_pitch_rad + 1e-12) {
     r.fail("guidance.max_pitch_deg", "above envelope.max_pitch_deg", "<= envelope.max_pitch_deg");
   }
   read_failsafe(r, c);
@@ -687,23 +588,34 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
   r.number("start.cruise_rpm", c.start.cruise_rpm, -1e5, 1e5, "-1e5 .. 1e5 rpm");
   read_abort_and_surface(r, c);
   read_mission(r, c);
-  if (!r.failed() && c.start.fly_mission && c.mission.empty()) {
-    r.fail("start.mode", "value \"mission\" without [[mission.leg]]", "\"mission\" only with at least one [[mission.leg]]");
+  if (c.start.fly_mission && c.mission.empty()) {
+    r.fail("start.mode", "needs at least one [[mission.leg]]", "\"mission\" only with at least one [[mission.leg]]");
   }
-  if (!r.failed()) r.unknown_keys(root, "", "app");
-  if (r.failed()) return {false, r.error, {}};
+  r.top.skip("app");  // app_settings reads it
+  r.top.finish();
   out = c;
   std::ostringstream json;
-  json << toml::json_formatter{r.resolved} << "\n";
-  return {true, {}, json.str()};
+  json << toml::json_formatter{resolved} << "\n";
+  return json.str();
+}
+
+LoadResult parse_autopilot_config(const std::string& toml_text, const std::string& source_name,
+                                  AutopilotConfig& out, std::string_view law_override) {
+  try {
+    const toml::table root = TomlReader::parse_text(toml_text, source_name);
+    return {true, {}, read_autopilot_config(root, source_name, out, law_override)};
+  } catch (const ConfigError& e) {
+    return {false, e.what(), {}};
+  }
 }
 
 LoadResult load_autopilot_config(const std::string& path, AutopilotConfig& out, std::string_view law_override) {
-  std::ifstream in(path);
-  if (!in) return {false, path + ": cannot open file", {}};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_autopilot_config(text.str(), path, out, law_override);
+  try {
+    const toml::table root = TomlReader::parse_file(path);
+    return {true, {}, read_autopilot_config(root, path, out, law_override)};
+  } catch (const ConfigError& e) {
+    return {false, e.what(), {}};
+  }
 }
 
 }  // namespace divepilot::app::config

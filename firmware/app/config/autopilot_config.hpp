@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "app/config/toml_reader.hpp"
 #include "autopilot/autopilot_config.hpp"
 
 namespace divepilot::app::config {
@@ -20,11 +21,17 @@ using control::StateSource;
 
 struct LoadResult {
   bool ok{true};
-  std::string message;  // "file:key: value ... (accepted: ...)" on failure
+  std::string message;  // "FILE:LINE: key 'K' = VALUE: REASON; accepted RANGE" on failure (toml_reader.hpp)
   // On success: every key the loader reads, as JSON in the file's own keys and units, with the
   // file's value or the default (a key read only when present, abort.rpm, only then).
   std::string resolved_json;
 };
+
+/// Reads every key but [app] of a parsed file over the defaults in `out` and returns the resolved
+/// values as JSON (--check --json); throws ConfigError (`out` is then unchanged). The flight binary
+/// parses its file once and reads [app] from the same table (app_settings.hpp).
+[[nodiscard]] std::string read_autopilot_config(const toml::table& root, const std::string& source_name,
+                                                AutopilotConfig& out, std::string_view law_override = {});
 
 /// Reads `path` over the defaults in `out`. On failure `out` is left as it was. A non-empty
 /// `law_override` (a name of the law table, as --law) replaces autopilot.law.

@@ -56,15 +56,18 @@ TEST(DivepilotCli, AnUnknownAppKeyExitsTwoNamingFileLineKeyAndValue) {
   const std::string path = config("[cycle]\nperiod_s = 0.02\n\n[app]\ncan_interface = \"vcan0\"\ncolect_window_s = 0.01\n");
   const CommandResult r = run("--config " + shell_quote(path));
   LONGS_EQUAL(2, r.exit_status);
-  CHECK_TEXT(contains(r.err, path + ":6: app.colect_window_s = 0.01: unknown key"), r.err.c_str());
+  STRCMP_EQUAL(("divepilot: " + path + ":6: key 'app.colect_window_s' = 0.01: unknown key; accepted the keys of [app]: "
+                "can_interface, collect_window_s, lockstep_wait_s, overrun_tolerance_s, realtime_priority\n").c_str(),
+               r.err.c_str());
 }
 
 TEST(DivepilotCli, AValueOutOfRangeExitsTwoNamingTheRange) {
   const std::string path = config("[cycle]\nperiod_s = 0.05\n[app]\ncollect_window_s = 0.08\n");
   const CommandResult r = run("--config " + shell_quote(path) + " --lockstep --can vcan0");
   LONGS_EQUAL(2, r.exit_status);
-  CHECK_TEXT(contains(r.err, path + ":4: app.collect_window_s = 0.08: allowed"), r.err.c_str());
-  CHECK_TEXT(contains(r.err, "0 < value < cycle.period_s (0.05)"), r.err.c_str());
+  STRCMP_EQUAL(("divepilot: " + path + ":4: key 'app.collect_window_s' = 0.08: out of range; accepted seconds after "
+                "the cycle start, 0 < value < cycle.period_s (0.05)\n").c_str(),
+               r.err.c_str());
 }
 
 TEST(DivepilotCli, ABadCyclePeriodExitsTwo) {
@@ -72,10 +75,31 @@ TEST(DivepilotCli, ABadCyclePeriodExitsTwo) {
   const CommandResult r = run("--config " + shell_quote(path));
   LONGS_EQUAL(2, r.exit_status);
   // app/config's message: file, key, value and the accepted range.
-  CHECK_TEXT(contains(r.err, path), r.err.c_str());
-  CHECK_TEXT(contains(r.err, "cycle.period_s"), r.err.c_str());
-  CHECK_TEXT(contains(r.err, "5"), r.err.c_str());
-  CHECK_TEXT(contains(r.err, "0.0001 .. 1 s"), r.err.c_str());
+  STRCMP_EQUAL(("divepilot: " + path + ":2: key 'cycle.period_s' = 5: out of range; accepted 0.0001 .. 1 s\n").c_str(),
+               r.err.c_str());
+}
+
+// Each kind of wrong --config input: one line naming the file (and the key), exit 2.
+TEST(DivepilotCli, EveryKindOfBadConfigFileIsOneLineAndExitTwo) {
+  const auto one_line = [&](const std::string& path, const std::string& expected) {
+    const CommandResult r = run("--config " + shell_quote(path) + " --check");
+    LONGS_EQUAL_TEXT(2, r.exit_status, r.err.c_str());
+    STRCMP_EQUAL(("divepilot: " + expected + "\n").c_str(), r.err.c_str());
+  };
+  one_line(dir, dir + ": a directory, not a TOML file");
+  std::ofstream(dir + "/empty.toml").close();
+  one_line(dir + "/empty.toml", dir + "/empty.toml: the file is empty; accepted a TOML file");
+  std::ofstream(dir + "/binary.toml", std::ios::binary) << std::string("\x7f" "ELF\x02\x01\0\0", 8);
+  one_line(dir + "/binary.toml", dir + "/binary.toml: a binary file, not TOML (a NUL byte at offset 6)");
+  one_line(config("[smc\nkn_rad = 4\n"), dir + "/divepilot.toml:1: TOML syntax error: " +
+                                             "Error while parsing table header: expected ']', saw '\\n'");
+  one_line(config("[smc]\nkn_rad = nan\n"), dir + "/divepilot.toml:2: key 'smc.kn_rad' = nan: not a finite number; accepted 0 .. 100 rad");
+  one_line(config("[smc]\nkn_rad = inf\n"), dir + "/divepilot.toml:2: key 'smc.kn_rad' = inf: not a finite number; accepted 0 .. 100 rad");
+  one_line(config("[smc]\nkn_rad = 1e9\n"), dir + "/divepilot.toml:2: key 'smc.kn_rad' = 1000000000: out of range; accepted 0 .. 100 rad");
+  one_line(config("[smc]\nkn_rad = \"4\"\n"), dir + "/divepilot.toml:2: key 'smc.kn_rad' = \"4\": not a number; accepted 0 .. 100 rad");
+  one_line(config("[autopilot]\nlaw = [\"smc\"]\n"),
+           dir + "/divepilot.toml:2: key 'autopilot.law' = [\"smc\"]: not a string; accepted \"smc\", \"adaptive_smc\", "
+                 "\"self_tuning_smc\", \"pid_cascade\"");
 }
 
 TEST(DivepilotCli, ANonPositiveCycleCountIsBadUsage) {

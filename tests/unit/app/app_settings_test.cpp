@@ -45,10 +45,9 @@ TEST(AppSettings, ACollectWindowBeyondThePeriodNamesFileLineKeyValueAndRange) {
   AppSettings s;
   const auto r = parse_app_settings("# comment\n[app]\ncollect_window_s = 0.03\n", "vehicle.toml", 0.02, s);
   CHECK_FALSE(r.ok);
-  CHECK_TEXT(contains(r.message, "vehicle.toml:3"), r.message.c_str());
-  CHECK_TEXT(contains(r.message, "app.collect_window_s"), r.message.c_str());
-  CHECK_TEXT(contains(r.message, "0.03"), r.message.c_str());
-  CHECK_TEXT(contains(r.message, "0 < value < cycle.period_s (0.02)"), r.message.c_str());
+  STRCMP_EQUAL("vehicle.toml:3: key 'app.collect_window_s' = 0.03: out of range; accepted seconds after the cycle "
+               "start, 0 < value < cycle.period_s (0.02)",
+               r.message.c_str());
   DOUBLES_EQUAL(0.010, s.collect_window_s, 0.0);  // unchanged
 }
 
@@ -56,8 +55,9 @@ TEST(AppSettings, AnUnknownKeyIsRefusedWithTheListOfKnownOnes) {
   AppSettings s;
   const auto r = parse_app_settings("[app]\ncan_iface = \"can1\"\n", "f.toml", 0.02, s);
   CHECK_FALSE(r.ok);
-  CHECK_TEXT(contains(r.message, "f.toml:2: app.can_iface = \"can1\": unknown key"), r.message.c_str());
-  CHECK_TEXT(contains(r.message, "can_interface"), r.message.c_str());
+  STRCMP_EQUAL("f.toml:2: key 'app.can_iface' = \"can1\": unknown key; accepted the keys of [app]: can_interface, "
+               "collect_window_s, lockstep_wait_s, overrun_tolerance_s, realtime_priority",
+               r.message.c_str());
 }
 
 TEST(AppSettings, WrongTypesAndRangesAreRefused) {
@@ -70,7 +70,14 @@ TEST(AppSettings, WrongTypesAndRangesAreRefused) {
   CHECK_FALSE(parse_app_settings("[app]\ncan_interface = \"\"\n", "f", 0.02, s).ok);
   CHECK_FALSE(parse_app_settings("app = 3\n", "f", 0.02, s).ok);
   const auto r = parse_app_settings("[app]\nrealtime_priority = 120\n", "f", 0.02, s);
-  CHECK_TEXT(contains(r.message, "f:2: app.realtime_priority = 120: allowed an integer 1 .. 99"), r.message.c_str());
+  STRCMP_EQUAL("f:2: key 'app.realtime_priority' = 120: out of range; accepted an integer 1 .. 99", r.message.c_str());
+  const auto t = parse_app_settings("[app]\nrealtime_priority = 12.5\n", "f", 0.02, s);
+  STRCMP_EQUAL("f:2: key 'app.realtime_priority' = 12.5: not an integer; accepted an integer 1 .. 99", t.message.c_str());
+  const auto n = parse_app_settings("[app]\nlockstep_wait_s = nan\n", "f", 0.02, s);
+  STRCMP_EQUAL("f:2: key 'app.lockstep_wait_s' = nan: not a finite number; accepted seconds of wall time, 0.001 .. 60",
+               n.message.c_str());
+  const auto a = parse_app_settings("app = 3\n", "f", 0.02, s);
+  STRCMP_EQUAL("f:1: key 'app' = 3: not a table; accepted a table [app]", a.message.c_str());
 }
 
 TEST(AppSettings, ASyntaxErrorNamesTheLine) {

@@ -86,14 +86,14 @@ TEST(AutopilotConfig, UnknownKeyIsAnErrorNamingItsLine) {
   AutopilotConfig c;
   const auto r = parse_autopilot_config("[smc]\nkn_rad = 4\nphi_typo = 0.3\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("inline:3: smc.phi_typo: unknown key", r.message.c_str());
+  STRCMP_CONTAINS("inline:3: key 'smc.phi_typo' = 0.3: unknown key; accepted the keys of [smc]: kn_rad, phi, plane_limit_rad, poles_per_s, state_source", r.message.c_str());
 }
 
 TEST(AutopilotConfig, ValueErrorsCarryTheLineOfTheKey) {
   AutopilotConfig c;
   const auto r = parse_autopilot_config("[cycle]\nperiod_s = 0.02\n[smc]\n\nkn_rad = -1\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("inline:5: smc.kn_rad", r.message.c_str());
+  STRCMP_CONTAINS("inline:5: key 'smc.kn_rad' = -1: out of range; accepted 0 .. 100 rad", r.message.c_str());
 }
 
 TEST(AutopilotConfig, TheAppTableIsLeftToTheFlightBinary) {
@@ -126,11 +126,11 @@ TEST(AutopilotConfig, UnknownLawNamesTheAcceptedOnes) {
   AutopilotConfig c;
   const auto r = parse_autopilot_config("[autopilot]\nlaw = \"pid\"\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("autopilot.law: value \"pid\"", r.message.c_str());
+  STRCMP_CONTAINS("key 'autopilot.law' = \"pid\": not a law of this build; accepted", r.message.c_str());
   STRCMP_CONTAINS("\"smc\", \"adaptive_smc\", \"self_tuning_smc\", \"pid_cascade\"", r.message.c_str());
   const auto f = parse_autopilot_config("[failsafe]\nfallback_law = 3\n", "inline", c);
   CHECK(!f.ok);
-  STRCMP_CONTAINS("failsafe.fallback_law: value non-string", f.message.c_str());
+  STRCMP_CONTAINS("inline:2: key 'failsafe.fallback_law' = 3: not a string; accepted \"smc\", \"adaptive_smc\"", f.message.c_str());
 }
 
 // Every law of the table is accepted by name, for the law flown and for the fallback role.
@@ -168,14 +168,14 @@ TEST(AutopilotConfig, PidCascadeGainsAndThePitchSetPointLimit) {
   // Negative gains (the sign comes from the model), and a limit beyond the envelope's.
   r = parse_autopilot_config("[pid_cascade]\npitch_kp = -0.9\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("inline:2: pid_cascade.pitch_kp: value -0.9 out of range (accepted: 0 .. 100 rad/rad)",
+  STRCMP_CONTAINS("inline:2: key 'pid_cascade.pitch_kp' = -0.9: out of range; accepted 0 .. 100 rad/rad",
                   r.message.c_str());
   r = parse_autopilot_config("[envelope]\nmax_pitch_deg = 15.0\n[guidance]\nmax_pitch_deg = 25.0\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("guidance.max_pitch_deg: above envelope.max_pitch_deg", r.message.c_str());
+  STRCMP_CONTAINS("inline:4: key 'guidance.max_pitch_deg' = 25: above envelope.max_pitch_deg; accepted <= envelope.max_pitch_deg", r.message.c_str());
   r = parse_autopilot_config("[pid_cascade]\ndepth_kp_rad_per_m = \"fast\"\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("pid_cascade.depth_kp_rad_per_m: not a number", r.message.c_str());
+  STRCMP_CONTAINS("inline:2: key 'pid_cascade.depth_kp_rad_per_m' = \"fast\": not a number; accepted 0 .. 100 rad/m", r.message.c_str());
 }
 
 TEST(AutopilotConfig, GuidanceSection) {
@@ -188,7 +188,7 @@ TEST(AutopilotConfig, GuidanceSection) {
   DOUBLES_EQUAL(0.25, c.guidance.max_depth_rate_m_s, 0.0);
   r = parse_autopilot_config("[guidance]\nenabled = 1\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("guidance.enabled: not a boolean", r.message.c_str());
+  STRCMP_CONTAINS("key 'guidance.enabled' = 1: not a boolean; accepted true, false", r.message.c_str());
 }
 
 // ---- safety, failsafe, abort, surface, envelope and mission keys ----
@@ -265,21 +265,21 @@ TEST(AutopilotConfig, SensorStaleUnderBothNamesIsAnError) {
   const auto r = parse_autopilot_config("[timeouts]\nsensor_stale_s = 0.2\n[safety]\nsensor_stale_s = 0.1\n",
                                         "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("inline:2: timeouts.sensor_stale_s: given together with safety.sensor_stale_s", r.message.c_str());
+  STRCMP_CONTAINS("inline:2: key 'timeouts.sensor_stale_s' = 0.2: given together with safety.sensor_stale_s", r.message.c_str());
 }
 
 TEST(AutopilotConfig, BadLatchAndOverrunSettingsNameTheirKeys) {
   AutopilotConfig c;
   auto r = parse_autopilot_config("[safety.latch]\nservo_jammed = [0, 5]\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("inline:2: safety.latch.servo_jammed", r.message.c_str());
+  STRCMP_CONTAINS("inline:2: key 'safety.latch.servo_jammed' = [0, 5]: element 0 = 0 is out of range", r.message.c_str());
   STRCMP_CONTAINS("[raise_cycles, clear_cycles]", r.message.c_str());
   r = parse_autopilot_config("[safety.latch]\nno_such_fault = [1, 5]\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("safety.latch.no_such_fault: unknown key", r.message.c_str());
+  STRCMP_CONTAINS("inline:2: key 'safety.latch.no_such_fault' = [1, 5]: unknown key; accepted the keys of [safety.latch]: altitude_invalid, attitude_frame_errors, ", r.message.c_str());
   r = parse_autopilot_config("[safety.overruns]\nwindow_cycles = 10\nin_window = 11\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("inline:3: safety.overruns.in_window: more than", r.message.c_str());
+  STRCMP_CONTAINS("inline:3: key 'safety.overruns.in_window' = 11: more than safety.overruns.window_cycles; accepted <= safety.overruns.window_cycles", r.message.c_str());
 }
 
 TEST(AutopilotConfig, FailsafeReactionsAndTheirAcceptedValues) {
@@ -296,10 +296,10 @@ TEST(AutopilotConfig, FailsafeReactionsAndTheirAcceptedValues) {
   DOUBLES_EQUAL(30.0, c.failsafe.mission_silent_continue_s, 0.0);
   r = parse_autopilot_config("[failsafe]\n\ndepth_lost = \"degrade\"\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("inline:3: failsafe.depth_lost: value \"degrade\" (accepted: \"log\", \"abort\")", r.message.c_str());
+  STRCMP_CONTAINS("inline:3: key 'failsafe.depth_lost' = \"degrade\": not a reaction this rule accepts; accepted \"log\", \"abort\"", r.message.c_str());
   r = parse_autopilot_config("[failsafe]\nmission_silent = \"wait\"\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("(accepted: \"surface\", \"abort\", \"continue\")", r.message.c_str());
+  STRCMP_CONTAINS("key 'failsafe.mission_silent' = \"wait\": not a reaction this rule accepts; accepted \"surface\", \"abort\", \"continue\"", r.message.c_str());
 }
 
 TEST(AutopilotConfig, AbortSurfaceAndEnvelopeKeys) {
@@ -321,13 +321,13 @@ TEST(AutopilotConfig, AbortSurfaceAndEnvelopeKeys) {
   CHECK(!c.surface.then_idle);
   r = parse_autopilot_config("[envelope]\nmax_pitch_deg = 10\n[abort]\nrise_pitch_deg = 15\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("inline:4: abort.rise_pitch_deg: above envelope.max_pitch_deg", r.message.c_str());
+  STRCMP_CONTAINS("inline:4: key 'abort.rise_pitch_deg' = 15: above envelope.max_pitch_deg; accepted <= envelope.max_pitch_deg", r.message.c_str());
   r = parse_autopilot_config("[abort]\nfallback_plane_deg = 30\n", "inline", c);  // limit 0.4 rad = 22.9 deg
   CHECK(!r.ok);
-  STRCMP_CONTAINS("abort.fallback_plane_deg: beyond smc.plane_limit_rad", r.message.c_str());
+  STRCMP_CONTAINS("inline:2: key 'abort.fallback_plane_deg' = 30: beyond smc.plane_limit_rad (22.91831181 deg); accepted 0.1 .. smc.plane_limit_rad in deg", r.message.c_str());
   r = parse_autopilot_config("[abort]\nrpm = 5000\n", "inline", c);  // default rpm_max 1500
   CHECK(!r.ok);
-  STRCMP_CONTAINS("abort.rpm: value 5000 out of range", r.message.c_str());
+  STRCMP_CONTAINS("inline:2: key 'abort.rpm' = 5000: out of range; accepted 0 .. actuators.thruster.rpm_max (1500) rpm", r.message.c_str());
 }
 
 TEST(AutopilotConfig, MissionLegsAreReadInOrder) {
@@ -363,27 +363,27 @@ TEST(AutopilotConfig, BadMissionLegsNameTheLegAndTheKey) {
   auto r = parse_autopilot_config("[[mission.leg]]\ndepth_m = 5\nduration_s = 5\n[[mission.leg]]\ndepth_m = 5\nspeed = 1\n",
                                   "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("inline:6: mission.leg[1].speed: unknown key", r.message.c_str());
+  STRCMP_CONTAINS("inline:6: key 'mission.leg[1].speed' = 1: unknown key; accepted depth_m | altitude_m", r.message.c_str());
   r = parse_autopilot_config("[[mission.leg]]\ndepth_m = 5\npitch_deg = 3\nduration_s = 5\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("mission.leg[0]: needs exactly one of depth_m, altitude_m, pitch_deg", r.message.c_str());
+  STRCMP_CONTAINS("inline:1: key 'mission.leg[0]': needs exactly one of depth_m, altitude_m, pitch_deg; accepted depth_m | altitude_m | pitch_deg, rpm", r.message.c_str());
   r = parse_autopilot_config("[[mission.leg]]\ndepth_m = 5\ntolerance_m = 0.5\nhold_s = 5\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("mission.leg[0]: until settled needs tolerance_m and timeout_s", r.message.c_str());
+  STRCMP_CONTAINS("inline:1: key 'mission.leg[0]': until settled needs tolerance_m and timeout_s; accepted", r.message.c_str());
   r = parse_autopilot_config("[[mission.leg]]\ndepth_m = 5\nduration_s = 5\ntimeout_s = 9\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("mission.leg[0]: needs either duration_s or an until-settled end", r.message.c_str());
+  STRCMP_CONTAINS("inline:1: key 'mission.leg[0]': needs either duration_s or an until-settled end", r.message.c_str());
   r = parse_autopilot_config("[[mission.leg]]\n\ndepth_m = -3\nduration_s = 5\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("inline:3: mission.leg[0].depth_m: value -3 out of range", r.message.c_str());
+  STRCMP_CONTAINS("inline:3: key 'mission.leg[0].depth_m' = -3: out of range; accepted 0 .. 11000 m", r.message.c_str());
   std::string many;
   for (int i = 0; i < 33; ++i) many += "[[mission.leg]]\ndepth_m = 5\nduration_s = 1\n";
   r = parse_autopilot_config(many, "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("mission.leg: 33 legs (accepted: at most 32)", r.message.c_str());
+  STRCMP_CONTAINS("inline:1: key 'mission.leg' = <array of 33>: has 33 legs; accepted at most 32", r.message.c_str());
   r = parse_autopilot_config("[start]\nmode = \"mission\"\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("start.mode: value \"mission\" without [[mission.leg]]", r.message.c_str());
+  STRCMP_CONTAINS("key 'start.mode' = \"mission\": needs at least one [[mission.leg]]", r.message.c_str());
   CHECK(c.mission.empty());  // every failure left the config as it was
 }
 
@@ -412,7 +412,7 @@ TEST(AutopilotConfig, ResolvedJsonHoldsTheFilesValuesAndTheDefaults) {
   CHECK(bad.resolved_json.empty());
   const auto unknown_law = parse_autopilot_config("", "inline", c, "no_such_law");
   CHECK_FALSE(unknown_law.ok);
-  CHECK_TEXT(unknown_law.message.find("--law: value \"no_such_law\" (accepted: smc,") == 0, unknown_law.message.c_str());
+  CHECK_TEXT(unknown_law.message.find("--law = \"no_such_law\": not a law of this build; accepted \"smc\", ") == 0, unknown_law.message.c_str());
 }
 
 // observer.model = "4state" and [vehicle.heave_pitch_model] (what divepilot-design --emit-config
@@ -439,7 +439,7 @@ TEST(AutopilotConfig, FourStateObserverModelIsReadWithItsChecks) {
   CHECK_TEXT(r.message.find("observer.model") != std::string::npos, r.message.c_str());
   r = parse_autopilot_config("[vehicle.heave_pitch_model]\na = [[1, 2], [3, 4]]\n", "inline", d);
   CHECK_FALSE(r.ok);
-  CHECK_TEXT(r.message.find("vehicle.heave_pitch_model.a: not 4 rows of 4") != std::string::npos, r.message.c_str());
+  CHECK_TEXT(r.message.find("key 'vehicle.heave_pitch_model.a' = [[1, 2], [3, 4]]: not 4 rows of 4") != std::string::npos, r.message.c_str());
   r = parse_autopilot_config("[observer]\nmodel = \"5state\"\n", "inline", d);
   CHECK_FALSE(r.ok);
   CHECK_TEXT(r.message.find("\"3state\", \"4state\"") != std::string::npos, r.message.c_str());
