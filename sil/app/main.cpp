@@ -15,7 +15,7 @@
 #include "devices/emulated_devices.hpp"
 #include "memory_mode.hpp"
 #include "open_loop_mode.hpp"
-#include "physics/config_error.hpp"
+#include "physics/toml_reader.hpp"
 #include "physics/scenario.hpp"
 #include "physics/scenario_json.hpp"
 #include "sim_options.hpp"
@@ -51,9 +51,8 @@ int main(int argc, char** argv) {
   bool lockstep = false;
   std::string bus = "socketcan";
 
-  cli.add_option("--scenario", o.scenario, "scenario file (TOML, sil/scenarios/README.md)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  // The files are checked by the TOML reader (one line naming the file and what is wrong with it).
+  cli.add_option("--scenario", o.scenario, "scenario file (TOML, sil/scenarios/README.md)")->required();
   cli.add_option("--can", o.can_interface, "SocketCAN interface to answer on")->capture_default_str();
   auto* lockstep_flag = cli.add_flag("--lockstep", lockstep, "lockstep with the autopilot's SYNC (the default)");
   cli.add_flag("--realtime", o.realtime, "integrate on the wall clock; SYNC only triggers the sensor frames")
@@ -65,8 +64,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"socketcan", "memory"}))
       ->capture_default_str();
   cli.add_option("--autopilot-config", o.autopilot_config,
-                 "--bus memory: divepilot's configuration file (TOML; default: the scenario's [autopilot] config)")
-      ->check(CLI::ExistingFile);
+                 "--bus memory: divepilot's configuration file (TOML; default: the scenario's [autopilot] config)");
   cli.add_option("--law", o.law, "--bus memory: control law instead of the configuration's (or the scenario's)")
       ->check(CLI::IsMember(law_names()));
   bool check = false;
@@ -112,8 +110,9 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int rc = cli.exit(e);
-    return rc == 0 ? 0 : sil_app::kExitBadInput;
+    if (e.get_exit_code() == 0) return cli.exit(e);  // --help
+    std::fprintf(stderr, "divepilot-sim: %s (see --help)\n", e.what());  // one line
+    return sil_app::kExitBadInput;
   }
   if (check) {
     try {

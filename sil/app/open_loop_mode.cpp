@@ -4,7 +4,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "physics/config_error.hpp"
+#include "physics/toml_reader.hpp"
 #include "physics/open_loop.hpp"
 #include "physics/scenario.hpp"
 

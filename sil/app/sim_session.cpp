@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "physics/config_error.hpp"
+#include "physics/toml_reader.hpp"
 #include "physics/truth_csv.hpp"
 
 namespace divepilot::sil::app {

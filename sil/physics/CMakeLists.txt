@@ -16,7 +16,6 @@ add_library(divepilot_sim_physics STATIC
   remus100_vehicle.cpp
   seabed.cpp
   sensor_channel.cpp
-  toml_reader.cpp
   truth_csv.cpp
   vehicle_file.cpp
   vehicle_model.cpp
@@ -25,7 +24,7 @@ add_library(divepilot_sim_physics STATIC
 target_include_directories(divepilot_sim_physics PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 # The [expect] table names faults by the firmware's catalogue (header-only: cycle/fault_id.hpp).
 target_include_directories(divepilot_sim_physics PRIVATE "${PROJECT_SOURCE_DIR}/firmware")
-target_link_libraries(divepilot_sim_physics PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus)
+target_link_libraries(divepilot_sim_physics PUBLIC Eigen3::Eigen divepilot_toml_reader)
 # The scenario's [autopilot] law is checked against the firmware's law table.
 target_link_libraries(divepilot_sim_physics PUBLIC divepilot_firmware)
 divepilot_warnings(divepilot_sim_physics)

@@ -107,14 +107,14 @@ void reject_foreign_keys(TomlReader& t, FaultKind k, FaultChannel c) {
     if (std::find(own.begin(), own.end(), key) != own.end()) continue;
     std::string list = "kind, start_s, duration_s";
     for (const std::string& o : own) list += ", " + o;
-    t.fail(key, std::string("is not a key of a \"") + fault_kind_name(k) + "\" fault; its keys: " + list);
+    t.fail(key, std::string("not a key of a \"") + fault_kind_name(k) + "\" fault", "its keys: " + list);
   }
 }
 
 std::uint16_t can_id(TomlReader& t, const char* key, const toml::node* n, std::size_t i) {
   const auto v = n ? n->value<long long>() : std::nullopt;
   if (!n || !n->is_integer() || !v || *v < 0 || *v > kMaxCanId) {
-    t.fail(key, "element " + std::to_string(i) + " must be an 11-bit CAN identifier, an integer in [0, 0x7FF]");
+    t.fail(key, "element " + std::to_string(i) + " is not an 11-bit CAN identifier", "integers 0 .. 0x7FF");
   }
   return static_cast<std::uint16_t>(*v);
 }
@@ -123,17 +123,20 @@ void read_flood(TomlReader& t, FaultSpec& f) {
   f.frames_per_s = t.number("frames_per_s", 0.1, 10000.0);
   const bool list = t.has("ids");
   const bool range = t.has("id_range");
-  if (list == range) t.fail(list ? "id_range" : "ids", "give exactly one of ids = [id, ...] and id_range = [first, last]");
+  if (list == range) {
+    t.fail(list ? "id_range" : "ids", list ? "given together with ids" : "missing (required)",
+           "exactly one of ids = [id, ...] and id_range = [first, last]");
+  }
   if (list) {
     const toml::array* a = t.array("ids");
-    if (a->empty() || a->size() > 2048) t.fail("ids", "must hold 1 to 2048 identifiers");
+    if (a->empty() || a->size() > 2048) t.fail("ids", "has " + std::to_string(a->size()) + " identifiers", "1 to 2048 identifiers");
     for (std::size_t i = 0; i < a->size(); ++i) f.ids.push_back(can_id(t, "ids", a->get(i), i));
   } else {
     const toml::array* a = t.array("id_range");
-    if (a->size() != 2) t.fail("id_range", "must be [first, last]");
+    if (a->size() != 2) t.fail("id_range", "not a pair", "[first, last]");
     const std::uint16_t lo = can_id(t, "id_range", a->get(0), 0);
     const std::uint16_t hi = can_id(t, "id_range", a->get(1), 1);
-    if (hi < lo) t.fail("id_range", "= [" + std::to_string(lo) + ", " + std::to_string(hi) + "] must have first <= last");
+    if (hi < lo) t.fail("id_range", "first above last", "[first, last] with first <= last");
     for (unsigned id = lo; id <= hi; ++id) f.ids.push_back(static_cast<std::uint16_t>(id));
   }
 }
@@ -150,12 +153,12 @@ FaultSpec read_one(TomlReader& t, double duration_s) {
   f.where = loc.substr(0, loc.find(": key")) + ": " + t.full_key("").substr(0, t.full_key("").size() - 1);
   f.start_s = t.number("start_s", 0.0, 1e7);
   if (f.start_s >= duration_s) {
-    t.fail("start_s", "= " + std::to_string(f.start_s) + " is not before the end of the scenario (duration_s = " +
-                          std::to_string(duration_s) + "): the fault would never act");
+    t.fail("start_s", "not before the end of the scenario: the fault would never act",
+           "0 .. scenario.duration_s (" + TomlReader::number_text(duration_s) + " s), exclusive");
   }
   if (t.has("duration_s")) {
     const double d = t.number("duration_s", 0.0, 1e7);
-    if (d <= 0.0) t.fail("duration_s", "= 0 must be > 0 (leave it out for a fault that lasts to the end)");
+    if (d <= 0.0) t.fail("duration_s", "not above 0", "> 0 s (leave it out for a fault that lasts to the end)");
     f.end_s = f.start_s + d;
   }
 
@@ -191,12 +194,12 @@ FaultSpec read_one(TomlReader& t, double duration_s) {
       const ChannelInfo& c = info(f.channel);
       const std::string key = std::string("noise_sd_") + c.unit;
       f.noise_sd = t.number(key, 0.0, c.max);
-      if (f.noise_sd <= 0.0) t.fail(key, "= 0 must be > 0 (allowed range (0, " + std::to_string(c.max) + "])");
+      if (f.noise_sd <= 0.0) t.fail(key, "not above 0", "0 < value <= " + TomlReader::number_text(c.max));
       break;
     }
     case FaultKind::bad_crc:
       f.fraction = t.number_or("fraction", 1.0, 0.0, 1.0);
-      if (f.fraction <= 0.0) t.fail("fraction", "= 0 must be > 0 (allowed range (0, 1])");
+      if (f.fraction <= 0.0) t.fail("fraction", "not above 0", "0 < value <= 1");
       break;
     case FaultKind::node_silence: f.heartbeat_only = t.boolean_or("heartbeat_only", false); break;
     case FaultKind::servo_slow: f.factor = t.number("factor", 1.0, 1000.0); break;

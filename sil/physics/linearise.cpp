@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "physics/config_error.hpp"
+#include "physics/toml_reader.hpp"
 #include "physics/vehicle_file.hpp"
 
 namespace divepilot::sil {
@@ -231,13 +231,13 @@ Linearisation linearise_vehicle_file(const std::string& path, double speed_m_s) 
   const VehicleDescription d = load_vehicle_file(path);
   if (d.kind == "linear") {
     if (std::abs(speed_m_s - d.linear.speed_m_s) > 1e-9) {
-      throw ConfigError(path + ": a linear vehicle is valid at its own speed_m_s = " + std::to_string(d.linear.speed_m_s) +
-                        " only; asked for " + std::to_string(speed_m_s));
+      throw ConfigError("--speed = " + TomlReader::number_text(speed_m_s) + ": not the speed of the linear vehicle " +
+                        path + "; accepted its speed_m_s = " + TomlReader::number_text(d.linear.speed_m_s));
     }
     return analyse_linear_model(d.linear);
   }
   if (!(speed_m_s > 0.0 && speed_m_s <= 20.0)) {
-    throw ConfigError("--speed " + std::to_string(speed_m_s) + " m/s is out of range; allowed (0, 20]");
+    throw ConfigError("--speed = " + TomlReader::number_text(speed_m_s) + ": out of range; accepted 0 < value <= 20 m/s");
   }
   return linearise(Remus100Vehicle(d.remus100), speed_m_s);
 }

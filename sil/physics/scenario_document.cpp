@@ -6,7 +6,7 @@
 #include <system_error>
 #include <utility>
 
-#include "physics/config_error.hpp"
+#include "physics/toml_reader.hpp"
 #include "physics/toml_reader.hpp"
 
 namespace divepilot::sil {
@@ -15,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kAccepted =
-    "; accepted: a scenario file (TOML), its path relative to the folder of the file that names it";
+    "a scenario file (TOML), its path relative to the folder of the file that names it";
 
 // One file of the chain: how it is shown in messages and what identifies it (symlinks and `..`
 // resolved) for the cycle check.
@@ -57,32 +57,23 @@ std::string join(const std::vector<ChainLink>& chain, const std::string& last) {
 }
 
 // Reads and parses a base file, after the checks that give each kind of wrong file its own message.
-toml::table parse_base(const TomlReader& naming, const std::string& value, const std::string& file) {
-  const std::string shown = "= \"" + value + "\": ";
+toml::table parse_base(const TomlReader& naming, const std::string& file) {
   std::error_code ec;
   const fs::file_status st = fs::status(file, ec);
-  if (!fs::exists(st)) naming.fail("base", shown + "no such file (" + file + ")" + kAccepted);
-  if (fs::is_directory(st)) naming.fail("base", shown + "is a directory (" + file + "), not a file" + kAccepted);
-  if (!fs::is_regular_file(st)) naming.fail("base", shown + "is not a regular file (" + file + ")" + kAccepted);
+  if (!fs::exists(st)) naming.fail("base", "no such file (" + file + ")", kAccepted);
+  if (fs::is_directory(st)) naming.fail("base", "a directory (" + file + "), not a file", kAccepted);
+  if (!fs::is_regular_file(st)) naming.fail("base", "not a regular file (" + file + ")", kAccepted);
   std::ifstream in(file, std::ios::binary);
-  if (!in) naming.fail("base", shown + "cannot be read (" + file + ")" + kAccepted);
+  if (!in) naming.fail("base", "cannot be read (" + file + ")", kAccepted);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (text.empty()) naming.fail("base", shown + "the file is empty (" + file + ")" + kAccepted);
-  if (const auto nul = text.find('\0'); nul != std::string::npos) {
-    naming.fail("base", shown + "is a binary file, not TOML (" + file + ": a NUL byte at offset " +
-                            std::to_string(nul) + ")" + kAccepted);
-  }
+  if (text.empty()) naming.fail("base", "the file is empty (" + file + ")", kAccepted);
   toml::table t;
   try {
-    t = toml::parse(text, file);
-  } catch (const toml::parse_error& e) {
-    const auto line = e.source().begin.line;
-    naming.fail("base", shown + "is not TOML (" + file + (line > 0 ? ":" + std::to_string(line) : "") + ": " +
-                            std::string(e.description()) + ")" + kAccepted);
+    t = TomlReader::parse_text(text, file);
+  } catch (const ConfigError& e) {
+    naming.fail("base", std::string("not TOML (") + e.what() + ")", kAccepted);
   }
-  if (t.empty()) {
-    naming.fail("base", shown + "defines no keys (" + file + ": only comments or blank lines)" + kAccepted);
-  }
+  if (t.empty()) naming.fail("base", "defines no keys (" + file + ": only comments or blank lines)", kAccepted);
   return t;
 }
 
@@ -93,18 +84,16 @@ toml::table with_bases(toml::table table, const std::string& file, std::vector<C
   if (scenario == nullptr || !scenario->contains("base")) return table;
   const TomlReader naming(*scenario, file, "scenario");
   const toml::node& n = *scenario->get("base");
-  if (!n.is_string()) {
-    naming.fail("base", "= " + TomlReader::render(n) + " is not a string" + kAccepted);
-  }
+  if (!n.is_string()) naming.fail("base", "not a string", kAccepted);
   const std::string value = n.as_string()->get();
-  if (value.empty()) naming.fail("base", "= \"\" is empty" + std::string(kAccepted));
+  if (value.empty()) naming.fail("base", "empty", kAccepted);
   const std::string base_file = resolve(file, value);
-  toml::table base = parse_base(naming, value, base_file);
+  toml::table base = parse_base(naming, base_file);
   const fs::path id = identity_of(base_file);
   for (const ChainLink& l : chain) {
     if (l.identity == id) {
-      naming.fail("base", "= \"" + value + "\": the chain of bases is a cycle: " + join(chain, base_file) +
-                              "; accepted: a chain that ends in a file without base");
+      naming.fail("base", "the chain of bases is a cycle: " + join(chain, base_file),
+                  "a chain that ends in a file without base");
     }
   }
   bases.push_back(base_file);

@@ -42,8 +42,9 @@ SensorChannelConfig read_channel(TomlReader& t, const std::string& unit, double 
       const auto a = w && w->size() == 2 ? w->get(0)->value<double>() : std::nullopt;
       const auto b = w && w->size() == 2 ? w->get(1)->value<double>() : std::nullopt;
       if (!a || !b || *a < 0.0 || *b <= *a || *b > 1e7) {
-        t.fail("dropouts", "element " + std::to_string(i) + " must be [start_s, end_s] with 0 <= start < end (scenario lasts " +
-                               std::to_string(duration) + " s)");
+        t.fail("dropouts", "element " + std::to_string(i) + " is not a window",
+               "[[start_s, end_s], ...] with 0 <= start_s < end_s (the scenario lasts " +
+                   TomlReader::number_text(duration) + " s)");
       }
       c.dropouts.push_back({*a, *b});
     }
@@ -155,15 +156,15 @@ void read_environment(TomlReader& root, Scenario& s, double& water_density, doub
       s.seabed = Seabed::from_csv(relative_to(b->defining_file("csv"), b->text("csv")));
     } else {
       const toml::array* pts = b->array("points");
-      if (!pts || pts->empty()) b->fail("points", "is missing: give points = [[x_m, depth_m], ...] or csv = \"file\"");
+      constexpr const char* kPoints = "points = [[x_m, depth_m], ...] with x increasing and depth 0 .. 11000 m, or csv = \"file\"";
+      if (!pts || pts->empty()) b->fail("points", pts ? "empty" : "missing (required)", kPoints);
       std::vector<SeabedPoint> v;
       for (std::size_t i = 0; i < pts->size(); ++i) {
         const toml::array* p = pts->get(i)->as_array();
         const auto x = p && p->size() == 2 ? p->get(0)->value<double>() : std::nullopt;
         const auto d = p && p->size() == 2 ? p->get(1)->value<double>() : std::nullopt;
         if (!x || !d || !std::isfinite(*x) || *d < 0.0 || *d > 11000.0 || (!v.empty() && *x <= v.back().x_m)) {
-          b->fail("points", "element " + std::to_string(i) +
-                                " must be [x_m, depth_m] with x increasing and depth in [0, 11000] m");
+          b->fail("points", "element " + std::to_string(i) + " is not a point beyond the previous one", kPoints);
         }
         v.push_back({*x, *d});
       }
@@ -180,10 +181,10 @@ void read_vehicle(TomlReader& root, Scenario& s) {
   try {
     s.nominal_vehicle = load_vehicle_file(file);
   } catch (const ConfigError& e) {
-    throw ConfigError(v.location("file") + ": " + e.what());
+    throw ConfigError(v.message("file", std::string("the vehicle file is refused: ") + e.what(), {}));
   }
   if (v.has("buoyancy_N")) {
-    if (s.nominal_vehicle.kind != "remus100") v.fail("buoyancy_N", "applies to remus100 vehicles only");
+    if (s.nominal_vehicle.kind != "remus100") v.fail("buoyancy_N", "not a key of a \"" + s.nominal_vehicle.kind + "\" vehicle", "remus100 vehicles only");
     const double W = s.nominal_vehicle.remus100.weight_N;
     s.nominal_vehicle.remus100.buoyancy_N = v.number("buoyancy_N", 0.9 * W, 1.1 * W);
   }
@@ -202,7 +203,7 @@ void read_vehicle(TomlReader& root, Scenario& s) {
   try {
     s.vehicle = perturbed(s.nominal_vehicle, s.perturbation);
   } catch (const ConfigError& e) {
-    throw ConfigError(v.location("perturbation") + ": " + e.what());
+    throw ConfigError(v.message("perturbation", e.what(), {}));
   }
   v.finish();
 }
@@ -217,30 +218,30 @@ ScenarioExpect read_expect(TomlReader& root) {
     const toml::array* a = t->array("faults");
     std::string names;
     for (const auto& f : safety::kFaultInfo) names += (names.empty() ? "" : ", ") + std::string(f.name);
-    if (a->empty()) t->fail("faults", "= [] must name at least one fault (use no_faults = true for none)");
+    if (a->empty()) t->fail("faults", "names no fault", "at least one of " + names + " (no_faults = true for none)");
     for (std::size_t i = 0; i < a->size(); ++i) {
       const auto v = a->get(i)->value<std::string>();
       if (!a->get(i)->is_string() || !v) {
-        t->fail("faults", "element " + std::to_string(i) + " is not a string; allowed values: " + names);
+        t->fail("faults", "element " + std::to_string(i) + " is not a string", names);
       }
       bool known = false;
       for (const auto& f : safety::kFaultInfo) known = known || *v == f.name;
-      if (!known) t->fail("faults", "element " + std::to_string(i) + " = \"" + *v + "\" is not a fault; allowed values: " + names);
+      if (!known) t->fail("faults", "element " + std::to_string(i) + " = \"" + *v + "\" is not a fault", names);
       if (std::find(e.faults.begin(), e.faults.end(), *v) != e.faults.end()) {
-        t->fail("faults", "element " + std::to_string(i) + " = \"" + *v + "\" is listed twice");
+        t->fail("faults", "element " + std::to_string(i) + " = \"" + *v + "\" is listed twice", "each fault once");
       }
       e.faults.push_back(*v);
     }
   }
   if (t->has("no_faults")) {
     e.no_faults = t->boolean_or("no_faults", false);
-    if (*e.no_faults && !e.faults.empty()) t->fail("no_faults", "= true contradicts faults = [...]: give one of them");
+    if (*e.no_faults && !e.faults.empty()) t->fail("no_faults", "contradicts faults = [...]", "one of no_faults = true and faults = [...]");
   }
   if (t->has("mode")) e.mode = t->choice("mode", {"DEPTH", "PITCH", "ALTITUDE", "SURFACE", "ABORT"});
   if (t->has("degraded")) e.degraded = t->boolean_or("degraded", false);
   if (t->has("detect_within_cycles")) {
     e.detect_within_cycles = t->integer("detect_within_cycles", 0, 1000000);
-    if (e.faults.empty()) t->fail("detect_within_cycles", "needs faults = [...]: it bounds the first expected fault's detection");
+    if (e.faults.empty()) t->fail("detect_within_cycles", "needs faults = [...]", "with faults = [...] (it bounds the first expected fault's detection)");
   }
   if (t->has("max_depth_margin_m")) e.max_depth_margin_m = t->number("max_depth_margin_m", -1000.0, 11000.0);
   if (t->has("min_altitude_m")) e.min_altitude_m = t->number("min_altitude_m", 0.0, 1000.0);
@@ -296,7 +297,7 @@ Scenario load_scenario(const std::string& path, std::optional<std::uint64_t> see
       v.rpm_min = p->number_or("rpm_min", v.rpm_min, -1e5, 1e5);
       v.rpm_max = p->number_or("rpm_max", v.rpm_max, -1e5, 1e5);
       if (!(v.rpm_max > v.rpm_min)) {
-        p->fail("rpm_max", "= " + std::to_string(v.rpm_max) + " is not above rpm_min = " + std::to_string(v.rpm_min));
+        p->fail("rpm_max", "not above rpm_min", "> rpm_min (" + TomlReader::number_text(v.rpm_min) + ")");
       }
       p->finish();
     }
@@ -309,7 +310,7 @@ Scenario load_scenario(const std::string& path, std::optional<std::uint64_t> see
     const double u0 = linear ? s.vehicle.linear.speed_m_s : 0.0;
     s.initial_state[u] = t.number_or("u_m_s", u0, -5.0, 20.0);
     if (linear && std::abs(s.initial_state[u] - u0) > 1e-12) {
-      t.fail("u_m_s", "= " + std::to_string(s.initial_state[u]) + " must equal the linear model's speed_m_s = " + std::to_string(u0));
+      t.fail("u_m_s", "not the linear model's speed", "the linear model's speed_m_s = " + TomlReader::number_text(u0));
     }
     s.initial_state[w] = t.number_or("w_m_s", 0.0, -5.0, 5.0);
     s.initial_state[q] = t.number_or("q_rad_s", 0.0, -3.0, 3.0);
@@ -328,7 +329,7 @@ Scenario load_scenario(const std::string& path, std::optional<std::uint64_t> see
     for (TomlReader& sp : m->tables("setpoint")) {
       MissionSetpoint p;
       p.t_s = sp.number("t_s", 0.0, 1e7);
-      if (p.t_s <= last) sp.fail("t_s", "= " + std::to_string(p.t_s) + " must be later than the previous set point's " + std::to_string(last));
+      if (p.t_s <= last) sp.fail("t_s", "not later than the previous set point", "> " + TomlReader::number_text(last) + " s");
       last = p.t_s;
       auto opt = [&](const char* key, double lo, double hi) -> std::optional<double> {
         if (!sp.has(key)) return std::nullopt;
@@ -360,13 +361,13 @@ Scenario load_scenario(const std::string& path, std::optional<std::uint64_t> see
     const std::string cfg = a->text("config");
     s.autopilot_config = (std::filesystem::path(a->defining_file("config")).parent_path() / cfg).lexically_normal().string();
     if (!std::filesystem::exists(s.autopilot_config)) {
-      a->fail("config", "= \"" + cfg + "\": no such file (relative to the folder of the file that sets it)");
+      a->fail("config", "no such file (" + s.autopilot_config + ")", "a divepilot configuration file, relative to the folder of the file that sets it");
     }
     s.autopilot_law = a->text_or("law", "");
     if (!s.autopilot_law.empty() && autopilot::find_law(s.autopilot_law) == nullptr) {
       std::string names;
       for (const auto& e : autopilot::kLaws) names += (names.empty() ? "" : ", ") + std::string(e.name);
-      a->fail("law", "= \"" + s.autopilot_law + "\": not a control law (accepted: " + names + ")");
+      a->fail("law", "not a law of this build", names);
     }
     a->finish();
   }

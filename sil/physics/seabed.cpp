@@ -6,7 +6,7 @@
 #include <limits>
 #include <sstream>
 
-#include "physics/config_error.hpp"
+#include "physics/toml_reader.hpp"
 
 namespace divepilot::sil {
 

@@ -60,8 +60,8 @@ Remus100Parameters read_remus100(TomlReader& root) {
     t.finish();
     const double g_implied = p.weight_N / p.mass_kg;
     if (g_implied < 9.7 || g_implied > 9.9) {
-      t.fail("weight_N", "= " + std::to_string(p.weight_N) + " is inconsistent with mass_kg (W/m = " +
-                             std::to_string(g_implied) + " m/s^2; allowed 9.7 to 9.9)");
+      t.fail("weight_N", "inconsistent with mass_kg (W/m = " + TomlReader::number_text(g_implied) + " m/s^2)",
+             "weight_N / mass_kg in 9.7 .. 9.9 m/s^2");
     }
   }
   read_group(root, "added_mass", kAddedMass, p);
@@ -82,15 +82,16 @@ LinearModelMatrices read_linear(TomlReader& root) {
   const double U = t.number("speed_m_s", 0.0, 50.0);
   LinearModelMatrices m;
   if (t.has("A") || t.has("B")) {
+    constexpr const char* kRows = "4 rows of 4 numbers within 1e6 (states [w, q, theta, z])";
     const toml::array* rows = t.array("A");
-    if (!rows || rows->size() != 4) t.fail("A", "must be 4 rows of 4 numbers (states [w, q, theta, z])");
+    if (!rows || rows->size() != 4) t.fail("A", "not 4 rows", kRows);
     for (std::size_t i = 0; i < 4; ++i) {
       const toml::array* r = rows->get(i)->as_array();
-      if (!r || r->size() != 4) t.fail("A", "row " + std::to_string(i) + " must have 4 numbers");
+      if (!r || r->size() != 4) t.fail("A", "row " + std::to_string(i) + " has not 4 numbers", kRows);
       for (std::size_t j = 0; j < 4; ++j) {
         const auto v = r->get(j)->value<double>();
         if (!v || !std::isfinite(*v) || std::abs(*v) > 1e6) {
-          t.fail("A", "element [" + std::to_string(i) + "][" + std::to_string(j) + "] must be a number in [-1e6, 1e6]");
+          t.fail("A", "element [" + std::to_string(i) + "][" + std::to_string(j) + "] is not a number within 1e6", kRows);
         }
         m.A(static_cast<int>(i), static_cast<int>(j)) = *v;
       }
@@ -156,7 +157,7 @@ VehicleDescription perturbed(const VehicleDescription& d, const Perturbation& p)
     for (const auto& [name, f] : p.scale) {
       const auto names = remus100_coefficient_names();
       const auto it = std::find_if(names.begin(), names.end(), [&](const CoefficientName& c) { return name == c.name; });
-      if (it == names.end()) throw ConfigError("perturbation: '" + name + "' is not a coefficient of a remus100 model");
+      if (it == names.end()) throw ConfigError("scale." + name + " is not a coefficient of a remus100 model; accepted the names of its [added_mass], [drag], [lift] and [fins] keys");
       out.remus100.*(it->member) *= f;
     }
   } else {
@@ -178,7 +179,7 @@ VehicleDescription perturbed(const VehicleDescription& d, const Perturbation& p)
           found = true;
         }
       }
-      if (!found) throw ConfigError("perturbation: '" + name + "' is not a coefficient of a linear model (A_w_w .. A_q_z, b_w, b_q)");
+      if (!found) throw ConfigError("scale." + name + " is not a coefficient of a linear model; accepted A_w_w .. A_q_z, b_w, b_q");
     }
   }
   return out;

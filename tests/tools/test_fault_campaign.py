@@ -223,9 +223,9 @@ class ReadScenario(unittest.TestCase):
         self.assertEqual(e["fault"], {"kind": "servo_jam", "start_s": 30.0, "end_s": None})
 
     def test_what_the_loader_rejects_is_a_usage_error(self):
-        with self.assertRaisesRegex(CampaignError, "unknown key\\(s\\) 'expect.max_depth_m'"):
+        with self.assertRaisesRegex(CampaignError, "key 'expect.max_depth_m' = 3: unknown key; accepted the keys of \\[expect\\]: "):
             read_scenario(self.write(MINIMAL + '[expect]\nmax_depth_m = 3.0\n'), SIM)
-        with self.assertRaisesRegex(CampaignError, "'expect.mode' = \"abort\" is not allowed; allowed values: \"DEPTH\""):
+        with self.assertRaisesRegex(CampaignError, "'expect.mode' = \"abort\": not one of the accepted values; accepted \"DEPTH\""):
             read_scenario(self.write(MINIMAL + '[expect]\nmode = "abort"\n'), SIM)
         with self.assertRaisesRegex(CampaignError, "TOML syntax error"):
             read_scenario(self.write('[scenario\n'), SIM)

@@ -22,7 +22,7 @@
 #include "control/smc/sliding_mode_design.hpp"
 #include "core/observer_gain.hpp"
 #include "model/arx_model.hpp"
-#include "physics/config_error.hpp"
+#include "physics/toml_reader.hpp"
 #include "physics/linearise.hpp"
 
 namespace {

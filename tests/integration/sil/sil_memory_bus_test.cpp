@@ -121,6 +121,32 @@ TEST(SimCommandLine, BadInputExitsTwoAndSaysWhere) {
              r.err.c_str());
 }
 
+// Each kind of wrong --scenario input: one line naming the file (and the key), exit 2.
+TEST(SimCommandLine, EveryKindOfBadScenarioFileIsOneLineAndExitTwo) {
+  const std::string dir = make_temp_dir();
+  const auto write = [&](const std::string& name, const std::string& text) {
+    const std::string path = dir + "/" + name;
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    std::fwrite(text.data(), 1, text.size(), f);
+    std::fclose(f);
+    return path;
+  };
+  const auto one_line = [&](const std::string& path, const std::string& expected) {
+    const CommandResult r = sim("--scenario " + shell_quote(path) + " --check");
+    LONGS_EQUAL_TEXT(2, r.exit_status, r.err.c_str());
+    STRCMP_EQUAL(("divepilot-sim: " + expected + "\n").c_str(), r.err.c_str());
+  };
+  one_line(dir, dir + ": a directory, not a TOML file");
+  one_line(write("empty.toml", ""), dir + "/empty.toml: the file is empty; accepted a TOML file");
+  one_line(write("binary.toml", std::string("\x7f" "ELF\x02\0\0", 7)), dir + "/binary.toml: a binary file, not TOML (a NUL byte at offset 5)");
+  const std::string base = "[scenario]\nbase = \"" + kScenario + "\"\n";
+  one_line(write("nan.toml", base + "duration_s = nan\n"), dir + "/nan.toml:3: key 'scenario.duration_s' = nan: not a finite number; accepted 0 .. 1000000");
+  one_line(write("inf.toml", base + "duration_s = inf\n"), dir + "/inf.toml:3: key 'scenario.duration_s' = inf: not a finite number; accepted 0 .. 1000000");
+  one_line(write("range.toml", base + "duration_s = -3\n"), dir + "/range.toml:3: key 'scenario.duration_s' = -3: out of range; accepted 0 .. 1000000");
+  one_line(write("type.toml", base + "duration_s = \"long\"\n"), dir + "/type.toml:3: key 'scenario.duration_s' = \"long\": not a number; accepted 0 .. 1000000");
+  remove_tree(dir);
+}
+
 TEST(SimCommandLine, ACanInterfaceThatDoesNotExistExitsOneNamingIt) {
   const CommandResult r = sim("--scenario " + shell_quote(kScenario) + " --can nosuchcan7");
   LONGS_EQUAL(1, r.exit_status);

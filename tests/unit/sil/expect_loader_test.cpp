@@ -2,7 +2,7 @@
 #include <fstream>
 #include <string>
 
-#include "physics/config_error.hpp"
+#include "physics/toml_reader.hpp"
 #include "physics/scenario.hpp"
 #include "remus100_fixture.hpp"
 
@@ -83,13 +83,13 @@ TEST(ExpectLoader, UnknownFaultNameIsRejectedWithTheCatalogue) {
   CHECK_TEXT(contains(e, "e.toml:10"), e.c_str());
   CHECK_TEXT(contains(e, "expect.faults"), e.c_str());
   CHECK_TEXT(contains(e, "element 1 = \"depth_lost\" is not a fault"), e.c_str());
-  CHECK_TEXT(contains(e, "allowed values: depth_stale, depth_frame_errors"), e.c_str());
+  CHECK_TEXT(contains(e, "; accepted depth_stale, depth_frame_errors"), e.c_str());
   CHECK_TEXT(contains(e, "command_not_finite"), e.c_str());  // the last of the 31
 }
 
 TEST(ExpectLoader, FaultsMustBeStringsNonEmptyAndDistinct) {
   CHECK(contains(error_of("faults = [3]\n"), "element 0 is not a string"));
-  CHECK(contains(error_of("faults = []\n"), "must name at least one fault"));
+  CHECK(contains(error_of("faults = []\n"), "names no fault; accepted at least one of depth_stale"));
   CHECK(contains(error_of("faults = [\"max_depth\", \"max_depth\"]\n"), "element 1 = \"max_depth\" is listed twice"));
 }
 
@@ -97,20 +97,20 @@ TEST(ExpectLoader, UnknownModeIsRejectedWithTheAcceptedValues) {
   const std::string e = error_of("mode = \"abort\"\n");
   CHECK_TEXT(contains(e, "e.toml:10"), e.c_str());
   CHECK_TEXT(contains(e, "expect.mode"), e.c_str());
-  CHECK_TEXT(contains(e, "= \"abort\" is not allowed; allowed values: \"DEPTH\", \"PITCH\", \"ALTITUDE\", \"SURFACE\", \"ABORT\""),
+  CHECK_TEXT(contains(e, "= \"abort\": not one of the accepted values; accepted \"DEPTH\", \"PITCH\", \"ALTITUDE\", \"SURFACE\", \"ABORT\""),
              e.c_str());
 }
 
 TEST(ExpectLoader, RangesAndTypes) {
-  CHECK(contains(error_of("detect_within_cycles = -1\nfaults = [\"depth_stale\"]\n"), "allowed range [0, 1000000]"));
-  CHECK(contains(error_of("faults = [\"depth_stale\"]\ndetect_within_cycles = 2.5\n"), "is not an integer"));
-  CHECK(contains(error_of("min_altitude_m = -1.0\n"), "allowed range [0, 1000]"));
-  CHECK(contains(error_of("degraded = 1\n"), "is not a boolean; allowed: true, false"));
-  CHECK(contains(error_of("max_depth_margin_m = \"x\"\n"), "is not a number"));
+  CHECK(contains(error_of("detect_within_cycles = -1\nfaults = [\"depth_stale\"]\n"), "= -1: out of range; accepted an integer 0 .. 1000000"));
+  CHECK(contains(error_of("faults = [\"depth_stale\"]\ndetect_within_cycles = 2.5\n"), "= 2.5: not an integer"));
+  CHECK(contains(error_of("min_altitude_m = -1.0\n"), "= -1: out of range; accepted 0 .. 1000"));
+  CHECK(contains(error_of("degraded = 1\n"), "= 1: not a boolean; accepted true, false"));
+  CHECK(contains(error_of("max_depth_margin_m = \"x\"\n"), "= \"x\": not a number"));
 }
 
 TEST(ExpectLoader, ContradictionsAndMissingContextAreRejected) {
-  CHECK(contains(error_of("faults = [\"depth_stale\"]\nno_faults = true\n"), "no_faults' = true contradicts faults"));
+  CHECK(contains(error_of("faults = [\"depth_stale\"]\nno_faults = true\n"), "no_faults' = true: contradicts faults = [...]; accepted one of no_faults = true and faults = [...]"));
   CHECK(contains(error_of("detect_within_cycles = 10\n"), "needs faults = [...]"));
 }
 

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <string>
 
-#include "physics/config_error.hpp"
+#include "physics/toml_reader.hpp"
 #include "physics/scenario.hpp"
 #include "remus100_fixture.hpp"
 
@@ -97,57 +97,58 @@ TEST(FaultLoader, EveryKindLoadsWithItsKeys) {
 
 TEST(FaultLoader, AnUnknownKindListsTheKinds) {
   const std::string e = error_of("[[fault]]\nkind = \"gremlin\"\nstart_s = 1.0\n");
-  CHECK_TEXT(contains(e, "f.toml:10: key 'fault[0].kind' = \"gremlin\" is not allowed; allowed values: \"sensor_dropout\""), e.c_str());
+  CHECK_TEXT(contains(e, "f.toml:10: key 'fault[0].kind' = \"gremlin\": not one of the accepted values; accepted \"sensor_dropout\""), e.c_str());
   CHECK_TEXT(contains(e, "\"mission_silence\""), e.c_str());
 }
 
 TEST(FaultLoader, AMissingKeyIsNamed) {
   std::string e = error_of("[[fault]]\nkind = \"sensor_dropout\"\nstart_s = 1.0\n");
-  CHECK_TEXT(contains(e, "key 'fault[0].device' is missing (required)"), e.c_str());
+  CHECK_TEXT(contains(e, "key 'fault[0].device': missing (required); accepted \"pressure\""), e.c_str());
   e = error_of("[[fault]]\nkind = \"bias_step\"\ndevice = \"pressure\"\nstart_s = 1.0\n");
-  CHECK_TEXT(contains(e, "key 'fault[0].bias_m' is missing"), e.c_str());
+  CHECK_TEXT(contains(e, "key 'fault[0].bias_m': missing (required); accepted -1000 .. 1000"), e.c_str());
   e = error_of("[[fault]]\nkind = \"servo_jam\"\n");
-  CHECK_TEXT(contains(e, "key 'fault[0].start_s' is missing"), e.c_str());
+  CHECK_TEXT(contains(e, "key 'fault[0].start_s': missing (required); accepted 0 .. 10000000"), e.c_str());
 }
 
 TEST(FaultLoader, OutOfRangeValuesNameKeyValueAndRange) {
   std::string e = error_of("[[fault]]\nkind = \"servo_slow\"\nfactor = 0.5\nstart_s = 1.0\n");
-  CHECK_TEXT(contains(e, "f.toml:11: key 'fault[0].factor' = 0.5 is out of range; allowed range [1, 1000]"), e.c_str());
+  CHECK_TEXT(contains(e, "f.toml:11: key 'fault[0].factor' = 0.5: out of range; accepted 1 .. 1000"), e.c_str());
   e = error_of("[[fault]]\nkind = \"bad_crc\"\ndevice = \"pressure\"\nfraction = 1.5\nstart_s = 1.0\n");
-  CHECK_TEXT(contains(e, "'fault[0].fraction' = 1.5 is out of range; allowed range [0, 1]"), e.c_str());
+  CHECK_TEXT(contains(e, "'fault[0].fraction' = 1.5: out of range; accepted 0 .. 1"), e.c_str());
   e = error_of("[[fault]]\nkind = \"emcy\"\nnode = \"thruster\"\nerror_code = 70000\nstart_s = 1.0\n");
-  CHECK_TEXT(contains(e, "'fault[0].error_code' = 70000 is out of range; allowed range [0, 65535]"), e.c_str());
+  CHECK_TEXT(contains(e, "'fault[0].error_code' = 70000: out of range; accepted an integer 0 .. 65535"), e.c_str());
   e = error_of("[[fault]]\nkind = \"servo_jam\"\nstart_s = 100.0\n");  // the scenario lasts 100 s
-  CHECK_TEXT(contains(e, "'fault[0].start_s' = 100.000000 is not before the end of the scenario"), e.c_str());
+  CHECK_TEXT(contains(e, "'fault[0].start_s' = 100: not before the end of the scenario: the fault would never act; accepted 0 .. "
+                         "scenario.duration_s (100 s), exclusive"), e.c_str());
   e = error_of("[[fault]]\nkind = \"servo_jam\"\nstart_s = 1.0\nduration_s = 0.0\n");
-  CHECK_TEXT(contains(e, "'fault[0].duration_s' = 0 must be > 0"), e.c_str());
+  CHECK_TEXT(contains(e, "'fault[0].duration_s' = 0: not above 0; accepted > 0 s"), e.c_str());
   e = error_of("[[fault]]\nkind = \"bias_step\"\ndevice = \"stern-servo\"\nbias_rad = 0.7\nstart_s = 1.0\n");
-  CHECK_TEXT(contains(e, "'fault[0].bias_rad' = 0.7 is out of range; allowed range [-0.6, 0.6]"), e.c_str());
+  CHECK_TEXT(contains(e, "'fault[0].bias_rad' = 0.7: out of range; accepted -0.6 .. 0.6"), e.c_str());
   e = error_of("[[fault]]\nkind = \"frame_flood\"\nids = [0x100, 0x800]\nframes_per_s = 10.0\nstart_s = 1.0\n");
-  CHECK_TEXT(contains(e, "'fault[0].ids' element 1 must be an 11-bit CAN identifier"), e.c_str());
+  CHECK_TEXT(contains(e, "'fault[0].ids' = [0x100, 0x800]: element 1 is not an 11-bit CAN identifier; accepted integers 0 .. 0x7FF"), e.c_str());
   e = error_of("[[fault]]\nkind = \"frame_flood\"\nframes_per_s = 10.0\nstart_s = 1.0\n");
-  CHECK_TEXT(contains(e, "give exactly one of ids"), e.c_str());
+  CHECK_TEXT(contains(e, "key 'fault[0].ids': missing (required); accepted exactly one of ids = [id, ...] and id_range = [first, last]"), e.c_str());
 }
 
 TEST(FaultLoader, ADeviceTheKindCannotTakeIsRefusedWithTheAcceptedNames) {
   const std::string e = error_of("[[fault]]\nkind = \"sensor_dropout\"\ndevice = \"mission\"\nstart_s = 1.0\n");
-  CHECK_TEXT(contains(e, "'fault[0].device' = \"mission\" is not allowed; allowed values: \"pressure\", \"attitude\""), e.c_str());
+  CHECK_TEXT(contains(e, "'fault[0].device' = \"mission\": not one of the accepted values; accepted \"pressure\", \"attitude\""), e.c_str());
   const std::string c = error_of("[[fault]]\nkind = \"nan_payload\"\ndevice = \"pressure\"\nchannel = \"pitch\"\nstart_s = 1.0\n");
-  CHECK_TEXT(contains(c, "'fault[0].channel' = \"pitch\" is not allowed; allowed values: \"depth\""), c.c_str());
+  CHECK_TEXT(contains(c, "'fault[0].channel' = \"pitch\": not one of the accepted values; accepted \"depth\""), c.c_str());
 }
 
 TEST(FaultLoader, AKeyOfAnotherKindOrAWrongUnitIsNamedWithTheKindsKeys) {
   std::string e = error_of("[[fault]]\nkind = \"sensor_dropout\"\ndevice = \"pressure\"\nfraction = 0.5\nstart_s = 1.0\n");
-  CHECK_TEXT(contains(e, "f.toml:12: key 'fault[0].fraction' is not a key of a \"sensor_dropout\" fault; its keys: kind, "
-                         "start_s, duration_s, device"),
+  CHECK_TEXT(contains(e, "f.toml:12: key 'fault[0].fraction' = 0.5: not a key of a \"sensor_dropout\" fault; accepted its keys: "
+                         "kind, start_s, duration_s, device"),
              e.c_str());
   // The bias of the pitch channel is in rad: bias_m is the depth channel's.
   e = error_of("[[fault]]\nkind = \"bias_step\"\ndevice = \"attitude\"\nchannel = \"pitch\"\nbias_m = 0.1\nstart_s = 1.0\n");
-  CHECK_TEXT(contains(e, "'fault[0].bias_m' is not a key of a \"bias_step\" fault; its keys: kind, start_s, duration_s, "
-                         "device, channel, bias_rad"),
+  CHECK_TEXT(contains(e, "'fault[0].bias_m' = 0.1: not a key of a \"bias_step\" fault; accepted its keys: kind, start_s, "
+                         "duration_s, device, channel, bias_rad"),
              e.c_str());
   e = error_of("[[fault]]\nkind = \"servo_jam\"\nstart_s = 1.0\nangle_rad = 0.1\n");
-  CHECK_TEXT(contains(e, "'fault[0].angle_rad' is not a key of a \"servo_jam\" fault"), e.c_str());
+  CHECK_TEXT(contains(e, "'fault[0].angle_rad' = 0.1: not a key of a \"servo_jam\" fault"), e.c_str());
 }
 
 TEST(FaultLoader, MissionSetpointsTakeAnExplicitMode) {
@@ -155,7 +156,7 @@ TEST(FaultLoader, MissionSetpointsTakeAnExplicitMode) {
   CHECK(s.mission[1].mode == MissionMode::surface);
   CHECK_FALSE(s.mission[0].mode.has_value());
   const std::string e = error_of("[[mission.setpoint]]\nt_s = 0.0\nmode = \"loiter\"\n");
-  CHECK_TEXT(contains(e, "'mission.setpoint[0].mode' = \"loiter\" is not allowed; allowed values: \"depth\""), e.c_str());
+  CHECK_TEXT(contains(e, "'mission.setpoint[0].mode' = \"loiter\": not one of the accepted values; accepted \"depth\""), e.c_str());
 }
 
 // The fault campaign: every file of sil/scenarios/faults/ loads, schedules at least one fault or

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <complex>
 
-#include "physics/config_error.hpp"
+#include "physics/toml_reader.hpp"
 #include "physics/linear_vehicle.hpp"
 #include "physics/linearise.hpp"
 #include "physics/rk4.hpp"
@@ -142,6 +142,6 @@ TEST(Linearise, VehicleFileEntryPointHandlesBothKinds) {
     (void)linearise_vehicle_file(sil_path("vehicles/cristi1990-nominal-linear.toml"), 1.5);
     FAIL("no error");
   } catch (const ConfigError& e) {
-    CHECK(std::string(e.what()).find("valid at its own speed_m_s") != std::string::npos);
+    CHECK(std::string(e.what()).find(": not the speed of the linear vehicle ") != std::string::npos);
   }
 }

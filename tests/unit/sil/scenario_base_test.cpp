@@ -2,7 +2,7 @@
 #include <fstream>
 #include <string>
 
-#include "physics/config_error.hpp"
+#include "physics/toml_reader.hpp"
 #include "physics/scenario.hpp"
 #include "remus100_fixture.hpp"
 
@@ -184,16 +184,16 @@ TEST(ScenarioBase, MessagesNameTheFileAndLineTheValueCameFrom) {
   bad.replace(bad.find("noise_sd_m = 0.02"), 17, "noise_sd_m = 500");  // line 12, out of range
   folder->write("bad.toml", bad);
   std::string e = error_of(folder->write("d.toml", "[scenario]\nbase = \"bad.toml\"\nname = \"d\"\n"));
-  CHECK_TEXT(contains(e, folder->path("bad.toml") + ":12: key 'sensors.depth.noise_sd_m' = 500 is out of range"), e.c_str());
+  CHECK_TEXT(contains(e, folder->path("bad.toml") + ":12: key 'sensors.depth.noise_sd_m' = 500: out of range; accepted 0 .. 100"), e.c_str());
   // An unknown key is rejected in the merged document and named where it was written.
   e = error_of(folder->write("u.toml", "[scenario]\nbase = \"base.toml\"\n\n[initial]\ndepht_m = 3.0\n"));
-  CHECK_TEXT(contains(e, folder->path("u.toml") + ":5: unknown key(s) 'initial.depht_m'"), e.c_str());
+  CHECK_TEXT(contains(e, folder->path("u.toml") + ":5: key 'initial.depht_m' = 3: unknown key; accepted the keys of [initial]: "), e.c_str());
   folder->write("ub.toml", kBase + "[actuators]\nservo = 1\n");
   e = error_of(folder->write("v.toml", "[scenario]\nbase = \"ub.toml\"\n"));
-  CHECK_TEXT(contains(e, folder->path("ub.toml") + ":28: unknown key(s) 'actuators.servo'"), e.c_str());
+  CHECK_TEXT(contains(e, folder->path("ub.toml") + ":28: key 'actuators.servo' = 1: unknown key; accepted the keys of [actuators]: "), e.c_str());
   // `base` anywhere but in [scenario] is an unknown key like any other.
   e = error_of(folder->write("w.toml", "[scenario]\nbase = \"base.toml\"\n[initial]\nbase = \"x\"\n"));
-  CHECK_TEXT(contains(e, "unknown key(s) 'initial.base'"), e.c_str());
+  CHECK_TEXT(contains(e, "key 'initial.base' = \"x\": unknown key"), e.c_str());
 }
 
 TEST(ScenarioBase, ACycleIsRejectedNamingTheChain) {
@@ -202,7 +202,7 @@ TEST(ScenarioBase, ACycleIsRejectedNamingTheChain) {
   const std::string e = error_of(a);
   CHECK_TEXT(contains(e, folder->path("sub/b.toml") + ":3: key 'scenario.base' = \"../a.toml\": the chain of bases is a cycle: " +
                              a + " -> " + folder->path("sub/b.toml") + " -> " + folder->path("a.toml") +
-                             "; accepted: a chain that ends in a file without base"),
+                             "; accepted a chain that ends in a file without base"),
              e.c_str());
   const std::string self = folder->write("self.toml", "[scenario]\nbase = \"self.toml\"\n");
   const std::string s = error_of(self);
@@ -215,7 +215,7 @@ TEST(ScenarioBase, AMissingBaseNamesFileLineAndKey) {
   const std::string d = folder->write("d.toml", "# a comment\n[scenario]\nname = \"d\"\nbase = \"nope.toml\"\n");
   const std::string e = error_of(d);
   STRCMP_EQUAL((d + ":4: key 'scenario.base' = \"nope.toml\": no such file (" + folder->path("nope.toml") +
-                "); accepted: a scenario file (TOML), its path relative to the folder of the file that names it")
+                "); accepted a scenario file (TOML), its path relative to the folder of the file that names it")
                    .c_str(),
                e.c_str());
 }
@@ -230,21 +230,21 @@ TEST(ScenarioBase, EveryKindOfWrongBaseHasItsOwnError) {
   auto error = [&](const std::string& value) { return error_of(folder->write("d.toml", prefix + value + "\n")); };
   const std::string at = folder->path("d.toml") + ":2: key 'scenario.base' = ";
   std::string e = error("\"adir\"");
-  CHECK_TEXT(contains(e, at + "\"adir\": is a directory (" + folder->path("adir") + "), not a file; accepted:"), e.c_str());
+  CHECK_TEXT(contains(e, at + "\"adir\": a directory (" + folder->path("adir") + "), not a file; accepted a scenario file"), e.c_str());
   e = error("\"empty.toml\"");
-  CHECK_TEXT(contains(e, at + "\"empty.toml\": the file is empty (" + folder->path("empty.toml") + "); accepted:"), e.c_str());
+  CHECK_TEXT(contains(e, at + "\"empty.toml\": the file is empty (" + folder->path("empty.toml") + "); accepted a scenario file"), e.c_str());
   e = error("\"blank.toml\"");
   CHECK_TEXT(contains(e, at + "\"blank.toml\": defines no keys (" + folder->path("blank.toml") +
-                             ": only comments or blank lines); accepted:"),
+                             ": only comments or blank lines); accepted a scenario file"),
              e.c_str());
   e = error("\"binary.toml\"");
-  CHECK_TEXT(contains(e, at + "\"binary.toml\": is a binary file, not TOML (" + folder->path("binary.toml") +
-                             ": a NUL byte at offset 7); accepted:"),
+  CHECK_TEXT(contains(e, at + "\"binary.toml\": not TOML (" + folder->path("binary.toml") +
+                             ": a binary file, not TOML (a NUL byte at offset 7)); accepted a scenario file"),
              e.c_str());
   e = error("\"text.toml\"");
-  CHECK_TEXT(contains(e, at + "\"text.toml\": is not TOML (" + folder->path("text.toml") + ":1: "), e.c_str());
+  CHECK_TEXT(contains(e, at + "\"text.toml\": not TOML (" + folder->path("text.toml") + ":1: TOML syntax error: "), e.c_str());
   e = error("42");
-  CHECK_TEXT(contains(e, at + "42 is not a string; accepted:"), e.c_str());
+  CHECK_TEXT(contains(e, at + "42: not a string; accepted a scenario file"), e.c_str());
   e = error("\"\"");
-  CHECK_TEXT(contains(e, at + "\"\" is empty; accepted:"), e.c_str());
+  CHECK_TEXT(contains(e, at + "\"\": empty; accepted a scenario file"), e.c_str());
 }

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "physics/config_error.hpp"
+#include "physics/toml_reader.hpp"
 #include "physics/scenario.hpp"
 #include "physics/scenario_json.hpp"
 #include "remus100_fixture.hpp"

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <string>
 
-#include "physics/config_error.hpp"
+#include "physics/toml_reader.hpp"
 #include "physics/scenario.hpp"
 #include "remus100_fixture.hpp"
 
@@ -72,23 +72,23 @@ TEST(ScenarioLoader, OutOfRangeNamesFileLineKeyValueAndRange) {
   CHECK_TEXT(contains(e, path + ":10:"), e.c_str());
   CHECK_TEXT(contains(e, "'actuators.stern_plane.limit_rad'"), e.c_str());
   CHECK_TEXT(contains(e, "= 2"), e.c_str());
-  CHECK_TEXT(contains(e, "[0, 1.6]"), e.c_str());
+  CHECK_TEXT(contains(e, ": out of range; accepted 0 .. 1.6"), e.c_str());
 }
 
 TEST(ScenarioLoader, UnknownKeyIsNamed) {
   const std::string e = error_of(write_scenario("unknown.toml", kMinimal + "depht_m = 3\n"));
-  CHECK_TEXT(contains(e, "unknown key(s) 'initial.depht_m'"), e.c_str());
+  CHECK_TEXT(contains(e, "key 'initial.depht_m' = 3: unknown key; accepted the keys of [initial]: plane_rad, q_rad_s, rpm, theta_rad, u_m_s, w_m_s, x_m, z_m"), e.c_str());
 }
 
 TEST(ScenarioLoader, MissingKeyIsNamed) {
   const std::string e = error_of(write_scenario("missing.toml", "[scenario]\nname = \"t\"\nduration_s = 1.0\n"));
-  CHECK_TEXT(contains(e, "'scenario.seed' is missing"), e.c_str());
+  CHECK_TEXT(contains(e, "key 'scenario.seed': missing (required); accepted an integer 0 .. "), e.c_str());
 }
 
 TEST(ScenarioLoader, WrongTypeAndBadChoiceAreNamed) {
-  CHECK(contains(error_of(write_scenario("type.toml", kMinimal + "x_m = \"far\"\n")), "'initial.x_m' = \"far\" is not a number"));
+  CHECK(contains(error_of(write_scenario("type.toml", kMinimal + "x_m = \"far\"\n")), "'initial.x_m' = \"far\": not a number; accepted -10000000 .. 10000000"));
   const std::string e = error_of(write_scenario("choice.toml", kMinimal + "[environment.waves]\nmodel = \"jonswap\"\n"));
-  CHECK_TEXT(contains(e, "allowed values: \"none\", \"pierson_moskowitz\", \"regular\""), e.c_str());
+  CHECK_TEXT(contains(e, "not one of the accepted values; accepted \"none\", \"pierson_moskowitz\", \"regular\""), e.c_str());
 }
 
 TEST(ScenarioLoader, KeysOfTheOtherWaveModelAreUnknown) {
@@ -103,7 +103,7 @@ TEST(ScenarioLoader, VehicleFileErrorsNameTheVehicleFile) {
   const std::string e = error_of(write_scenario("uses_bad.toml",
                                                 "[scenario]\nname = \"t\"\nduration_s = 1.0\nseed = 1\n[vehicle]\nfile = \"bad_vehicle.toml\"\n[initial]\nz_m = 1.0\n"));
   CHECK_TEXT(contains(e, vehicle + ":"), e.c_str());
-  CHECK_TEXT(contains(e, "'mass_properties' is missing"), e.c_str());
+  CHECK_TEXT(contains(e, "key 'mass_properties': missing (required); accepted a table [mass_properties]"), e.c_str());
 }
 
 TEST(ScenarioLoader, WrongSignCoefficientIsRejected) {
@@ -115,7 +115,7 @@ TEST(ScenarioLoader, WrongSignCoefficientIsRejected) {
     (void)load_vehicle_file(path);
     FAIL("no error");
   } catch (const ConfigError& e) {
-    CHECK_TEXT(contains(e.what(), "'drag.Zww' = 131 is out of range; allowed range [-100000, 0]"), e.what());
+    CHECK_TEXT(contains(e.what(), "'drag.Zww' = 131: out of range; accepted -100000 .. 0"), e.what());
   }
 }
 
@@ -147,7 +147,7 @@ TEST(ScenarioLoader, PerturbationIsBoundedSeededAndNamed) {
   const Scenario c = load_scenario(write_scenario("pert8.toml", kMinimal + "[vehicle.perturbation]\nrandom_percent = 30.0\nseed = 8\n"));
   CHECK(c.vehicle.remus100.Muw != a.vehicle.remus100.Muw);
   CHECK(contains(error_of(write_scenario("pertbad.toml", kMinimal + "[vehicle.perturbation.scale]\nMfoo = 2.0\n")),
-                 "'Mfoo' is not a coefficient"));
+                 "key 'vehicle.perturbation': scale.Mfoo is not a coefficient of a remus100 model; accepted the names of"));
 }
 
 // The shipped vehicle file holds Prestero's REMUS 100 set. The values are copied here from

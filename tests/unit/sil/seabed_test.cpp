@@ -2,7 +2,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "physics/config_error.hpp"
+#include "physics/toml_reader.hpp"
 #include "physics/seabed.hpp"
 #include "remus100_fixture.hpp"
 
