@@ -53,7 +53,10 @@ core::DesignStatus Autopilot::init(const AutopilotConfig& config) noexcept {
     ch.pitch = config.measured.pitch;
     ch.depth = config.measured.depth;
     ch.weights = {config.measured.weights(0), config.measured.weights(1), config.measured.weights(2)};
-    if (auto st = full_observer_.init(config.heave_pitch_model, ch, config.observer_poles_4, period); !st.ok()) return st;
+    const int coast = static_cast<int>(std::lround(config.observer_max_coast_s / period));
+    if (auto st = full_observer_.init(config.heave_pitch_model, ch, config.observer_poles_4, period, coast); !st.ok()) {
+      return st;
+    }
   }
 
   // The fallback first: its design failing stops the start whatever the law flown.

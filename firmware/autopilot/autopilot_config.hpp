@@ -111,6 +111,10 @@ struct AutopilotConfig {
   ObserverModel observer_model{ObserverModel::three_state};
   model::HeavePitchModel heave_pitch_model{};          // [vehicle.heave_pitch_model]
   core::Poles<4> observer_poles_4{-1.0, -1.2, -1.4, -1.6};  // observer.poles_4state_per_s
+  // observer.max_coast_s: how long the 4-state observer predicts without its measurements before
+  // it holds (control/observer/full_order_observer.hpp); about half a doubling time of REMUS 100's
+  // unstable pitch pair at cruise.
+  double observer_max_coast_s{1.0};
   control::MeasuredChannels measured{};
   core::Poles<3> adaptive_poles{-0.5, -0.25, -0.27};  // first: lambda of the surface
   control::AdaptiveSmcGains adaptive{};

@@ -49,7 +49,9 @@ DesignStatus design_full_order_observer(const model::HeavePitchModel& model, con
 }
 
 DesignStatus FullOrderObserver::init(const model::HeavePitchModel& model, const FullOrderChannels& channels,
-                                     const core::Poles<4>& continuous_poles, double period_s) noexcept {
+                                     const core::Poles<4>& continuous_poles, double period_s,
+                                     int max_coast_cycles) noexcept {
+  if (max_coast_cycles < 0) return DesignStatus::failure(DesignError::bad_argument, "max_coast_cycles < 0");
   FullOrderDesign configured;
   if (const auto st = design_full_order_observer(model, channels, continuous_poles, period_s, configured); !st.ok()) {
     return st;
@@ -68,6 +70,8 @@ DesignStatus FullOrderObserver::init(const model::HeavePitchModel& model, const 
   has_twin_ = has_twin;
   on_twin_ = false;
   started_ = false;
+  max_coast_cycles_ = max_coast_cycles;
+  coasting_ = 0;
   x_hat_.setZero();
   return DesignStatus::success();
 }
@@ -82,17 +86,29 @@ const model::HeavePitchVector& FullOrderObserver::update(double q, double theta,
     x_hat_ << 0.0, (attitude_valid && std::isfinite(q)) ? q : 0.0, (attitude_valid && std::isfinite(theta)) ? theta : 0.0,
         z;
     started_ = true;
+    coasting_ = 0;
     return x_hat_;
   }
-  if (std::isfinite(previous_delta)) x_hat_ = d.ad * x_hat_ + d.bd * previous_delta;
   const double y[3] = {q, theta, z};
+  bool measured = true;
   double innovation = 0.0;
   for (int i = 0; i < 3; ++i) {
     const double w = d.c(i + 1);
     if (w == 0.0) continue;
-    if (!std::isfinite(y[i])) return x_hat_;
+    measured = measured && std::isfinite(y[i]);
     innovation += w * y[i];
   }
+  if (!measured) {
+    if (coasting_ <= max_coast_cycles_) ++coasting_;
+    if (coasting_ > max_coast_cycles_) {
+      started_ = false;  // hold; the next measurements are the estimate again
+      return x_hat_;
+    }
+    if (std::isfinite(previous_delta)) x_hat_ = d.ad * x_hat_ + d.bd * previous_delta;
+    return x_hat_;
+  }
+  coasting_ = 0;
+  if (std::isfinite(previous_delta)) x_hat_ = d.ad * x_hat_ + d.bd * previous_delta;
   innovation -= d.c.dot(x_hat_);
   x_hat_ += d.m * innovation;
   return x_hat_;

@@ -10,6 +10,12 @@
 // 4-state model observable. Hand-over is exact (the incoming observer continues from the outgoing
 // one's prediction). The first update initialises the estimate from the measurements (w = 0,
 // unmeasured q, theta = 0), so there is no start-up transient from a zero state.
+//
+// Without the measurements it corrects on (depth lost), the observer predicts on the model alone
+// for at most `max_coast_cycles`, then holds its estimate and re-initialises from the next
+// measurements. The model is open-loop unstable for a real vehicle (REMUS 100 at 1.54 m/s: a pitch
+// pair at 0.39 +- 0.39j 1/s, doubling in 1.8 s), so an unbounded coast diverges: on the shipped
+// depth-loss scenarios the pitch estimate reached 1e8 rad before this bound.
 
 #include <array>
 
@@ -44,15 +50,18 @@ class FullOrderObserver {
  public:
   /// Designs the configured observer and, when it measures q or theta, its depth-only twin.
   [[nodiscard]] core::DesignStatus init(const model::HeavePitchModel& model, const FullOrderChannels& channels,
-                                        const core::Poles<4>& continuous_poles, double period_s) noexcept;
+                                        const core::Poles<4>& continuous_poles, double period_s,
+                                        int max_coast_cycles) noexcept;
 
   /// y = [q, theta, z] (NaN where invalid this cycle); `attitude_valid` false runs the depth-only
-  /// twin. Returns [w, q, theta, z]. A non-finite depth skips the correction (prediction only).
+  /// twin. Returns [w, q, theta, z]. A non-finite measured channel skips the correction
+  /// (prediction only, for at most max_coast_cycles in a row; then the estimate is held).
   const model::HeavePitchVector& update(double q, double theta, double z, double previous_delta,
                                         bool attitude_valid) noexcept;
 
   [[nodiscard]] const model::HeavePitchVector& estimate() const noexcept { return x_hat_; }
   [[nodiscard]] bool on_depth_only() const noexcept { return on_twin_; }
+  [[nodiscard]] bool holding() const noexcept { return coasting_ > max_coast_cycles_; }
   [[nodiscard]] const FullOrderDesign& design() const noexcept { return configured_; }
   [[nodiscard]] const FullOrderDesign& depth_only_design() const noexcept { return twin_; }
 
@@ -62,6 +71,8 @@ class FullOrderObserver {
   bool has_twin_{false};
   bool on_twin_{false};
   bool started_{false};
+  int max_coast_cycles_{0};
+  int coasting_{0};  // updates in a row without the measurements
   model::HeavePitchVector x_hat_{model::HeavePitchVector::Zero()};
 };
 

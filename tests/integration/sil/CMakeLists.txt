@@ -17,4 +17,23 @@ if(TARGET divepilot-sim)
     COMMAND "${DIVEPILOT_DEBIAN_PYTHON_SCENARIOS}" "${CMAKE_CURRENT_SOURCE_DIR}/scenario_json_test.py"
             "$<TARGET_FILE:divepilot-sim>")
   set_tests_properties(sil.scenario_json PROPERTIES LABELS integration TIMEOUT 300)
+
+  # The 4-state observer on every shipped scenario (observer.model = "4state" on the scenario's own
+  # vehicle linearisation): no pitch estimate leaves +-pi/2. One test per scenario, so they run in
+  # parallel; open-loop and linear-vehicle scenarios report themselves skipped (exit 77).
+  file(GLOB_RECURSE _shipped_scenarios CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/sil/scenarios/*.toml")
+  list(FILTER _shipped_scenarios EXCLUDE REGEX "\\.autopilot\\.toml$")
+  if(NOT TARGET divepilot-design)
+    set(_shipped_scenarios "")
+  endif()
+  foreach(_scenario IN LISTS _shipped_scenarios)
+    file(RELATIVE_PATH _name "${CMAKE_SOURCE_DIR}/sil/scenarios" "${_scenario}")
+    string(REGEX REPLACE "\\.toml$" "" _name "${_name}")
+    string(REPLACE "/" "." _name "${_name}")
+    add_test(NAME sil.four_state_pitch_bound.${_name}
+      COMMAND "${DIVEPILOT_DEBIAN_PYTHON_SCENARIOS}" "${CMAKE_CURRENT_SOURCE_DIR}/four_state_pitch_bound_test.py"
+              "$<TARGET_FILE:divepilot-sim>" "$<TARGET_FILE:divepilot-design>" "${_scenario}")
+    set_tests_properties(sil.four_state_pitch_bound.${_name} PROPERTIES
+      LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 600)
+  endforeach()
 endif()

@@ -57,7 +57,7 @@ PitchErrors fly(double noise_m) {
   const Linearisation lin = linearise(vehicle, kTrimSpeed);
   control::FullOrderObserver full;
   control::FullOrderChannels depth_only;
-  CHECK(full.init(remus_model(lin), depth_only, kPoles4, kPeriod).ok());
+  CHECK(full.init(remus_model(lin), depth_only, kPoles4, kPeriod, 50).ok());
   control::ObserverDesign d3;
   const model::DivePlaneModel reduced{lin.pitch.a1, lin.pitch.a2, lin.pitch.b, lin.pitch.speed_m_s};
   CHECK(control::design_observer(reduced, control::MeasuredChannels{}, kPoles3, kPeriod, d3).ok());
@@ -129,7 +129,7 @@ TEST(FullOrderObserverOnRemus, ErrorPolesAreTheDesignedPolesMapped) {
   control::FullOrderChannels with_attitude;
   with_attitude.pitch = true;
   with_attitude.pitch_rate = true;
-  const core::DesignStatus st = obs.init(remus_model(lin), with_attitude, kPoles4, kPeriod);
+  const core::DesignStatus st = obs.init(remus_model(lin), with_attitude, kPoles4, kPeriod, 50);
   CHECK_TEXT(st.ok(), st.message);
   for (const control::FullOrderDesign* d : {&obs.design(), &obs.depth_only_design()}) {
     const model::HeavePitchMatrix e = (model::HeavePitchMatrix::Identity() - d->m * d->c) * d->ad;
@@ -148,7 +148,7 @@ TEST(FullOrderObserverOnRemus, ErrorPolesAreTheDesignedPolesMapped) {
   // Unmeasurable: nothing measured at all.
   control::FullOrderChannels none;
   none.depth = false;
-  CHECK_FALSE(obs.init(remus_model(lin), none, kPoles4, kPeriod).ok());
+  CHECK_FALSE(obs.init(remus_model(lin), none, kPoles4, kPeriod, 50).ok());
 }
 
 // No start-up transient: the first update takes the measurements as the estimate (w = 0), and a
@@ -159,7 +159,7 @@ TEST(FullOrderObserverOnRemus, TheFirstMeasurementsAreTheFirstEstimate) {
   control::FullOrderChannels ch;
   ch.pitch = true;
   ch.pitch_rate = true;
-  CHECK(obs.init(remus_model(lin), ch, kPoles4, kPeriod).ok());
+  CHECK(obs.init(remus_model(lin), ch, kPoles4, kPeriod, 50).ok());
   const model::HeavePitchVector x0 = obs.update(0.01, -0.05, 12.0, 0.0, true);
   DOUBLES_EQUAL(0.0, x0(model::kHpHeave), 0.0);
   DOUBLES_EQUAL(0.01, x0(model::kHpPitchRate), 0.0);
@@ -168,4 +168,31 @@ TEST(FullOrderObserverOnRemus, TheFirstMeasurementsAreTheFirstEstimate) {
   const model::HeavePitchVector predicted = obs.design().ad * x0 + obs.design().bd * 0.02;
   const model::HeavePitchVector x1 = obs.update(0.01, -0.05, NAN, 0.02, true);
   CHECK((x1 - predicted).cwiseAbs().maxCoeff() < 1e-15);
+}
+
+// Depth lost: the observer predicts on the model for max_coast_cycles (here 50, 1 s), then holds
+// its estimate (REMUS's unstable pitch pair would otherwise grow it without bound), and the first
+// depth after the outage is the estimate again (no transient from a stale state).
+TEST(FullOrderObserverOnRemus, WithoutItsMeasurementsItPredictsForMaxCoastThenHoldsAndRestarts) {
+  const Linearisation lin = linearise(Remus100Vehicle(neutral_remus100()), kTrimSpeed);
+  control::FullOrderObserver obs;
+  control::FullOrderChannels depth_only;
+  CHECK(obs.init(remus_model(lin), depth_only, kPoles4, kPeriod, 50).ok());
+  (void)obs.update(0.0, 0.0, 10.0, 0.0, true);
+  model::HeavePitchVector x = obs.update(0.0, 0.0, 10.0, 0.05, true);  // a plane step: the state moves
+  for (int i = 0; i < 50; ++i) {
+    const model::HeavePitchVector predicted = obs.design().ad * x + obs.design().bd * 0.05;
+    x = obs.update(NAN, NAN, NAN, 0.05, true);
+    CHECK((x - predicted).cwiseAbs().maxCoeff() < 1e-15);  // predicting
+    CHECK_FALSE(obs.holding());
+  }
+  const model::HeavePitchVector held = x;
+  for (int i = 0; i < 500; ++i) x = obs.update(NAN, NAN, NAN, 0.05, true);  // 10 s more without depth
+  CHECK(obs.holding());
+  CHECK((x - held).cwiseAbs().maxCoeff() == 0.0);
+  const model::HeavePitchVector back = obs.update(0.02, -0.1, 11.5, 0.05, true);
+  CHECK_FALSE(obs.holding());
+  DOUBLES_EQUAL(0.0, back(model::kHpHeave), 0.0);
+  DOUBLES_EQUAL(-0.1, back(model::kHpPitch), 0.0);
+  DOUBLES_EQUAL(11.5, back(model::kHpDepth), 0.0);
 }

@@ -1,0 +1,81 @@
+"""The 4-state observer keeps its pitch estimate inside +-pi/2 on a shipped scenario.
+
+The scenario is flown as shipped (divepilot-sim --bus memory) except for the observer: its
+autopilot configuration gets observer.model = "4state" and the [vehicle.heave_pitch_model] table
+that divepilot-design --vehicle FILE --speed U --emit-config writes for the scenario's vehicle at
+its initial speed. Every cycle's est_pitch_rad in firmware.csv must stay within +-pi/2 (a pitch
+estimate beyond it is no estimate of a vehicle that is still flying).
+
+Exit 0 passed, 1 failed, 77 skipped: a scenario that names no autopilot configuration (open loop,
+or flown with an explicit --autopilot-config) or on a linear
+vehicle file (Cristi1990's 3-state pitch model has no heave, so the 4-state model built from it is
+not observable).
+
+Usage: four_state_pitch_bound_test.py DIVEPILOT_SIM DIVEPILOT_DESIGN SCENARIO"""
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+SKIP = 77
+
+
+def run(cmd: list[str]) -> str:
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"FAIL: {' '.join(cmd)} exited {r.returncode}: {r.stderr.strip()}")
+    return r.stdout
+
+
+def with_four_state(config_text: str, heave_pitch_table: str) -> str:
+    lines = config_text.splitlines()
+    if "[observer]" in (l.strip() for l in lines):
+        i = [l.strip() for l in lines].index("[observer]")
+        lines.insert(i + 1, 'model = "4state"')
+    else:
+        lines += ["", "[observer]", 'model = "4state"']
+    return "\n".join(lines) + "\n\n" + heave_pitch_table
+
+
+def main() -> int:
+    sim, design, scenario = sys.argv[1:4]
+    info = json.loads(run([sim, "--scenario", scenario, "--check", "--json"]))
+    vehicle = info["vehicle"]["nominal"]
+    if not info.get("autopilot") or not info["autopilot"].get("config"):
+        print(f"skipped: {scenario} names no autopilot configuration ([autopilot] config)")
+        return SKIP
+    if vehicle["kind"] == "linear":
+        print(f"skipped: {scenario} flies a linear vehicle without heave ({vehicle['file']})")
+        return SKIP
+    speed = info["initial"]["u_m_s"]
+    table = run([design, "--vehicle", vehicle["file"], "--speed", repr(speed), "--emit-config"])
+    with open(info["autopilot"]["config"], encoding="utf-8") as f:
+        config = with_four_state(f.read(), table)
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "four_state.autopilot.toml")
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(config)
+        out = os.path.join(d, "run")
+        r = subprocess.run([sim, "--scenario", scenario, "--bus", "memory", "--autopilot-config", path,
+                            "--quiet", "--out", out], capture_output=True, text=True)
+        if r.returncode != 0:
+            # A scenario that ends in an expected abort still exits 0; anything else is a failure to
+            # fly, not a bound.
+            print(f"FAIL: divepilot-sim exited {r.returncode}: {r.stderr.strip()}")
+            return 1
+        worst, at = 0.0, 0.0
+        with open(os.path.join(out, "firmware.csv"), newline="") as f:
+            for row in csv.DictReader(f):
+                e = float(row["est_pitch_rad"])
+                if not math.isfinite(e) or abs(e) > worst:
+                    worst, at = (math.inf if not math.isfinite(e) else abs(e)), float(row["time_s"])
+    verdict = "ok" if worst < math.pi / 2 else "FAIL"
+    print(f"{verdict}: {scenario}: max |est_pitch_rad| = {worst:.4f} rad at t = {at:.2f} s (bound pi/2 = 1.5708)")
+    return 0 if verdict == "ok" else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
