@@ -47,7 +47,8 @@ void read_app_settings(config::TomlReader& root, double period_s, AppSettings& o
     s.realtime_priority = static_cast<int>(r.integer_or("realtime_priority", s.realtime_priority, 1, 99));
     r.finish();
   } else {
-    config::TomlReader r(toml::table{}, root.file(), "app");
+    const toml::table none;  // the reader keeps a pointer: the table must outlive it
+    config::TomlReader r(none, root.file(), "app");
     s.collect_window_s = window(r, "collect_window_s", s.collect_window_s, true, period_s, {});
     s.overrun_tolerance_s = window(r, "overrun_tolerance_s", s.overrun_tolerance_s, false, period_s, {});
   }

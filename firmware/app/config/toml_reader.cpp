@@ -24,7 +24,7 @@ std::string quoted_list(std::initializer_list<std::string_view> allowed) {
 
 std::string TomlReader::number_text(double v) {
   std::ostringstream os;
-  os.precision(10);  // 0.03, not 0.029999999999999999; 1e+06 stays readable
+  os.precision(10);  // 0.03, not 0.029999999999999999
   os << v;
   return os.str();
 }

@@ -35,9 +35,11 @@ class ConfigError : public std::runtime_error {
 
 class TomlReader {
  public:
+  // The reader refers to `table` (and its sub-readers to its nodes): the table must outlive them.
   TomlReader(const toml::table& table, std::string file, std::string prefix = {}, toml::table* resolved = nullptr);
+  TomlReader(toml::table&& table, std::string file, std::string prefix = {}, toml::table* resolved = nullptr) = delete;
 
-  // Reads and parses a file: a missing, unreadable, directory, empty-by-mistake (NUL bytes) or
+  // Reads and parses a file: a missing, unreadable, directory, zero-byte, binary (a NUL byte) or
   // non-TOML file is a ConfigError naming the file (and the line of a syntax error).
   [[nodiscard]] static toml::table parse_file(const std::string& path);
   // Same from text; `source` stands for the file in messages and in the nodes' source regions.
