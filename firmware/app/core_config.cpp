@@ -7,6 +7,7 @@
 
 #include "app/config/autopilot_config.hpp"
 #include "app/config/toml_reader.hpp"
+#include "autopilot/law_table.hpp"
 
 namespace divepilot::app {
 

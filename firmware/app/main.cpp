@@ -28,6 +28,7 @@
 #include "app/realtime.hpp"
 #include "app/shutdown_signal.hpp"
 #include "autopilot/autopilot.hpp"
+#include "autopilot/law_table.hpp"
 #include "divepilot/hal/clock.hpp"
 #include "divepilot/hal/memory/lockstep_clock.hpp"
 #include "divepilot/hal/memory/memory_can_port.hpp"

@@ -1,7 +1,6 @@
 target_sources(divepilot_firmware PRIVATE
   autopilot.cpp
   control_law.cpp
-  law_table.cpp
   mode_manager.cpp
   observer_bank.cpp
 )

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "autopilot/law_table.hpp"
 #include "control/smc/sliding_mode_design.hpp"
 #include "core/saturation.hpp"
 #include "cycle/fault_id.hpp"
@@ -335,7 +336,7 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
     plane = 0.0;
     not_finite = true;
   }
-  plane = core::saturate(plane, config_.smc.plane_limit_rad);
+  plane = core::saturate(plane, config_.plane_limit_rad());
   out.plane_cmd_rad = plane;
   out.thruster_cmd_rpm = rpm;
   out.plane_expected_rad = servo_model_->step(plane);
@@ -371,7 +372,7 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   out.est_pitch_rad = x_hat(model::kPitch);
   out.est_depth_m = x_hat(model::kDepth);
   out.law_diagnostic = (act.use_fallback_law ? fallback_ : law_).diagnostic();
-  out.plane_saturated = std::fabs(plane) >= config_.smc.plane_limit_rad;
+  out.plane_saturated = std::fabs(plane) >= config_.plane_limit_rad();
   last_ = out;
   return out;
 }

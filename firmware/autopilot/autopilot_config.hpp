@@ -6,17 +6,14 @@
 // (load_autopilot_config), which documents every key.
 
 #include <optional>
+#include <tuple>
 
-#include "autopilot/law_table.hpp"
+#include "autopilot/laws.hpp"
 #include "cycle/mode.hpp"
 #include "control/actuator_model/stern_plane_servo.hpp"
 #include "control/actuator_model/thruster_shaft.hpp"
-#include "control/adaptive_smc/adaptive_sliding_mode.hpp"
 #include "control/observer/luenberger_observer.hpp"
 #include "control/observer/state_source.hpp"
-#include "control/pid_cascade/pid_cascade.hpp"
-#include "control/self_tuning/self_tuning_smc.hpp"
-#include "control/smc/sliding_mode_controller.hpp"
 #include "core/poles.hpp"
 #include "guidance/mission.hpp"
 #include "model/dive_plane_model.hpp"
@@ -99,11 +96,11 @@ enum class ObserverModel : std::uint8_t { three_state, four_state };
 
 struct AutopilotConfig {
   double cycle_period_s{0.02};
-  Law law{Law::smc};
+  Law law{law_id<control::SmcLaw>};
   StateSource state_source{StateSource::measured};
   model::DivePlaneModel model{};     // x = [q, theta, z], SI: z in m, u0 in m/s
-  core::Poles<3> smc_poles{0.0, -0.25, -0.27};
-  control::SlidingModeGains smc{};
+  // Every law's own table (laws.hpp), read and designed by the law's descriptor: params<L>().
+  Laws::Params laws{};
   core::Poles<3> observer_poles{-4.5, -4.75, -4.95};
   // observer.model: the 3-state observer on `model` (Cristi1990, the default) or the full-order
   // one on the 4-state heave-pitch model (control/observer/full_order_observer.hpp), which also
@@ -116,15 +113,9 @@ struct AutopilotConfig {
   // unstable pitch pair at cruise.
   double observer_max_coast_s{1.0};
   control::MeasuredChannels measured{};
-  core::Poles<3> adaptive_poles{-0.5, -0.25, -0.27};  // first: lambda of the surface
-  control::AdaptiveSmcGains adaptive{};
-  control::SelfTuningConfig identification{};  // period_s, u0 and poles follow cycle/model/smc
-  // The PID cascade's gains; its plane limit is smc.plane_limit_rad and its pitch limit
-  // guidance.max_pitch_deg (within the envelope).
-  control::PidCascadeGains pid_cascade{};
   // The law a failsafe falls back to (failsafe.fallback_law: slow plane, lost servo feedback,
   // repeated overruns): a role, not a law.
-  Law fallback_law{Law::smc};
+  Law fallback_law{law_id<control::SmcLaw>};
   control::SternPlaneServoParams stern_plane{};
   control::ThrusterShaftParams thruster{};
   WaterConfig water{};
@@ -137,6 +128,17 @@ struct AutopilotConfig {
   AbortConfig abort{};
   SurfaceConfig surface{};
   guidance::Mission mission{};       // empty: set points from the mission computer
+
+  template <class L>
+  [[nodiscard]] typename L::Params& params() noexcept {
+    return std::get<kLawIndex<L>>(laws);
+  }
+  template <class L>
+  [[nodiscard]] const typename L::Params& params() const noexcept {
+    return std::get<kLawIndex<L>>(laws);
+  }
+  // smc.plane_limit_rad: the limit every law's plane command is held within.
+  [[nodiscard]] double plane_limit_rad() const noexcept { return params<control::SmcLaw>().gains.plane_limit_rad; }
 };
 
 }  // namespace divepilot::autopilot

@@ -1,29 +1,46 @@
 #pragma once
-// The one list of control laws. Everything that names laws reads it: the configuration loader
-// (autopilot.law, failsafe.fallback_law), --law and --list-laws of the binaries, the scenario
-// loader, tools/sil. Adding a law: its folder under control/ (a class with step(const LawInput&),
-// reset(const LawInput&, double plane_now_rad) and diagnostic()), its alternative in ControlLaw's
-// variant (control_law.hpp), one line here and its factory in law_table.cpp.
+// The table of control laws, generated from the registry (laws.hpp). Everything that names laws
+// reads it: the configuration loader (autopilot.law, failsafe.fallback_law, each law's table),
+// --law and --list-laws of the binaries, the scenario loader, tools/sil (through --list-laws).
 
 #include <array>
-#include <cstdint>
+#include <cmath>
+#include <optional>
 #include <string_view>
 
+#include "autopilot/autopilot_config.hpp"
+#include "autopilot/control_law.hpp"
+#include "autopilot/laws.hpp"
+#include "control/law_context.hpp"
+#include "control/law_section.hpp"
 #include "core/design_status.hpp"
 
 namespace divepilot::autopilot {
 
-enum class Law : std::uint8_t { smc, adaptive_smc, self_tuning_smc, pid_cascade };
+/// What every law's design is given from the configuration besides its own table.
+[[nodiscard]] inline control::LawContext law_context(const AutopilotConfig& c) noexcept {
+  const control::SmcParams& smc = c.params<control::SmcLaw>();
+  return {c.model, c.cycle_period_s, smc.gains.plane_limit_rad,
+          std::fmin(c.guidance.max_pitch_rad, c.envelope.max_pitch_rad), smc};
+}
 
-struct AutopilotConfig;
-class ControlLaw;
-/// Designs the law from the configuration into `law` (at init only: may take its time).
+/// Designs `L` from the configuration into `law` (at init only: may take its time).
+template <class L>
+core::DesignStatus design_law(const AutopilotConfig& c, ControlLaw& law) noexcept {
+  std::optional<typename L::Controller> made;
+  const core::DesignStatus st = L::make(law_context(c), c.params<L>(), made);
+  if (st.ok()) law.emplace<L>(std::move(*made));
+  return st;
+}
+
+/// Reads `L`'s table into the configuration.
+template <class L>
+void read_law(control::LawSection& s, AutopilotConfig& c) noexcept {
+  L::read(s, c.params<L>());
+}
+
 using LawFactory = core::DesignStatus (*)(const AutopilotConfig& config, ControlLaw& law) noexcept;
-
-core::DesignStatus make_smc(const AutopilotConfig& config, ControlLaw& law) noexcept;
-core::DesignStatus make_adaptive_smc(const AutopilotConfig& config, ControlLaw& law) noexcept;
-core::DesignStatus make_self_tuning_smc(const AutopilotConfig& config, ControlLaw& law) noexcept;
-core::DesignStatus make_pid_cascade(const AutopilotConfig& config, ControlLaw& law) noexcept;
+using LawReader = void (*)(control::LawSection& section, AutopilotConfig& config) noexcept;
 
 struct LawEntry {
   Law id;
@@ -31,20 +48,15 @@ struct LawEntry {
   std::string_view description;     // one line, for --list-laws
   std::string_view config_section;  // the configuration table holding its parameters
   LawFactory make;
+  LawReader read;
 };
 
-inline constexpr std::array<LawEntry, 4> kLaws{{
-    {Law::smc, "smc", "sliding-mode control designed by pole placement (Cristi1990), measured or observed states",
-     "smc", &make_smc},
-    {Law::adaptive_smc, "adaptive_smc", "sliding-mode control with gains adapted on line (Cristi1990 sec. IV)",
-     "adaptive_smc", &make_adaptive_smc},
-    {Law::self_tuning_smc, "self_tuning_smc",
-     "SMC re-designed on line from the RLS/IV identification of the pitch ARX model (Cristi1990)", "identification",
-     &make_self_tuning_smc},
-    {Law::pid_cascade, "pid_cascade",
-     "baseline: depth PID -> pitch set point -> pitch PID -> plane, as DUNE, MOOS-IvP and Fossen's simulator fly",
-     "pid_cascade", &make_pid_cascade},
-}};
+template <class... L>
+[[nodiscard]] constexpr std::array<LawEntry, sizeof...(L)> make_law_table(LawList<L...> /*laws*/) noexcept {
+  return {{LawEntry{law_id<L>, L::info.name, L::info.description, L::info.section, &design_law<L>, &read_law<L>}...}};
+}
+
+inline constexpr std::array<LawEntry, Laws::size> kLaws = make_law_table(Laws{});
 
 [[nodiscard]] constexpr const LawEntry* find_law(std::string_view name) noexcept {
   for (const LawEntry& e : kLaws) {

@@ -363,12 +363,9 @@ Scenario load_scenario(const std::string& path, std::optional<std::uint64_t> see
     if (!std::filesystem::exists(s.autopilot_config)) {
       a->fail("config", "no such file (" + s.autopilot_config + ")", "a divepilot configuration file, relative to the folder of the file that sets it");
     }
-    s.autopilot_law = a->text_or("law", "");
-    if (!s.autopilot_law.empty() && autopilot::find_law(s.autopilot_law) == nullptr) {
-      std::string names;
-      for (const auto& e : autopilot::kLaws) names += (names.empty() ? "" : ", ") + std::string(e.name);
-      a->fail("law", "not a law of this build", names);
-    }
+    std::vector<std::string> laws;
+    for (const auto& e : autopilot::kLaws) laws.emplace_back(e.name);
+    s.autopilot_law = a->choice_or("law", "", laws, "not a law of this build");  // "": the configuration's
     a->finish();
   }
   root.finish();

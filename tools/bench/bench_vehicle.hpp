@@ -72,12 +72,11 @@ inline autopilot::AutopilotConfig vehicle_config(autopilot::Law law) {
   c.cycle_period_s = kCyclePeriod;
   c.law = law;
   c.model = model::DivePlaneModel{0.7, 0.03, -0.035, 6.0 * kFoot};
-  c.smc_poles = {0.0, -0.25, -0.27};
-  c.smc = control::SlidingModeGains{4.0, 0.4, 0.4};
+  c.params<control::SmcLaw>() = {{0.0, -0.25, -0.27}, control::SlidingModeGains{4.0, 0.4, 0.4}};
   // PID cascade on this model (metres): inner pitch loop at 0.3 rad/s ((0.3^2 - a2) / |b|), the
   // depth loop 5x slower (2 * 0.06 / U0, 0.06^2 / U0); only for timing, not a tuned design.
-  c.pid_cascade.depth = {0.0656, 0.00197, 0.0};
-  c.pid_cascade.pitch = {1.714, 0.05, 0.0};
+  c.params<control::PidCascadeLaw>().depth = {0.0656, 0.00197, 0.0};
+  c.params<control::PidCascadeLaw>().pitch = {1.714, 0.05, 0.0};
   c.stern_plane = control::SternPlaneServoParams{0.4, 0.35, 0.1, 1.0, 0.0};
   c.thruster = control::ThrusterShaftParams{0.5, 1.0, 0.0, 1500.0};
   c.guidance.enabled = true;

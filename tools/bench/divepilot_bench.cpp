@@ -49,6 +49,7 @@
 #include <CLI/CLI.hpp>
 
 #include "autopilot/autopilot.hpp"
+#include "autopilot/law_table.hpp"
 #include "bench_vehicle.hpp"
 #include "control/actuator_model/stern_plane_servo.hpp"
 #include "control/adaptive_smc/adaptive_sliding_mode.hpp"
@@ -460,7 +461,7 @@ Row devices_row(const Sizes& z) {
   Row row = make_row("flight_cycle.devices",
           "the vehicle's CAN nodes alone (flight_cycle.smc's), replayed: answer SYNC, decode the commands");
   long bad = 0;
-  auto rig = flying_rig(autopilot::Law::smc, z, row, bad);
+  auto rig = flying_rig(autopilot::law_id<control::SmcLaw>, z, row, bad);
   if (!rig) return row;
   hal::memory::MemoryBus alone;  // the copy's answers go nowhere (no other port on this bus)
   hal::memory::MemoryCanPort sink{alone, rig->clock, bench::CycleRig::everything};
@@ -511,13 +512,13 @@ Row devices_row(const Sizes& z) {
 // ---- the case table, options, output ---------------------------------------------------------------
 
 struct Case {
-  const char* name;
+  std::string name;
   std::function<Row(const Sizes&)> run;
 };
 
 std::vector<Case> all_cases() {
   using autopilot::Law;
-  return {
+  std::vector<Case> cases{
       {"smc", smc_row},
       {"observer", observer_row},
       {"adaptive_smc", adaptive_row},
@@ -525,14 +526,18 @@ std::vector<Case> all_cases() {
       {"self_tuning_smc", self_tuning_row},
       {"pipeline.decimation_25", [](const Sizes& z) { return pipeline_row(z, 25); }},
       {"pipeline.decimation_1", [](const Sizes& z) { return pipeline_row(z, 1); }},
-      {"autopilot.smc", [](const Sizes& z) { return autopilot_row(z, Law::smc); }},
-      {"autopilot.adaptive_smc", [](const Sizes& z) { return autopilot_row(z, Law::adaptive_smc); }},
-      {"autopilot.self_tuning_smc", [](const Sizes& z) { return autopilot_row(z, Law::self_tuning_smc); }},
-      {"autopilot.pid_cascade", [](const Sizes& z) { return autopilot_row(z, Law::pid_cascade); }},
-      {"flight_cycle.smc", [](const Sizes& z) { return flight_cycle_row(z, Law::smc); }},
-      {"flight_cycle.self_tuning_smc", [](const Sizes& z) { return flight_cycle_row(z, Law::self_tuning_smc); }},
-      {"flight_cycle.devices", devices_row},
   };
+  // One autopilot row per law of the registry, so a law added there is timed here too.
+  for (const autopilot::LawEntry& e : autopilot::kLaws) {
+    const Law law = e.id;
+    cases.push_back({"autopilot." + std::string(e.name), [law](const Sizes& z) { return autopilot_row(z, law); }});
+  }
+  constexpr Law smc = autopilot::law_id<control::SmcLaw>;
+  constexpr Law self_tuning = autopilot::law_id<control::SelfTuningSmcLaw>;
+  cases.push_back({"flight_cycle.smc", [](const Sizes& z) { return flight_cycle_row(z, smc); }});
+  cases.push_back({"flight_cycle.self_tuning_smc", [](const Sizes& z) { return flight_cycle_row(z, self_tuning); }});
+  cases.push_back({"flight_cycle.devices", devices_row});
+  return cases;
 }
 
 // "NAME" selects the case NAME and every case NAME.*.
@@ -680,7 +685,7 @@ int run(int argc, char** argv) {
   }
 
   if (list) {
-    for (const Case& c : cases) std::printf("%s\n", c.name);
+    for (const Case& c : cases) std::printf("%s\n", c.name.c_str());
     return 0;
   }
 

@@ -249,7 +249,7 @@ int run(int argc, char** argv) {
   if (!(cfg.cycle_period_s > 0.0 && cfg.cycle_period_s <= 1.0)) {
     throw BadInput("--period: value " + fmt(cfg.cycle_period_s) + " (accepted: 0 < T <= 1 s)");
   }
-  if (!poles_text.empty()) cfg.smc_poles = parse_poles("--poles", poles_text);
+  if (!poles_text.empty()) cfg.params<control::SmcLaw>().poles = parse_poles("--poles", poles_text);
   if (!observer_poles_text.empty()) cfg.observer_poles = parse_poles("--observer-poles", observer_poles_text);
   if (!measured_text.empty()) {
     control::MeasuredChannels ch = cfg.measured;
@@ -319,7 +319,7 @@ int run(int argc, char** argv) {
   }
 
   control::SlidingModeDesign d;
-  if (const auto st = control::design_sliding_mode(cfg.model, cfg.smc_poles, d); !st.ok()) {
+  if (const auto st = control::design_sliding_mode(cfg.model, cfg.params<control::SmcLaw>().poles, d); !st.ok()) {
     design_failure("--poles/model", st);
   }
   const auto cl = eigenvalues(d.a - d.b * d.k);
@@ -346,7 +346,7 @@ int run(int argc, char** argv) {
   if (json) {
     out << "{\n  \"model\": {\"a1\": " << fmt(cfg.model.a1) << ", \"a2\": " << fmt(cfg.model.a2)
         << ", \"b\": " << fmt(cfg.model.b) << ", \"U0\": " << fmt(cfg.model.u0) << "},\n"
-        << "  \"poles\": " << fmt_poles(cfg.smc_poles, true) << ",\n"
+        << "  \"poles\": " << fmt_poles(cfg.params<control::SmcLaw>().poles, true) << ",\n"
         << "  \"k\": " << fmt_vec(d.k, true) << ",\n"
         << "  \"s\": " << fmt_vec(d.s, true) << ",\n"
         << "  \"sTb\": " << fmt(d.s_t_b) << ",\n"
@@ -362,7 +362,7 @@ int run(int argc, char** argv) {
   } else {
     out << "model: a1 = " << fmt(cfg.model.a1) << " 1/s, a2 = " << fmt(cfg.model.a2)
         << " 1/s^2, b = " << fmt(cfg.model.b) << " 1/(s^2 rad), U0 = " << fmt(cfg.model.u0) << "\n"
-        << "sliding-mode poles: " << fmt_poles(cfg.smc_poles, false) << "\n"
+        << "sliding-mode poles: " << fmt_poles(cfg.params<control::SmcLaw>().poles, false) << "\n"
         << "k   = " << fmt_vec(d.k, false) << "   (eig(A - b k) = poles)\n"
         << "law: delta = " << fmt(-d.k(0)) << " q + " << fmt(-d.k(1)) << " theta + " << fmt(-d.k(2))
         << " z " << (d.s_t_b < 0 ? "+" : "-") << " kn satsgn(sigma/phi)\n"

@@ -6,7 +6,7 @@ add_library(divepilot_toml_reader STATIC toml_reader.cpp)
 target_include_directories(divepilot_toml_reader PUBLIC "${PROJECT_SOURCE_DIR}/firmware")
 target_link_libraries(divepilot_toml_reader PUBLIC tomlplusplus::tomlplusplus)
 divepilot_warnings(divepilot_toml_reader)
-add_library(divepilot_config STATIC autopilot_config.cpp)
+add_library(divepilot_config STATIC autopilot_config.cpp law_section_reader.cpp)
 target_link_libraries(divepilot_config PUBLIC divepilot_firmware divepilot_toml_reader)
 divepilot_warnings(divepilot_config)
 # GCC 12 at -O3 reports a false -Wrestrict inside libstdc++'s std::string::insert for

@@ -13,10 +13,11 @@
 
 #include <toml++/toml.h>
 
-#include "model/arx_model.hpp"
 #include "safety/failsafe_policy.hpp"
 #include "cycle/fault_id.hpp"
+#include "app/config/law_section_reader.hpp"
 #include "app/config/toml_reader.hpp"
+#include "autopilot/law_table.hpp"
 
 namespace divepilot::app::config {
 
@@ -45,41 +46,27 @@ struct Reader {
   // One of `names` (a string key); absent keeps `value`.
   template <class Enum, std::size_t N>
   void choice(std::string_view key, Enum& value, const std::array<std::pair<const char*, Enum>, N>& names) {
-    const auto node = at(key);
-    if (node) {
-      std::string accepted;
-      for (const auto& [name, e] : names) accepted += (accepted.empty() ? "\"" : ", \"") + std::string(name) + "\"";
-      const auto v = node.value<std::string>();
-      bool found = false;
-      for (const auto& [name, e] : names) {
-        if (v && node.is_string() && *v == name) {
-          value = e;
-          found = true;
-        }
-      }
-      if (!found) fail(key, node.is_string() ? "not one of the accepted values" : "not a string", accepted);
-    }
+    std::vector<std::string> allowed;
+    std::string current;
     for (const auto& [name, e] : names) {
-      if (e == value) put(key, std::string(name));
+      allowed.emplace_back(name);
+      if (e == value) current = name;
+    }
+    const std::string v = top.choice_or(key, current, allowed);
+    for (const auto& [name, e] : names) {
+      if (v == name) value = e;
     }
   }
 
   // The name of a law of the table (autopilot/law_table.hpp); absent keeps `value`.
   void law(std::string_view key, autopilot::Law& value) {
-    const auto node = at(key);
-    if (node) {
-      const auto v = node.value<std::string>();
-      const autopilot::LawEntry* e = v && node.is_string() ? autopilot::find_law(*v) : nullptr;
-      if (e == nullptr) fail(key, node.is_string() ? "not a law of this build" : "not a string", law_list());
-      value = e->id;
-    }
-    put(key, std::string(autopilot::to_string(value)));
+    value = autopilot::find_law(top.choice_or(key, autopilot::to_string(value), law_names(), "not a law of this build"))->id;
   }
 
-  [[nodiscard]] static std::string law_list() {
-    std::string accepted;
-    for (const auto& e : autopilot::kLaws) accepted += (accepted.empty() ? "\"" : ", \"") + std::string(e.name) + "\"";
-    return accepted;
+  [[nodiscard]] static std::vector<std::string> law_names() {
+    std::vector<std::string> names;
+    for (const auto& e : autopilot::kLaws) names.emplace_back(e.name);
+    return names;
   }
 
   // A number (integer or float) at a dotted path; absent keeps `value`.
@@ -87,18 +74,10 @@ struct Reader {
     value = top.number_or(key, value, lo, hi, accepted);
   }
 
-  // An array of exactly N numbers, each in [lo, hi]; absent keeps `value`.
+  // An array of exactly N numbers, each in [lo, hi]; absent keeps `value` (law_section_reader.hpp).
   template <int N, class Vec>
   void numbers(std::string_view key, Vec& value, double lo, double hi, std::string_view accepted) {
-    if (present(key)) {
-      const std::vector<double> v = top.numbers(key, N, N, lo, hi, accepted);
-      for (int i = 0; i < N; ++i) value(i) = v[static_cast<std::size_t>(i)];
-      return;
-    }
-    (void)top.optional_numbers(key, N, N, lo, hi, accepted);  // known, absent
-    toml::array a;
-    for (int i = 0; i < N; ++i) a.push_back(static_cast<double>(value(i)));
-    put(key, std::move(a));
+    read_numbers(top, key, value.data(), N, lo, hi, accepted);
   }
 
   void boolean(std::string_view key, bool& value) { value = top.boolean_or(key, value); }
@@ -116,42 +95,10 @@ struct Reader {
     value = static_cast<int>(top.integer_or(key, value, lo, hi, accepted));
   }
 
-  // Poles: an array of N entries, each a number or a [re, im] pair.
+  // Poles: an array of N entries, each a number or a [re, im] pair (law_section_reader.hpp).
   template <int N = 3>
   void poles(std::string_view key, core::Poles<N>& value) {
-    const toml::node_view<const toml::node> node = at(key);
-    if (node) {
-      const std::string accepted = "an array of " + std::to_string(N) + " poles in 1/s, each a number or [re, im]";
-      const toml::array* arr = node.as_array();
-      if (arr == nullptr || arr->size() != static_cast<std::size_t>(N)) {
-        fail(key, "not an array of " + std::to_string(N), accepted);
-      }
-      core::Poles<N> p{};
-      for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
-        const toml::node& e = *arr->get(i);
-        if (const auto x = e.value<double>(); x && e.is_number()) {
-          p[i] = *x;
-        } else if (const toml::array* pair = e.as_array(); pair != nullptr && pair->size() == 2 &&
-                                                          pair->get(0)->is_number() && pair->get(1)->is_number()) {
-          p[i] = {*pair->get(0)->value<double>(), *pair->get(1)->value<double>()};
-        } else {
-          fail(key, "element " + std::to_string(i) + " is neither a number nor [re, im]", accepted);
-        }
-        if (!std::isfinite(p[i].real()) || !std::isfinite(p[i].imag())) {
-          fail(key, "element " + std::to_string(i) + " is not finite", accepted);
-        }
-      }
-      value = p;
-    }
-    toml::array a;
-    for (const auto& pole : value) {
-      if (pole.imag() == 0.0) {
-        a.push_back(pole.real());
-      } else {
-        a.push_back(toml::array{pole.real(), pole.imag()});
-      }
-    }
-    put(key, std::move(a));
+    read_poles(top, key, value.data(), N);
   }
 };
 
@@ -222,38 +169,28 @@ void read_failsafe(Reader& r, AutopilotConfig& c) {
                                                 Reaction::surface, Reaction::abort,   Reaction::continue_then_surface};
   for (std::size_t i = 0; i < safety::kFailsafeRuleCount; ++i) {
     const safety::FailsafeRuleInfo& rule = safety::kFailsafeRules[i];
-    const std::string key = std::string("failsafe.") + rule.key;
-    const auto node = r.at(key);
-    if (!node) continue;
-    std::string accepted;
+    std::vector<std::string> accepted;
     for (Reaction x : kAll) {
-      if ((rule.accepted & safety::reaction_bit(x)) == 0U) continue;
-      accepted += (accepted.empty() ? "\"" : ", \"") + std::string(safety::to_string(x)) + "\"";
+      if ((rule.accepted & safety::reaction_bit(x)) != 0U) accepted.emplace_back(safety::to_string(x));
     }
-    const auto v = node.value<std::string>();
-    bool found = false;
+    const std::string v = r.top.choice_or(std::string("failsafe.") + rule.key,
+                                          safety::to_string(c.failsafe.reaction[i]), accepted,
+                                          "not a reaction this rule accepts");
     for (Reaction x : kAll) {
-      if (v && *v == safety::to_string(x) && (rule.accepted & safety::reaction_bit(x)) != 0U) {
-        c.failsafe.reaction[i] = x;
-        found = true;
-      }
+      if (v == safety::to_string(x)) c.failsafe.reaction[i] = x;
     }
-    if (!found) r.fail(key, v && node.is_string() ? "not a reaction this rule accepts" : "not a string", accepted);
   }
   r.number("failsafe.mission_silent_continue_s", c.failsafe.mission_silent_continue_s, 0.0, 86400.0,
            "0 .. 86400 s");
 }
 
-// [pid_cascade]: the baseline's gains (control/pid_cascade/pid_cascade.hpp); all >= 0, the signs
-// come from the design model.
-void read_pid_cascade(Reader& r, AutopilotConfig& c) {
-  control::PidCascadeGains& g = c.pid_cascade;
-  r.number("pid_cascade.depth_kp_rad_per_m", g.depth.kp, 0.0, 100.0, "0 .. 100 rad/m");
-  r.number("pid_cascade.depth_ki_rad_per_m_s", g.depth.ki, 0.0, 100.0, "0 .. 100 rad/(m s)");
-  r.number("pid_cascade.depth_kd_rad_s_per_m", g.depth.kd, 0.0, 100.0, "0 .. 100 rad s/m");
-  r.number("pid_cascade.pitch_kp", g.pitch.kp, 0.0, 100.0, "0 .. 100 rad/rad");
-  r.number("pid_cascade.pitch_ki_per_s", g.pitch.ki, 0.0, 100.0, "0 .. 100 1/s");
-  r.number("pid_cascade.pitch_kd_s", g.pitch.kd, 0.0, 100.0, "0 .. 100 s");
+// Each law's own table, read by the law (its descriptor's read(), control/law_context.hpp).
+void read_law_tables(Reader& r, AutopilotConfig& c) {
+  for (const autopilot::LawEntry& e : autopilot::kLaws) {
+    LawSectionReader section(r.top, e.config_section);
+    e.read(section, c);
+    section.rethrow();
+  }
 }
 
 void read_abort_and_surface(Reader& r, AutopilotConfig& c) {
@@ -270,10 +207,10 @@ void read_abort_and_surface(Reader& r, AutopilotConfig& c) {
     c.abort.rpm = rpm;
   }
   r.number("abort.jammed_rpm", c.abort.jammed_rpm, 0.0, std::fmax(0.0, rpm_max), rpm_range);
-  const double limit_deg = c.smc.plane_limit_rad * kDegPerRad;
+  const double limit_deg = c.plane_limit_rad() * kDegPerRad;
   r.degrees("abort.fallback_plane_deg", c.abort.fallback_plane_rad, 0.1, 90.0,
             "0.1 .. smc.plane_limit_rad in deg, a magnitude (applied nose up)");
-  if (c.abort.fallback_plane_rad > c.smc.plane_limit_rad + 1e-12) {
+  if (c.abort.fallback_plane_rad > c.plane_limit_rad() + 1e-12) {
     r.fail("abort.fallback_plane_deg", "beyond smc.plane_limit_rad (" + TomlReader::number_text(limit_deg) + " deg)",
            "0.1 .. smc.plane_limit_rad in deg");
   }
@@ -433,10 +370,7 @@ std::string read_autopilot_config(const toml::table& root, const std::string& so
            "finite, non-zero, 1/(s^2 rad)");
   }
   r.number("vehicle.linear_model.u0_length_per_s", c.model.u0, 1e-3, 1e3, "0.001 .. 1000 length unit/s");
-  r.poles("smc.poles_per_s", c.smc_poles);
-  r.number("smc.kn_rad", c.smc.kn, 0.0, 100.0, "0 .. 100 rad");
-  r.number("smc.phi", c.smc.phi, 0.0, kBig, ">= 0 (0: pure sign)");
-  r.number("smc.plane_limit_rad", c.smc.plane_limit_rad, 0.0, 1.6, "0 .. 1.6 rad");
+  read_law_tables(r, c);
   r.choice("smc.state_source", c.state_source,
            std::array<std::pair<const char*, StateSource>, 2>{{{"measured", StateSource::measured},
                                                                {"observed", StateSource::observed}}});
@@ -445,7 +379,7 @@ std::string read_autopilot_config(const toml::table& root, const std::string& so
     const autopilot::LawEntry* e = autopilot::find_law(law_override);
     if (e == nullptr) {
       throw ConfigError("--law = \"" + std::string(law_override) + "\": not a law of this build; accepted " +
-                        Reader::law_list());
+                        TomlReader::quoted(Reader::law_names()));
     }
     c.law = e->id;
     r.put("autopilot.law", std::string(e->name));
@@ -487,48 +421,6 @@ std::string read_autopilot_config(const toml::table& root, const std::string& so
   r.number("observer.weight_q", c.measured.weights(0), 0.0, kBig, ">= 0");
   r.number("observer.weight_theta", c.measured.weights(1), 0.0, kBig, ">= 0");
   r.number("observer.weight_z", c.measured.weights(2), 0.0, kBig, ">= 0");
-  r.poles("adaptive_smc.poles_per_s", c.adaptive_poles);
-  r.number("adaptive_smc.kn_rad", c.adaptive.kn, 0.0, 100.0, "0 .. 100 rad");
-  r.number("adaptive_smc.phi", c.adaptive.phi, 0.0, kBig, ">= 0");
-  r.number("adaptive_smc.mu", c.adaptive.mu, 0.0, kBig, ">= 0");
-  r.numbers<3>("adaptive_smc.k_lower", c.adaptive.k_lower, -kBig, kBig, "array of 3 numbers [q, theta, z]");
-  r.numbers<3>("adaptive_smc.k_upper", c.adaptive.k_upper, -kBig, kBig, "array of 3 numbers, >= k_lower");
-  if ((c.adaptive.k_upper.array() < c.adaptive.k_lower.array()).any()) {
-    r.fail("adaptive_smc.k_upper", "below k_lower", "k_upper >= k_lower per entry");
-  }
-  c.adaptive.plane_limit_rad = c.smc.plane_limit_rad;
-  auto& id = c.identification;
-  r.integer("identification.decimation", id.decimation, 1, 10000, "1 .. 10000 cycles");
-  r.number("identification.forgetting", id.rls.forgetting, 0.5, 1.0, "0.5 .. 1");
-  r.number("identification.initial_covariance", id.rls.initial_covariance, 1e-12, 1e15, "1e-12 .. 1e15");
-  r.number("identification.trace_ceiling", id.rls.trace_ceiling, 1e-12, 1e16, "1e-12 .. 1e16");
-  r.number("identification.excitation_forgetting", id.rls.excitation_forgetting, 0.0, 0.999999, "0 .. 0.999999");
-  r.number("identification.excitation_threshold", id.rls.excitation_threshold, 0.0, kBig, ">= 0");
-  r.numbers<4>("identification.arx_lower", id.rls.lower, -kBig, kBig, "array of 4 numbers [a1, a2, b1, b2]");
-  r.numbers<4>("identification.arx_upper", id.rls.upper, -kBig, kBig, "array of 4 numbers, >= arx_lower");
-  r.integer("identification.min_samples", id.min_samples, 0, 100000000, "0 .. 1e8");
-  double residual_rms = std::sqrt(id.residual_ms_max);
-  r.number("identification.residual_rms_max_rad_per_s", residual_rms, 0.0, 10.0, "0 .. 10 rad/s");
-  id.residual_ms_max = residual_rms * residual_rms;
-  Eigen::Vector2d range_a1(id.continuous_lower.a1, id.continuous_upper.a1);
-  Eigen::Vector2d range_a2(id.continuous_lower.a2, id.continuous_upper.a2);
-  Eigen::Vector2d range_b(id.continuous_lower.b, id.continuous_upper.b);
-  r.numbers<2>("identification.a1_range_per_s", range_a1, -kBig, kBig, "[lo, hi], 1/s");
-  r.numbers<2>("identification.a2_range_per_s2", range_a2, -kBig, kBig, "[lo, hi], 1/s^2");
-  r.numbers<2>("identification.b_range_per_s2_rad", range_b, -kBig, kBig, "[lo, hi], 1/(s^2 rad)");
-  id.continuous_lower.a1 = range_a1(0);
-  id.continuous_upper.a1 = range_a1(1);
-  id.continuous_lower.a2 = range_a2(0);
-  id.continuous_upper.a2 = range_a2(1);
-  id.continuous_lower.b = range_b(0);
-  id.continuous_upper.b = range_b(1);
-  id.period_s = c.cycle_period_s;
-  id.u0 = c.model.u0;
-  id.poles = c.smc_poles;
-  // RLS starts from the design model's ZOH equivalent at the identification period.
-  if (!model::continuous_to_arx(c.model, id.period_s * id.decimation, id.initial).ok()) {
-    r.fail("vehicle.linear_model", "has no ARX equivalent at the identification period", "finite model");
-  }
   r.number("actuators.stern_plane.limit_rad", c.stern_plane.limit_rad, 0.0, 1.6, "0 .. 1.6 rad");
   r.number("actuators.stern_plane.rate_limit_rad_per_s", c.stern_plane.rate_limit_rad_per_s, 0.0, 100.0,
            "0 .. 100 rad/s (0: no rate limit)");
@@ -560,7 +452,6 @@ std::string read_autopilot_config(const toml::table& root, const std::string& so
   r.number("guidance.lambda_rad_s", c.guidance.lambda_rad_s, 1e-3, 10.0, "0.001 .. 10 rad/s");
   r.number("guidance.max_depth_rate_m_s", c.guidance.max_depth_rate_m_s, 0.0, 10.0, "0 .. 10 m/s (0: no rate limit)");
   r.degrees("guidance.max_pitch_deg", c.guidance.max_pitch_rad, 1.0, 89.0, "1 .. 89 deg, <= envelope.max_pitch_deg");
-  read_pid_cascade(r, c);
   r.number("timeouts.setpoint_stale_s", c.timeouts.setpoint_stale_s, 0.0, 3600.0, "0 .. 3600 s");
   read_envelope_and_safety(r, c);
   if (r.present("guidance.max_pitch_deg") && c.guidance.max_pitch_rad > c.envelope.max_pitch_rad + 1e-12) {

@@ -244,21 +244,25 @@ std::string TomlReader::choice_or(std::string_view key, std::string_view fallbac
 }
 
 std::string TomlReader::choice_or(std::string_view key, std::string_view fallback,
-                                  const std::vector<std::string>& allowed) {
+                                  const std::vector<std::string>& allowed, std::string_view reason) {
   const toml::node* n = take(key, false);
   if (n == nullptr) {
     record(key, std::string(fallback));
     return std::string(fallback);
   }
-  std::string list;
   for (const auto& a : allowed) {
     if (n->is_string() && a == n->as_string()->get()) {
       record(key, a);
       return a;
     }
-    list += (list.empty() ? "\"" : ", \"") + a + "\"";
   }
-  fail(key, n->is_string() ? "not one of the accepted values" : "not a string", list);
+  fail(key, n->is_string() ? reason : "not a string", quoted(allowed));
+}
+
+std::string TomlReader::quoted(const std::vector<std::string>& values) {
+  std::string list;
+  for (const auto& a : values) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+  return list;
 }
 
 std::optional<std::vector<double>> TomlReader::optional_numbers(std::string_view key, std::size_t min_size,

@@ -62,8 +62,10 @@ class TomlReader {
   [[nodiscard]] std::string choice(std::string_view key, std::initializer_list<std::string_view> allowed);
   [[nodiscard]] std::string choice_or(std::string_view key, std::string_view fallback,
                                       std::initializer_list<std::string_view> allowed);
+  // `reason` names what a string outside `allowed` is not (e.g. "not a law of this build").
   [[nodiscard]] std::string choice_or(std::string_view key, std::string_view fallback,
-                                      const std::vector<std::string>& allowed);
+                                      const std::vector<std::string>& allowed,
+                                      std::string_view reason = "not one of the accepted values");
   // Array of numbers, each in [lo, hi]; its size in [min_size, max_size].
   [[nodiscard]] std::vector<double> numbers(std::string_view key, std::size_t min_size, std::size_t max_size,
                                             double lo, double hi, std::string_view accepted = {});
@@ -98,6 +100,8 @@ class TomlReader {
   // "lo .. hi" as messages print numbers.
   [[nodiscard]] static std::string range(double lo, double hi);
   [[nodiscard]] static std::string number_text(double v);
+  // "\"a\", \"b\"" as messages list accepted values.
+  [[nodiscard]] static std::string quoted(const std::vector<std::string>& values);
 
   // Records the value used for `key` (double, std::int64_t, bool, std::string, toml::array) in the
   // resolved table; a no-op without one.

@@ -6,6 +6,7 @@
 // re-design running throughout; then every law of the law table through the same paths.
 #include <cstdint>
 
+#include "autopilot/law_table.hpp"
 #include "../autopilot/autopilot_bench.hpp"
 #include "allocation_counter.hpp"
 
@@ -24,8 +25,8 @@ void fly_every_mode(autopilot::Law law, int episodes) {
   autopilot::AutopilotConfig c = test::cristi1990_config();
   c.law = law;
   // Gains for the PID cascade on this linear vehicle (feet): a slow but stable loop.
-  c.pid_cascade.depth = {0.02, 0.0006, 0.0};
-  c.pid_cascade.pitch = {1.7, 0.05, 0.0};
+  c.params<control::PidCascadeLaw>().depth = {0.02, 0.0006, 0.0};
+  c.params<control::PidCascadeLaw>().pitch = {1.7, 0.05, 0.0};
   c.measured = control::MeasuredChannels{true, true, true, {1.0, 1.0, 1.0}};  // q, theta, z: a twin is designed
   c.start.mode = Mode::idle;
   guidance::MissionLeg dive;
@@ -92,7 +93,7 @@ void fly_every_mode(autopilot::Law law, int episodes) {
 }  // namespace
 
 TEST(AutopilotAllocation, EveryModeAndFailsafeAllocatesNothing) {
-  fly_every_mode(autopilot::Law::self_tuning_smc, 10);
+  fly_every_mode(autopilot::law_id<control::SelfTuningSmcLaw>, 10);
 }
 
 // Every law of the table, through the same paths (fewer episodes: the law is what differs).

@@ -31,7 +31,7 @@ inline autopilot::AutopilotConfig flying_config() {
   autopilot::AutopilotConfig c;
   c.cycle_period_s = 0.02;
   c.model = model::DivePlaneModel{0.7, 0.03, -0.035, 6.0 * kFoot};
-  c.smc = control::SlidingModeGains{4.0, 0.4, 0.4};
+  c.params<control::SmcLaw>().gains = control::SlidingModeGains{4.0, 0.4, 0.4};
   c.stern_plane = control::SternPlaneServoParams{0.4, 0.0, 0.0, 1.0, 0.0};
   c.start.mode = autopilot::Mode::depth;
   c.start.depth_setpoint_m = 20.0;

@@ -18,8 +18,8 @@ inline autopilot::AutopilotConfig cristi1990_config() {
   autopilot::AutopilotConfig c;
   c.cycle_period_s = kPeriod;
   c.model = model::DivePlaneModel{0.7, 0.03, -0.035, 6.0 * kFoot};
-  c.smc_poles = {0.0, -0.25, -0.27};
-  c.smc = control::SlidingModeGains{4.0, 0.4, 0.4};
+  c.params<control::SmcLaw>().poles = {0.0, -0.25, -0.27};
+  c.params<control::SmcLaw>().gains = control::SlidingModeGains{4.0, 0.4, 0.4};
   c.stern_plane = control::SternPlaneServoParams{0.4, 0.0, 0.0, 1.0, 0.0};  // ideal servo
   c.start.mode = autopilot::Mode::depth;
   c.start.cruise_rpm = 500.0;

@@ -21,11 +21,11 @@ namespace {
 autopilot::AutopilotConfig remus_config(Law law) {
   autopilot::AutopilotConfig c = test::cristi1990_config();
   c.model = model::DivePlaneModel{0.36975, 0.70353, -1.75094, 1.5463};
-  c.smc_poles = {0.0, -0.2, -0.22};
-  c.smc = control::SlidingModeGains{0.5, 0.3, 0.2618};
+  c.params<control::SmcLaw>().poles = {0.0, -0.2, -0.22};
+  c.params<control::SmcLaw>().gains = control::SlidingModeGains{0.5, 0.3, 0.2618};
   c.observer_poles = {-2.0, -2.2, -2.4};
-  c.pid_cascade.depth = {0.2587, 0.0259, 0.0};
-  c.pid_cascade.pitch = {0.8832, 0.13, 1.1595};
+  c.params<control::PidCascadeLaw>().depth = {0.2587, 0.0259, 0.0};
+  c.params<control::PidCascadeLaw>().pitch = {0.8832, 0.13, 1.1595};
   c.law = law;
   return c;
 }
@@ -79,7 +79,7 @@ TEST(LawTable, EveryFactoryDesignsALawThatAsksNoseDownWhenTooShallow) {
 // The PID cascade through the whole core (health, modes, guidance, actuator model) on REMUS's
 // linear model: a 5 m step settles and holds, with the overshoot of its outer PI.
 TEST(LawTable, ThePidCascadeFliesADepthStepThroughTheCore) {
-  autopilot::AutopilotConfig c = remus_config(Law::pid_cascade);
+  autopilot::AutopilotConfig c = remus_config(autopilot::law_id<control::PidCascadeLaw>);
   c.start.depth_setpoint_m = 15.0;
   c.guidance.enabled = true;
   c.guidance.max_depth_rate_m_s = 0.3;
@@ -105,13 +105,13 @@ TEST(LawTable, ThePidCascadeFliesADepthStepThroughTheCore) {
 // The fallback is a role: any law of the table may fill it, and its design is checked at init
 // whatever the law flown (a fallback that cannot be designed stops the start, not the mission).
 TEST(LawTable, TheFallbackRoleTakesAnyLawAndIsDesignedAtInit) {
-  autopilot::AutopilotConfig c = remus_config(Law::smc);
-  c.fallback_law = Law::pid_cascade;
+  autopilot::AutopilotConfig c = remus_config(autopilot::law_id<control::SmcLaw>);
+  c.fallback_law = autopilot::law_id<control::PidCascadeLaw>;
   autopilot::Autopilot ap;
   CHECK(ap.init(c).ok());
-  autopilot::AutopilotConfig bad = remus_config(Law::smc);
-  bad.fallback_law = Law::adaptive_smc;
-  bad.adaptive_poles = {0.5, -0.25, -0.27};  // lambda must be negative: the fallback's design fails
+  autopilot::AutopilotConfig bad = remus_config(autopilot::law_id<control::SmcLaw>);
+  bad.fallback_law = autopilot::law_id<control::AdaptiveSmcLaw>;
+  bad.params<control::AdaptiveSmcLaw>().poles = {0.5, -0.25, -0.27};  // lambda must be negative: the fallback's design fails
   autopilot::Autopilot ap2;
   CHECK(!ap2.init(bad).ok());
 }

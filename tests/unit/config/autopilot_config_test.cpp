@@ -7,6 +7,7 @@
 #include <CppUTest/TestHarness.h>
 
 using namespace divepilot::app::config;
+namespace control = divepilot::control;
 
 TEST_GROUP(AutopilotConfig){};
 
@@ -17,8 +18,8 @@ TEST(AutopilotConfig, ExampleFileGivesCristi1990SectionVIValues) {
   DOUBLES_EQUAL(0.7, c.model.a1, 0.0);
   DOUBLES_EQUAL(-0.035, c.model.b, 0.0);
   DOUBLES_EQUAL(6.0, c.model.u0, 0.0);
-  DOUBLES_EQUAL(-0.27, c.smc_poles[2].real(), 0.0);
-  DOUBLES_EQUAL(0.4, c.smc.plane_limit_rad, 0.0);
+  DOUBLES_EQUAL(-0.27, c.params<control::SmcLaw>().poles[2].real(), 0.0);
+  DOUBLES_EQUAL(0.4, c.params<control::SmcLaw>().gains.plane_limit_rad, 0.0);
   CHECK(c.measured.depth && !c.measured.pitch_rate && !c.measured.pitch);
   CHECK(c.state_source == StateSource::measured);
 }
@@ -30,7 +31,7 @@ TEST(AutopilotConfig, ComplexPolesAndObservedSource) {
       "[observer]\nmeasured = [\"theta\", \"z\"]\n",
       "inline", c);
   CHECK_TRUE_TEXT(r.ok, r.message.c_str());
-  DOUBLES_EQUAL(0.2, c.smc_poles[1].imag(), 0.0);
+  DOUBLES_EQUAL(0.2, c.params<control::SmcLaw>().poles[1].imag(), 0.0);
   CHECK(c.state_source == StateSource::observed);
   CHECK(c.measured.pitch && c.measured.depth && !c.measured.pitch_rate);
 }
@@ -42,7 +43,7 @@ TEST(AutopilotConfig, OutOfRangeValueNamesKeyValueAndRange) {
   STRCMP_CONTAINS("smc.plane_limit_rad", r.message.c_str());
   STRCMP_CONTAINS("3", r.message.c_str());
   STRCMP_CONTAINS("0 .. 1.6 rad", r.message.c_str());
-  DOUBLES_EQUAL(0.4, c.smc.plane_limit_rad, 0.0);  // unchanged on failure
+  DOUBLES_EQUAL(0.4, c.params<control::SmcLaw>().gains.plane_limit_rad, 0.0);  // unchanged on failure
 }
 
 TEST(AutopilotConfig, ZeroPlaneEffectivenessIsRejected) {
@@ -63,16 +64,21 @@ TEST(AutopilotConfig, IdentificationAndAdaptiveSections) {
   AutopilotConfig c;
   const auto r = load_autopilot_config(DIVEPILOT_EXAMPLE_CONFIG, c);
   CHECK_TRUE_TEXT(r.ok, r.message.c_str());
-  LONGS_EQUAL(25, c.identification.decimation);
-  DOUBLES_EQUAL(1e-8, c.identification.residual_ms_max, 1e-20);  // (1e-4 rad/s)^2
-  DOUBLES_EQUAL(-1e-4, c.identification.continuous_upper.b, 0.0);
-  DOUBLES_EQUAL(2.0, c.identification.rls.upper(0), 0.0);
-  // The RLS start is the ZOH equivalent of the model at T_id = 0.5 s: a1 = e^(s1 T) + e^(s2 T).
+  LONGS_EQUAL(25, c.params<control::SelfTuningSmcLaw>().decimation);
+  DOUBLES_EQUAL(1e-8, c.params<control::SelfTuningSmcLaw>().residual_ms_max, 1e-20);  // (1e-4 rad/s)^2
+  DOUBLES_EQUAL(-1e-4, c.params<control::SelfTuningSmcLaw>().continuous_upper.b, 0.0);
+  DOUBLES_EQUAL(2.0, c.params<control::SelfTuningSmcLaw>().rls.upper(0), 0.0);
+  // The law's design starts RLS from the ZOH equivalent of the model at T_id = 0.5 s:
+  // a1 = e^(s1 T) + e^(s2 T), s1,2 the roots of s^2 + 0.7 s + 0.03.
+  divepilot::autopilot::ControlLaw law;
+  const auto& self_tuning = divepilot::autopilot::law_entry(divepilot::autopilot::law_id<control::SelfTuningSmcLaw>);
+  CHECK(self_tuning.make(c, law).ok());
   const double s1 = 0.5 * (-0.7 + std::sqrt(0.37)), s2 = 0.5 * (-0.7 - std::sqrt(0.37));
-  DOUBLES_EQUAL(std::exp(s1 * 0.5) + std::exp(s2 * 0.5), c.identification.initial.a1, 1e-12);
-  DOUBLES_EQUAL(-0.5, c.adaptive_poles[0].real(), 0.0);
-  DOUBLES_EQUAL(-20.3, c.adaptive.k_lower(0), 0.0);
-  DOUBLES_EQUAL(0.5, c.adaptive.mu, 0.0);
+  DOUBLES_EQUAL(std::exp(s1 * 0.5) + std::exp(s2 * 0.5),
+                law.get<control::SelfTuningSmcLaw>()->rls().estimate()(0), 1e-12);
+  DOUBLES_EQUAL(-0.5, c.params<control::AdaptiveSmcLaw>().poles[0].real(), 0.0);
+  DOUBLES_EQUAL(-20.3, c.params<control::AdaptiveSmcLaw>().gains.k_lower(0), 0.0);
+  DOUBLES_EQUAL(0.5, c.params<control::AdaptiveSmcLaw>().gains.mu, 0.0);
 }
 
 TEST(AutopilotConfig, AdaptiveBoundsMustBeOrdered) {
@@ -112,7 +118,7 @@ TEST(AutopilotConfig, LawWaterEnvelopeTimeoutsAndStart) {
       "[start]\nmode = \"depth\"\ndepth_setpoint_m = 5.0\ncruise_rpm = 1500\n",
       "inline", c);
   CHECK_TRUE_TEXT(r.ok, r.message.c_str());
-  CHECK(c.law == Law::self_tuning_smc);
+  CHECK(c.law == divepilot::autopilot::law_id<control::SelfTuningSmcLaw>);
   DOUBLES_EQUAL(1000.0, c.water.density_kg_m3, 0.0);
   DOUBLES_EQUAL(100000.0, c.water.surface_pressure_pa, 0.0);
   DOUBLES_EQUAL(40.0, c.envelope.max_depth_m, 0.0);
@@ -146,7 +152,7 @@ TEST(AutopilotConfig, EveryLawOfTheTableIsAcceptedByName) {
     CHECK(c.fallback_law == e.id);
   }
   AutopilotConfig d;
-  CHECK(d.fallback_law == divepilot::autopilot::Law::smc);  // the default role: the plain SMC
+  CHECK(d.fallback_law == divepilot::autopilot::law_id<control::SmcLaw>);  // the default role: the plain SMC
 }
 
 TEST(AutopilotConfig, PidCascadeGainsAndThePitchSetPointLimit) {
@@ -156,12 +162,12 @@ TEST(AutopilotConfig, PidCascadeGainsAndThePitchSetPointLimit) {
       "pitch_kp = 0.9\npitch_ki_per_s = 0.1\npitch_kd_s = 1.2\n[guidance]\nmax_pitch_deg = 15.0\n",
       "inline", c);
   CHECK_TRUE_TEXT(r.ok, r.message.c_str());
-  DOUBLES_EQUAL(0.25, c.pid_cascade.depth.kp, 0.0);
-  DOUBLES_EQUAL(0.02, c.pid_cascade.depth.ki, 0.0);
-  DOUBLES_EQUAL(0.1, c.pid_cascade.depth.kd, 0.0);
-  DOUBLES_EQUAL(0.9, c.pid_cascade.pitch.kp, 0.0);
-  DOUBLES_EQUAL(0.1, c.pid_cascade.pitch.ki, 0.0);
-  DOUBLES_EQUAL(1.2, c.pid_cascade.pitch.kd, 0.0);
+  DOUBLES_EQUAL(0.25, c.params<control::PidCascadeLaw>().depth.kp, 0.0);
+  DOUBLES_EQUAL(0.02, c.params<control::PidCascadeLaw>().depth.ki, 0.0);
+  DOUBLES_EQUAL(0.1, c.params<control::PidCascadeLaw>().depth.kd, 0.0);
+  DOUBLES_EQUAL(0.9, c.params<control::PidCascadeLaw>().pitch.kp, 0.0);
+  DOUBLES_EQUAL(0.1, c.params<control::PidCascadeLaw>().pitch.ki, 0.0);
+  DOUBLES_EQUAL(1.2, c.params<control::PidCascadeLaw>().pitch.kd, 0.0);
   DOUBLES_EQUAL(15.0 * M_PI / 180.0, c.guidance.max_pitch_rad, 1e-15);
   AutopilotConfig d;
   DOUBLES_EQUAL(20.0 * M_PI / 180.0, d.guidance.max_pitch_rad, 1e-15);  // the default
@@ -393,7 +399,8 @@ TEST(AutopilotConfig, ResolvedJsonHoldsTheFilesValuesAndTheDefaults) {
   AutopilotConfig c;
   const auto r = parse_autopilot_config(
       "[smc]\nplane_limit_rad = 0.3\npoles_per_s = [0.0, [-0.3, 0.2], [-0.3, -0.2]]\n"
-      "[[mission.leg]]\ndepth_m = 10\nduration_s = 60\n[[mission.leg]]\npitch_deg = -5\nduration_s = 20\n",
+      "[[mission.leg]]\ndepth_m = 10\nduration_s = 60\n[[mission.leg]]\npitch_deg = -5\nduration_s = 20\n"
+      "[failsafe]\nmax_depth = \"surface\"\n",
       "inline", c, "pid_cascade");
   CHECK_TRUE_TEXT(r.ok, r.message.c_str());
   const std::string& j = r.resolved_json;
@@ -405,7 +412,9 @@ TEST(AutopilotConfig, ResolvedJsonHoldsTheFilesValuesAndTheDefaults) {
   CHECK_TEXT(has("-0.29999999999999999,\n                0.20000000000000001"), j.c_str());  // [re, im]
   CHECK_TEXT(has("\"depth_m\" : 10.0"), j.c_str());                          // mission.leg[0]
   CHECK_TEXT(has("\"pitch_deg\" : -5.0"), j.c_str());                        // mission.leg[1]
-  CHECK(c.law == Law::pid_cascade);
+  CHECK_TEXT(has("\"max_depth\" : \"surface\""), j.c_str());                  // a reaction given
+  CHECK_TEXT(has("\"depth_lost\" : \"abort\""), j.c_str());                   // and a default one
+  CHECK(c.law == divepilot::autopilot::law_id<control::PidCascadeLaw>);
 
   const auto bad = parse_autopilot_config("[smc]\nplane_limit_rad = 9.0\n", "inline", c);
   CHECK_FALSE(bad.ok);
@@ -446,4 +455,19 @@ TEST(AutopilotConfig, FourStateObserverModelIsReadWithItsChecks) {
   r = parse_autopilot_config("[observer]\npoles_4state_per_s = [-1, -2, -3]\n", "inline", d);
   CHECK_FALSE(r.ok);
   CHECK_TEXT(r.message.find("not an array of 4") != std::string::npos, r.message.c_str());
+}
+
+// Every law of the registry reads its own table through the loader (its descriptor's read()):
+// a key it does not know there is an error naming that table, and the example configuration
+// documents every law's table.
+TEST(AutopilotConfig, EveryLawsTableIsReadByTheLawAndDocumentedInTheExample) {
+  const toml::table example = TomlReader::parse_file(DIVEPILOT_EXAMPLE_CONFIG);
+  for (const auto& e : divepilot::autopilot::kLaws) {
+    const std::string section(e.config_section);
+    AutopilotConfig c;
+    const auto r = parse_autopilot_config("[" + section + "]\nno_such_key = 1\n", "inline", c);
+    CHECK_FALSE_TEXT(r.ok, section.c_str());
+    STRCMP_CONTAINS(("inline:2: key '" + section + ".no_such_key' = 1: unknown key").c_str(), r.message.c_str());
+    CHECK_TEXT(example.contains(section) && example.get(section)->is_table(), section.c_str());
+  }
 }

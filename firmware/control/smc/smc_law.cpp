@@ -1,0 +1,21 @@
+#include "control/smc/smc_law.hpp"
+
+#include "control/smc/sliding_mode_design.hpp"
+
+namespace divepilot::control {
+
+void SmcLaw::read(LawSection& s, Params& p) noexcept {
+  s.poles("poles_per_s", p.poles.data(), 3);
+  s.number("kn_rad", p.gains.kn, 0.0, 100.0, "0 .. 100 rad");
+  s.number("phi", p.gains.phi, 0.0, 1e6, ">= 0 (0: pure sign)");
+  s.number("plane_limit_rad", p.gains.plane_limit_rad, 0.0, 1.6, "0 .. 1.6 rad");
+}
+
+core::DesignStatus SmcLaw::make(const LawContext& ctx, const Params& p, std::optional<Controller>& out) noexcept {
+  SlidingModeDesign sd;
+  if (auto st = design_sliding_mode(ctx.model, p.poles, sd); !st.ok()) return st;
+  out.emplace(sd, p.gains);
+  return core::DesignStatus::success();
+}
+
+}  // namespace divepilot::control
