@@ -3,7 +3,7 @@
 The scenario is flown as shipped (divepilot-sim --bus memory) except for the observer: its
 autopilot configuration gets observer.model = "4state" and the [vehicle.heave_pitch_model] table
 that divepilot-design --vehicle FILE --speed U --emit-config writes for the scenario's vehicle at
-its initial speed. Every cycle's est_pitch_rad in firmware.csv must stay within +-pi/2 (a pitch
+the configuration's design speed (its linear model's u0). Every cycle's est_pitch_rad in firmware.csv must stay within +-pi/2 (a pitch
 estimate beyond it is no estimate of a vehicle that is still flying).
 
 Exit 0 passed, 1 failed, 77 skipped: a scenario that names no autopilot configuration (open loop,
@@ -18,6 +18,7 @@ import math
 import os
 import subprocess
 import sys
+import tomllib
 import tempfile
 
 SKIP = 77
@@ -50,10 +51,15 @@ def main() -> int:
     if vehicle["kind"] == "linear":
         print(f"skipped: {scenario} flies a linear vehicle without heave ({vehicle['file']})")
         return SKIP
-    speed = info["initial"]["u_m_s"]
-    table = run([design, "--vehicle", vehicle["file"], "--speed", repr(speed), "--emit-config"])
     with open(info["autopilot"]["config"], encoding="utf-8") as f:
-        config = with_four_state(f.read(), table)
+        text = f.read()
+    # The design speed: the configuration's 3-state model's u0 (the speed its laws are designed at,
+    # which an off-design-speed scenario or one in a current does not start at), else the
+    # scenario's initial speed.
+    speed = tomllib.loads(text).get("vehicle", {}).get("linear_model", {}).get("u0_length_per_s",
+                                                                              info["initial"]["u_m_s"])
+    table = run([design, "--vehicle", vehicle["file"], "--speed", repr(float(speed)), "--emit-config"])
+    config = with_four_state(text, table)
     with tempfile.TemporaryDirectory() as d:
         path = os.path.join(d, "four_state.autopilot.toml")
         with open(path, "w", encoding="utf-8") as f:
