@@ -5,6 +5,7 @@ loader's refusals come through as one-line ScenarioErrors.
 
 divepilot-sim and divepilot are this build's (CTest sets DIVEPILOT_SIM, DIVEPILOT_FW), else
 build/dev's."""
+import math
 import os
 import sys
 import tempfile
@@ -68,6 +69,7 @@ class ScenarioInfo(unittest.TestCase):
                                            '[scenario]\nbase = "common/base.toml"\nname = "derived"\n')
         info = sil_info(derived, SIM, FW)
         self.assertEqual(info, {"name": "derived", "plane_limit_rad": 0.3, "max_depth_limit_m": 50.0,
+                                "max_pitch_rad": math.radians(20.0),  # guidance.max_pitch_deg's default
                                 "duration_s": 75.0, "autopilot_config": os.path.join(d, "common", "ap.autopilot.toml"),
                                 "law": "smc", "description": "A file with a base and nothing else."})
         self.assertEqual(resolve(derived, SIM)["bases"], [os.path.join(d, "common", "base.toml")])

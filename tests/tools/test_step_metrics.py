@@ -57,6 +57,16 @@ class PlaneActivity(unittest.TestCase):
         t = np.linspace(0.0, 20.0, 200001)
         self.assertAlmostEqual(total_variation_per_second(t, a * np.sin(w * t)), 4 * a * 0.5, delta=1e-4)
 
+    def test_a_leg_starting_within_the_band_is_a_hold_not_a_tiny_step(self):
+        # Started 1.5e-7 m off the set point (drift since it was given), then 0.05 m of wave motion:
+        # no overshoot in percent of 1.5e-7 m, and settled at once in the 0.1 m band.
+        t = np.arange(0.0, 100.0, 0.02)
+        y = 10.0 + 1.5e-7 + 0.05 * np.sin(0.5 * t)
+        f = step_figures(t, y, 10.0 + 1.5e-7, 10.0)
+        self.assertEqual(f.overshoot_pct, 0.0)
+        self.assertEqual(f.settling_time_s, 0.0)
+        self.assertIsNone(f.rise_time_s)
+
     def test_saturated_fraction(self):
         u = np.array([0.4, -0.4, 0.1, 0.0, 0.39999999])
         self.assertAlmostEqual(saturated_fraction(u, 0.4), 3 / 5)

@@ -188,7 +188,8 @@ def main() -> int:
                 "controller": law or "(from the autopilot config)", "seed": args.seed,
                 "bus": args.bus, "clock": "realtime" if args.realtime else "lockstep",
                 "duration_s": duration, "plane_limit_rad": info["plane_limit_rad"],
-                "max_depth_limit_m": info["max_depth_limit_m"], "started": stamp}
+                "max_depth_limit_m": info["max_depth_limit_m"], "max_pitch_rad": info["max_pitch_rad"],
+                "started": stamp}
 
     sim_args = ["--scenario", scenario, "--out", run_dir, "--duration", str(duration)]
     if args.seed is not None:

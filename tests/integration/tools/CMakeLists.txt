@@ -34,6 +34,13 @@ if(TARGET divepilot AND TARGET divepilot-sim)
   endforeach()
 endif()
 
+# tools/campaign on a 2-scenario x 2-law x 2-seed grid (60 s of each), with this build's binaries.
+if(TARGET divepilot AND TARGET divepilot-sim)
+  add_test(NAME tools.campaign.memory
+    COMMAND "${DIVEPILOT_DEBIAN_PYTHON_SIL}" "${CMAKE_CURRENT_SOURCE_DIR}/campaign_command_test.py" "${CMAKE_BINARY_DIR}")
+  set_tests_properties(tools.campaign.memory PROPERTIES LABELS integration TIMEOUT 1800)
+endif()
+
 # The fault campaign (tools/fault-campaign: every sil/scenarios/faults file on the memory bus, each
 # checked against its [expect]) with this build's binaries; it fails if any scenario does.
 if(TARGET divepilot AND TARGET divepilot-sim)

@@ -14,12 +14,12 @@ the mode reached are all counted from t_ref.
 """
 from __future__ import annotations
 
-import csv
 import json
 import math
 import os
 from dataclasses import dataclass, field
 
+from divepilot_tools import run_directory
 from divepilot_tools.scenario_info import ScenarioError, expect_table, resolve
 
 FLYING_MODES = ("DEPTH", "PITCH", "ALTITUDE")
@@ -72,9 +72,10 @@ def read_scenario(path: str, sim: str | None = None) -> ScenarioInfo:
 # ---- the run's files ------------------------------------------------------------------------
 
 @dataclass
-class Run:
+class RunView:
+    """What the checks read of a run, from the one run reader (run_directory.load_run)."""
     metrics: dict
-    # firmware.csv, the columns the campaign uses: time_s, mode, degraded (0/1)
+    # firmware.csv: time_s, mode, degraded (0/1; 0 where the log has no such column)
     fw_time: list[float] = field(default_factory=list)
     fw_mode: list[str] = field(default_factory=list)
     fw_degraded: list[int] = field(default_factory=list)
@@ -83,28 +84,31 @@ class Run:
     truth_altitude: list[float] = field(default_factory=list)
 
 
-def _float(s: str) -> float:
-    try:
-        return float(s)
-    except ValueError:
-        return math.nan
+def _floats(table: run_directory.Table, name: str, default: float) -> list[float]:
+    """A column as floats; a cell that is no number (or a missing column) is `default`."""
+    if name in table.numeric:
+        return [float(x) for x in table.numeric[name]]
+    out = []
+    for cell in table.text.get(name, [""] * len(table)):
+        try:
+            out.append(float(cell))
+        except ValueError:
+            out.append(default)
+    return out
 
 
-def load_run(run_dir: str) -> Run:
+def load_run(run_dir: str) -> RunView:
+    run = run_directory.load_run(run_dir)
     with open(os.path.join(run_dir, "metrics.json")) as f:
-        run = Run(metrics=json.load(f))
-    with open(os.path.join(run_dir, "firmware.csv"), newline="") as f:
-        for row in csv.DictReader(f):
-            run.fw_time.append(float(row["time_s"]))
-            run.fw_mode.append(row["mode"])
-            run.fw_degraded.append(int(_float(row.get("degraded", "0")) or 0))
-    truth = os.path.join(run_dir, "truth.csv")
-    if os.path.exists(truth):
-        with open(truth, newline="") as f:
-            for row in csv.DictReader(f):
-                run.truth_time.append(float(row["time_s"]))
-                run.truth_altitude.append(_float(row.get("altitude_m", "nan")))
-    return run
+        view = RunView(metrics=json.load(f))
+    fw = run.firmware
+    view.fw_time = [float(x) for x in fw.column("time_s")]
+    view.fw_mode = list(fw.text.get("mode", []))
+    view.fw_degraded = [0 if math.isnan(x) else int(x) for x in _floats(fw, "degraded", 0.0)]
+    if run.truth is not None:
+        view.truth_time = [float(x) for x in run.truth.column("time_s")]
+        view.truth_altitude = _floats(run.truth, "altitude_m", math.nan)
+    return view
 
 
 # ---- evaluation -------------------------------------------------------------------------------
@@ -114,7 +118,7 @@ def cycles(dt_s: float, period_s: float) -> int:
     return int(round(dt_s / period_s))
 
 
-def measure(info: ScenarioInfo, run: Run) -> dict:
+def measure(info: ScenarioInfo, run: RunView) -> dict:
     """What the run did after t_ref: first detection, mode reached, degraded flag, depths, altitude."""
     t_ref = info.t_ref
     m = run.metrics

@@ -33,6 +33,21 @@ from .step_metrics import depth_legs, saturated_fraction, step_figures, total_va
 LEG_KEYS = ("settling_time_s", "settling_time_0p1m_s", "overshoot_pct", "rise_time_s",
             "rms_depth_error_m", "max_depth_m", "max_abs_pitch_rad", "max_abs_plane_rad",
             "plane_total_variation_rad_per_s", "plane_saturated_fraction")
+# Keys the campaign compares laws by (per leg and overall; not in the printed table):
+#   steady_error_mean_m, steady_error_max_m  mean and max |z - zd| over the last STEADY_WINDOW_S
+#                               of the leg (the whole leg if shorter): the offset a law holds
+#   plane_travel_rad            integral of |d(delta)/dt| dt, the servo's travel (wear)
+#   plane_energy_rad2_s         integral of delta^2 dt, an energy proxy
+#   settling_to_limit_ratio     settling time (2 %) over the physical limit |dz| / (U sin theta_max)
+#                               + T_PITCH_S (U: mean speed over the leg, truth; theta_max: run.json's
+#                               max_pitch_rad), null where either is unknown or the leg is no step
+#   time_near_surface_s         (overall) time shallower than NEAR_SURFACE_M (truth)
+STEADY_WINDOW_S = 30.0
+# The time to pitch over to theta_max and back level, added to the transit at full pitch (the
+# allowance of the project's 30 m step target: |dz| / (U sin theta_max) + 10 s).
+T_PITCH_S = 10.0
+NEAR_SURFACE_M = 1.0
+HOLD_BAND_M = 0.1  # the absolute settling band: a leg starting within it is a hold (step_metrics)
 
 
 def _clean(x):
@@ -118,10 +133,11 @@ def compute(run: Run, plane_limit_rad: float | None = None) -> dict:
     # The limit comes from tools/sil's run.json (the autopilot config's) or the command line;
     # without it the saturated fraction is unknown (null), not guessed from the data.
     limit = plane_limit_rad if plane_limit_rad is not None else run.info.get("plane_limit_rad")
+    speed = _truth_on(run, "u_m_s", t, "") if run.truth is not None and run.truth.has("u_m_s") else None
 
     def block(i0: int, i1: int, start: float, target: float) -> dict:
         tt, yy = t[i0:i1], depth[i0:i1]
-        f = step_figures(tt, yy, start, target, band_fraction=0.02, band_abs=0.1)
+        f = step_figures(tt, yy, start, target, band_fraction=0.02, band_abs=HOLD_BAND_M)
         return {
             "start_time_s": float(tt[0]), "end_time_s": float(tt[-1]),
             "depth_from_m": float(start), "depth_setpoint_m": float(target),
@@ -135,6 +151,12 @@ def compute(run: Run, plane_limit_rad: float | None = None) -> dict:
             "max_abs_plane_rad": float(np.max(np.abs(plane_cmd[i0:i1]))),
             "plane_total_variation_rad_per_s": total_variation_per_second(tt, plane_cmd[i0:i1]),
             "plane_saturated_fraction": saturated_fraction(plane_cmd[i0:i1], limit) if limit else None,
+            **steady_error(tt, yy, setpoint[i0:i1]),
+            "plane_travel_rad": plane_travel(plane_cmd[i0:i1]),
+            "plane_energy_rad2_s": plane_energy(tt, plane_cmd[i0:i1]),
+            "settling_to_limit_ratio": settling_ratio(f.settling_time_s, target - start,
+                                                      float(np.mean(speed[i0:i1])) if speed is not None else None,
+                                                      run.info.get("max_pitch_rad")),
         }
 
     modes = fw.text.get("mode")
@@ -154,8 +176,14 @@ def compute(run: Run, plane_limit_rad: float | None = None) -> dict:
         "settling_time_s": _worst([leg["settling_time_s"] for leg in leg_list]),
         "settling_time_0p1m_s": _worst([leg["settling_time_0p1m_s"] for leg in leg_list]),
         "overshoot_pct": max((leg["overshoot_pct"] or 0.0 for leg in leg_list), default=None),
-        "rise_time_s": _worst([leg["rise_time_s"] for leg in leg_list if leg["depth_from_m"] != leg["depth_setpoint_m"]]),
+        "rise_time_s": _worst([leg["rise_time_s"] for leg in leg_list if _is_step(leg)]),
         "rms_depth_error_m": _rms_of_legs(leg_list),
+        "steady_error_max_m": max((leg["steady_error_max_m"] for leg in leg_list), default=None),
+        "steady_error_mean_m": max((leg["steady_error_mean_m"] for leg in leg_list), default=None),
+        "plane_travel_rad": plane_travel(plane_cmd),
+        "plane_energy_rad2_s": plane_energy(t, plane_cmd),
+        "settling_to_limit_ratio": _worst([leg["settling_to_limit_ratio"] for leg in leg_list if _is_step(leg)]),
+        "time_near_surface_s": float(np.sum(np.diff(t)[depth[:-1] < NEAR_SURFACE_M])) if len(t) > 1 else 0.0,
     }
     wall = run.info.get("wall_time_s")
     duration = float(t[-1] - t[0]) if len(t) > 1 else 0.0
@@ -173,6 +201,41 @@ def compute(run: Run, plane_limit_rad: float | None = None) -> dict:
         if modes is not None else [],
     }
     return {"run": run.name, "legs": leg_list, "overall": overall, **counts}
+
+
+def _is_step(leg: dict) -> bool:
+    """A leg that starts further than the 0.1 m band from its set point (else a hold)."""
+    return abs(leg["depth_setpoint_m"] - leg["depth_from_m"]) >= HOLD_BAND_M
+
+
+def steady_error(t: np.ndarray, depth: np.ndarray, setpoint: np.ndarray) -> dict:
+    """Mean and max |z - zd| over the last STEADY_WINDOW_S of a leg."""
+    tail = t >= t[-1] - STEADY_WINDOW_S
+    e = np.abs(depth[tail] - setpoint[tail])
+    return {"steady_error_mean_m": float(np.mean(e)), "steady_error_max_m": float(np.max(e))}
+
+
+def plane_travel(plane: np.ndarray) -> float:
+    """Integral of |d(delta)/dt| dt over samples: the sum of |delta(k) - delta(k-1)|."""
+    return float(np.sum(np.abs(np.diff(plane)))) if len(plane) > 1 else 0.0
+
+
+def plane_energy(t: np.ndarray, plane: np.ndarray) -> float:
+    """Integral of delta^2 dt (trapezoidal)."""
+    if len(t) < 2:
+        return 0.0
+    sq = np.square(plane)
+    return float(np.sum(0.5 * (sq[1:] + sq[:-1]) * np.diff(t)))
+
+
+def settling_ratio(settling_s: float | None, step_m: float, speed_m_s: float | None,
+                   max_pitch_rad: float | None) -> float | None:
+    """Settling time over the physical limit |dz| / (U sin theta_max) + T_PITCH_S."""
+    if settling_s is None or speed_m_s is None or max_pitch_rad is None or abs(step_m) < HOLD_BAND_M:
+        return None
+    if not (speed_m_s > 0.0 and 0.0 < max_pitch_rad < math.pi / 2):
+        return None
+    return _clean(settling_s / (abs(step_m) / (speed_m_s * math.sin(max_pitch_rad)) + T_PITCH_S))
 
 
 def _worst(values: list) -> float | None:

@@ -15,6 +15,7 @@ reading the TOML themselves.
 from __future__ import annotations
 
 import json
+import math
 import os
 import subprocess
 
@@ -102,14 +103,16 @@ def sil_info(path: str, sim: str, fw: str) -> dict:
 def sil_info_of(doc: dict, path: str, fw: str, law: str | None = None) -> dict:
     """What tools/sil needs from a resolved scenario `doc` (of the file `path`): name, duration_s,
     autopilot_config (absolute), law (the scenario's; None: the configuration's own),
-    plane_limit_rad and max_depth_limit_m (as the flight binary `fw` loads the configuration,
+    plane_limit_rad, max_depth_limit_m and max_pitch_rad (as the flight binary `fw` loads the configuration,
     designing `law` if given, else the scenario's) and description."""
     config = doc["autopilot"]["config"]
     if config is None:
         raise ScenarioError(f"{path}: [autopilot] config: missing (accepted: the autopilot TOML file the "
                             "scenario is flown with, relative to the file that sets it)")
     cfg = config_json(fw, config, law or doc["autopilot"]["law"])
+    # The steepest pitch the depth loop may ask for: guidance.max_pitch_deg within the envelope's.
+    max_pitch_deg = min(cfg["guidance"]["max_pitch_deg"], cfg["envelope"]["max_pitch_deg"])
     return {"name": doc["scenario"]["name"], "plane_limit_rad": cfg["smc"]["plane_limit_rad"],
-            "max_depth_limit_m": cfg["envelope"]["max_depth_m"],
+            "max_depth_limit_m": cfg["envelope"]["max_depth_m"], "max_pitch_rad": math.radians(max_pitch_deg),
             "duration_s": float(doc["scenario"]["duration_s"]), "autopilot_config": config,
             "law": doc["autopilot"]["law"], "description": first_comment(path)}

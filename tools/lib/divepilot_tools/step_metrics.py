@@ -61,9 +61,12 @@ def step_figures(t: np.ndarray, y: np.ndarray, start: float, target: float,
         raise ValueError("step_figures needs two or more samples of t and y of equal length")
     step = target - start
     error = y - target
-    if step == 0.0:
+    # A leg starting within the absolute band of its set point is a hold, not a step: its "step"
+    # is the vehicle's drift since the set point was given (1e-7 m), and figures relative to it
+    # (a 2 % band, an overshoot in percent) would be noise.
+    if abs(step) < band_abs:
         settle = _settling_time(t, error, band_abs)
-        return StepFigures(0.0, settle, settle, 0.0, None, _rms_after(t, error, settle))
+        return StepFigures(step, settle, settle, 0.0, None, _rms_after(t, error, settle))
     progress = (y - start) / step
     settle = _settling_time(t, error, band_fraction * abs(step))
     settle_abs = _settling_time(t, error, band_abs)
