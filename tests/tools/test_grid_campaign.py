@@ -95,6 +95,20 @@ class Report(unittest.TestCase):
         self.assertIn("adaptive_smc (1 runs failed)", md)
 
 
+class HoldsHaveNoSettlingRatio(unittest.TestCase):
+    def test_a_hold_shows_no_ratio_and_a_step_that_never_settled_shows_never(self):
+        entries = [entry("hold", "smc", 1, settling_to_limit_ratio=None, step_legs=0),
+                   entry("step", "smc", 1, settling_to_limit_ratio=None, step_legs=1)]
+        t = gc.aggregate(entries)
+        md = gc.format_markdown(t, ["smc"], [1], {}, {})
+        self.assertEqual(t["hold"]["smc"]["settling_to_limit_ratio"]["n"], 0)
+        def ratio_cell(section):
+            row = md[md.index(section):].split("\n")[4]
+            return row.split("|")[4].strip()  # | law | steady err | settle | settle/limit | ...
+        self.assertEqual(ratio_cell("## hold"), "-")
+        self.assertEqual(ratio_cell("## step"), "never")
+
+
 class Measures(unittest.TestCase):
     def test_steady_error_uses_the_last_30_s(self):
         t = np.arange(0.0, 100.0, 0.5)

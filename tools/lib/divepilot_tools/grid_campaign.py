@@ -30,6 +30,7 @@ MEASURES = (
     ("time_near_surface_s", "t < 1 m s", 1.0, "{:.1f}", True),
 )
 HEADLINE = MEASURES[0]
+STEP_ONLY = ("settling_to_limit_ratio",)
 
 
 class CampaignError(Exception):
@@ -155,9 +156,13 @@ def aggregate(entries: list[dict]) -> dict:
         for per_law in per_scenario.values():
             runs = per_law.pop("runs")
             for key, *_ in MEASURES:
-                vals = [(r["overall"] or {}).get(key) if r["status"] == 0 else None for r in runs]
+                # The settling ratio exists only for a run with a step: a hold's is not applicable,
+                # not "never settled".
+                counted = [r for r in runs if not (key in STEP_ONLY and r["status"] == 0
+                                                   and (r["overall"] or {}).get("step_legs") == 0)]
+                vals = [(r["overall"] or {}).get(key) if r["status"] == 0 else None for r in counted]
                 mean, sd, missing = _stats(vals)
-                per_law[key] = {"mean": mean, "sd": sd, "missing": missing, "n": len(runs)}
+                per_law[key] = {"mean": mean, "sd": sd, "missing": missing, "n": len(counted)}
             per_law["failed_runs"] = sum(1 for r in runs if r["status"] != 0)
             verdicts = [r["verdict"] for r in runs if r.get("verdict")]
             per_law["expect"] = (None if not verdicts else

@@ -184,6 +184,7 @@ def compute(run: Run, plane_limit_rad: float | None = None) -> dict:
         "plane_energy_rad2_s": plane_energy(t, plane_cmd),
         "settling_to_limit_ratio": _worst([leg["settling_to_limit_ratio"] for leg in leg_list if _is_step(leg)]),
         "time_near_surface_s": float(np.sum(np.diff(t)[depth[:-1] < NEAR_SURFACE_M])) if len(t) > 1 else 0.0,
+        "step_legs": sum(1 for leg in leg_list if _is_step(leg)),  # 0: holds only (no settling ratio)
     }
     wall = run.info.get("wall_time_s")
     duration = float(t[-1] - t[0]) if len(t) > 1 else 0.0
