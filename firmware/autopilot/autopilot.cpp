@@ -284,7 +284,10 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
       generator_.reset(x(model::kDepth));
       generator_primed_ = true;
     }
-    if (generator_primed_) depth_reference = generator_.step(tg.depth_m).z_m;
+    if (generator_primed_) {
+      if (config_.guidance.speed_per_rpm_m_s > 0.0) generator_.set_max_rate(speed_depth_rate());
+      depth_reference = generator_.step(tg.depth_m).z_m;
+    }
   }
   // The shaped reference must not lag below the min-altitude ceiling: a seabed rising under the
   // vehicle moves the ceiling as fast as the slope allows, and the generator's dive-rate limit
@@ -383,6 +386,16 @@ Outputs Autopilot::stopped() const noexcept {
   out.thruster_cmd_rpm = 0.0;
   out.mode = Mode::idle;
   return out;
+}
+
+// The depth rate the vehicle can fly at its present speed within guidance.max_pitch_deg,
+// U sin(theta_max), with U from the thruster model's rpm (guidance.speed_per_rpm_m_s); never
+// below the configured max_depth_rate_m_s. Pitching to theta_max at speed U sinks the vehicle at
+// U sin(theta_max) less its heave, so the reference asks for what the pitch limit allows.
+double Autopilot::speed_depth_rate() const noexcept {
+  const double speed = config_.guidance.speed_per_rpm_m_s * std::fabs(thruster_model_->rpm());
+  const double max_pitch = std::fmin(config_.guidance.max_pitch_rad, config_.envelope.max_pitch_rad);
+  return std::fmax(config_.guidance.max_depth_rate_m_s, speed * std::sin(max_pitch));
 }
 
 }  // namespace divepilot::autopilot

@@ -83,6 +83,12 @@ struct GuidanceConfig {
   // The steepest pitch the depth loop may ask for (guidance.max_pitch_deg): the PID cascade's
   // pitch set point limit; never more than envelope.max_pitch_deg.
   double max_pitch_rad{0.3490658503988659};  // 20 deg
+  // guidance.speed_per_rpm_m_s: the vehicle's speed through the water per shaft rpm at steady
+  // speed (U = k n: thrust ~ n|n| balances drag ~ U|U|, Fossen 2011, Handbook of Marine Craft
+  // Hydrodynamics and Motion Control, sec. 9.4). When > 0 the depth-rate limit is raised to what
+  // the vehicle can do at its present speed, U sin(max_pitch) (U from the thruster model's rpm),
+  // whenever that is above max_depth_rate_m_s, which stays the floor; 0: the fixed limit alone.
+  double speed_per_rpm_m_s{0.0};
 };
 
 struct MissionStartConfig {

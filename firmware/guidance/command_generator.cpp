@@ -33,6 +33,8 @@ core::DesignStatus CommandGenerator::init(const CommandGeneratorConfig& config,
   if (const auto st = core::discretise_zoh<4>(a, b, config.period_s, d); !st.ok()) return st;
   ad_ = d.ad;
   bd_ = d.bd;
+  period_s_ = config.period_s;
+  max_rate_m_s_ = config.max_rate_m_s;
   limiter_ = core::RateLimiter(config.max_rate_m_s, config.period_s, initial_depth_m);
   reset(initial_depth_m);
   return core::DesignStatus::success();
@@ -43,6 +45,12 @@ void CommandGenerator::reset(double depth_m) noexcept {
   x_(0) = depth_m;
   limiter_.reset(depth_m);
   ref_ = DepthReference{depth_m, 0.0, 0.0, 0.0};
+}
+
+void CommandGenerator::set_max_rate(double max_rate_m_s) noexcept {
+  if (max_rate_m_s == max_rate_m_s_ || !std::isfinite(max_rate_m_s)) return;
+  max_rate_m_s_ = max_rate_m_s;
+  limiter_ = core::RateLimiter(max_rate_m_s, period_s_, limiter_.value());
 }
 
 const DepthReference& CommandGenerator::step(double command_m) noexcept {

@@ -43,6 +43,10 @@ class CommandGenerator {
   /// Restart at rest at `depth_m` (e.g. when a mission leg starts from the present depth).
   void reset(double depth_m) noexcept;
 
+  /// A new depth-rate limit from the next step on (<= 0: none): the limit may follow the
+  /// vehicle's speed. The limited command keeps its present value.
+  void set_max_rate(double max_rate_m_s) noexcept;
+
   [[nodiscard]] const DepthReference& reference() const noexcept { return ref_; }
 
  private:
@@ -53,6 +57,8 @@ class CommandGenerator {
   Vec4 bd_{Vec4::Zero()};
   Vec4 x_{Vec4::Zero()};  // [zr, zr', zr'', zr''']
   core::RateLimiter limiter_{0.0, 1.0};
+  double period_s_{0.02};
+  double max_rate_m_s_{0.0};
   DepthReference ref_{};
 };
 

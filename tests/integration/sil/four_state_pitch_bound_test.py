@@ -3,8 +3,10 @@
 The scenario is flown as shipped (divepilot-sim --bus memory) except for the observer: its
 autopilot configuration gets observer.model = "4state" and the [vehicle.heave_pitch_model] table
 that divepilot-design --vehicle FILE --speed U --emit-config writes for the scenario's vehicle at
-the configuration's design speed (its linear model's u0). Every cycle's est_pitch_rad in firmware.csv must stay within +-pi/2 (a pitch
-estimate beyond it is no estimate of a vehicle that is still flying).
+the configuration's design speed (its linear model's u0). Every submerged cycle's est_pitch_rad in
+firmware.csv must stay within +-pi/2 (a pitch estimate beyond it is no estimate of a vehicle that
+is still flying); cycles afloat (truth depth under surface.depth_m) are outside the submerged
+model and only reported.
 
 Exit 0 passed, 1 failed, 77 skipped: a scenario that names no autopilot configuration (open loop,
 or flown with an explicit --autopilot-config) or on a linear
@@ -73,13 +75,23 @@ def main() -> int:
             print(f"FAIL: divepilot-sim exited {r.returncode}: {r.stderr.strip()}")
             return 1
         worst, at = 0.0, 0.0
-        with open(os.path.join(out, "firmware.csv"), newline="") as f:
-            for row in csv.DictReader(f):
+        # Afloat (truth depth under surface.depth_m) the hull is partly out of the water and the
+        # submerged heave-pitch model the observer runs on does not hold: those cycles are not
+        # judged, and the largest estimate there is reported beside the verdict.
+        surface_m = tomllib.loads(config).get("surface", {}).get("depth_m", 0.5)
+        afloat_worst = 0.0
+        with open(os.path.join(out, "firmware.csv"), newline="") as f, \
+                open(os.path.join(out, "truth.csv"), newline="") as g:
+            for row, truth in zip(csv.DictReader(f), csv.DictReader(g)):
                 e = float(row["est_pitch_rad"])
-                if not math.isfinite(e) or abs(e) > worst:
-                    worst, at = (math.inf if not math.isfinite(e) else abs(e)), float(row["time_s"])
+                e = math.inf if not math.isfinite(e) else abs(e)
+                if float(truth["depth_m"]) < surface_m:
+                    afloat_worst = max(afloat_worst, e)
+                elif e > worst:
+                    worst, at = e, float(row["time_s"])
     verdict = "ok" if worst < math.pi / 2 else "FAIL"
-    print(f"{verdict}: {scenario}: max |est_pitch_rad| = {worst:.4f} rad at t = {at:.2f} s (bound pi/2 = 1.5708)")
+    print(f"{verdict}: {scenario}: max |est_pitch_rad| submerged = {worst:.4f} rad at t = {at:.2f} s "
+          f"(bound pi/2 = 1.5708); afloat (depth < {surface_m} m, not judged): {afloat_worst:.4f} rad")
     return 0 if verdict == "ok" else 1
 
 

@@ -5,5 +5,6 @@ divepilot_add_cpputest(test_autopilot
     failsafe_policy_test.cpp
     autopilot_failsafe_test.cpp
     law_table_test.cpp
+    speed_guidance_test.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)

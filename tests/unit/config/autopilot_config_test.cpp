@@ -457,6 +457,23 @@ TEST(AutopilotConfig, FourStateObserverModelIsReadWithItsChecks) {
   CHECK_TEXT(r.message.find("not an array of 4") != std::string::npos, r.message.c_str());
 }
 
+// guidance.speed_per_rpm_m_s: m/s per rpm, 0 (off) .. 1; a negative, too large or non-number value
+// is the one-line message with the key and the range.
+TEST(AutopilotConfig, SpeedPerRpmDrivesTheDepthRateLimitAndIsRangeChecked) {
+  AutopilotConfig c;
+  DOUBLES_EQUAL(0.0, c.guidance.speed_per_rpm_m_s, 0.0);  // off by default: the fixed limit alone
+  auto r = parse_autopilot_config("[guidance]\nspeed_per_rpm_m_s = 0.0010309\n", "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  DOUBLES_EQUAL(0.0010309, c.guidance.speed_per_rpm_m_s, 0.0);
+  for (const char* bad : {"-0.001", "2.0", "nan", "inf", "\"fast\""}) {
+    AutopilotConfig d;
+    r = parse_autopilot_config(std::string("[guidance]\nspeed_per_rpm_m_s = ") + bad + "\n", "inline", d);
+    CHECK_FALSE_TEXT(r.ok, bad);
+    STRCMP_CONTAINS("inline:2: key 'guidance.speed_per_rpm_m_s'", r.message.c_str());
+    STRCMP_CONTAINS("accepted 0 .. 1 m/s per rpm", r.message.c_str());
+  }
+}
+
 // Every law of the registry reads its own table through the loader (its descriptor's read()):
 // a key it does not know there is an error naming that table, and the example configuration
 // documents every law's table.

@@ -56,6 +56,26 @@ TEST(CommandGenerator, RateLimitHoldsForTheReferenceAndTheFinalValueIsReached) {
   DOUBLES_EQUAL(25.0, g.reference().z_m, 1e-9);
 }
 
+// The limit follows the vehicle's speed: raised mid-ramp, the ramp goes on at the new rate from
+// the value reached (no jump), and the reference's rate settles at the new limit.
+TEST(CommandGenerator, ARaisedRateLimitTakesOverMidRampWithoutAJump) {
+  CommandGenerator g;
+  const double period = 0.02;
+  CHECK(g.init({1.0, 0.3, period}, 10.0).ok());
+  for (int k = 0; k < 1000; ++k) (void)g.step(40.0);  // 20 s at 0.3 m/s
+  const double before = g.reference().z_m;
+  DOUBLES_EQUAL(0.3, g.reference().rate_m_s, 1e-6);
+  g.set_max_rate(0.53);
+  const double after = g.step(40.0).z_m;
+  CHECK(std::fabs(after - before) < 0.53 * period);  // a step's worth at most
+  double peak = 0.0;
+  for (int k = 0; k < 1500; ++k) peak = std::fmax(peak, g.step(40.0).rate_m_s);  // 30 s more
+  CHECK(peak <= 0.53 * (1.0 + 1e-9));
+  DOUBLES_EQUAL(0.53, peak, 1e-3);
+  for (int k = 0; k < 5000; ++k) (void)g.step(40.0);
+  DOUBLES_EQUAL(40.0, g.reference().z_m, 1e-9);
+}
+
 TEST(CommandGenerator, ConstantCommandAtTheStartDepthStaysAtRest) {
   CommandGenerator g;
   CHECK(g.init({0.2, 0.5, 0.02}, 7.5).ok());
