@@ -28,18 +28,6 @@ CoreConfigResult load_flight_config(const std::string& path, const std::string& 
   }
 }
 
-std::string law_names() {
-  std::string s;
-  for (const autopilot::LawEntry& e : autopilot::kLaws) s += (s.empty() ? "" : ", ") + std::string(e.name);
-  return s;
-}
-
-std::vector<std::string> law_name_list() {
-  std::vector<std::string> v;
-  for (const autopilot::LawEntry& e : autopilot::kLaws) v.emplace_back(e.name);
-  return v;
-}
-
 std::string law_table_text() {
   std::string s;
   for (const autopilot::LawEntry& e : autopilot::kLaws) {

@@ -21,10 +21,7 @@ struct CoreConfigResult {
 [[nodiscard]] CoreConfigResult load_flight_config(const std::string& path, const std::string& law,
                                                   autopilot::AutopilotConfig& core, AppSettings& settings);
 
-/// From the law table: "smc, adaptive_smc, ..."; the names as a list (for CLI11's IsMember);
-/// one line per law, "name  description [config section]" (--list-laws).
-[[nodiscard]] std::string law_names();
-[[nodiscard]] std::vector<std::string> law_name_list();
+/// From the law table: one line per law, "name  description [config section]" (--list-laws).
 [[nodiscard]] std::string law_table_text();
 
 }  // namespace divepilot::app

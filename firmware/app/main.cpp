@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/app_settings.hpp"
+#include "app/config/law_names.hpp"
 #include "app/core_config.hpp"
 #include "app/csv_log.hpp"
 #include "app/cycle_record.hpp"
@@ -213,7 +214,7 @@ int main(int argc, char** argv) {
                "No start-up, event (mode changes, faults, rejected requests) and summary lines on stderr "
                "(errors and warnings still go there)");
   cli.add_option("--law", opt.law, "Control law instead of the config's autopilot.law (see --list-laws)")
-      ->check(CLI::IsMember(app::law_name_list()))
+      ->check(CLI::IsMember(app::config::law_names()))
       ->type_name("NAME");
   cli.add_flag("--check", opt.check, "Load the configuration and design the law, then exit (0 valid, 2 not)");
   cli.add_flag("--json", opt.json,

@@ -394,8 +394,7 @@ Outputs Autopilot::stopped() const noexcept {
 // U sin(theta_max) less its heave, so the reference asks for what the pitch limit allows.
 double Autopilot::speed_depth_rate() const noexcept {
   const double speed = config_.guidance.speed_per_rpm_m_s * std::fabs(thruster_model_->rpm());
-  const double max_pitch = std::fmin(config_.guidance.max_pitch_rad, config_.envelope.max_pitch_rad);
-  return std::fmax(config_.guidance.max_depth_rate_m_s, speed * std::sin(max_pitch));
+  return std::fmax(config_.guidance.max_depth_rate_m_s, speed * std::sin(config_.depth_loop_max_pitch_rad()));
 }
 
 }  // namespace divepilot::autopilot

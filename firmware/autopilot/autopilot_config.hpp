@@ -146,6 +146,10 @@ struct AutopilotConfig {
   }
   // smc.plane_limit_rad: the limit every law's plane command is held within.
   [[nodiscard]] double plane_limit_rad() const noexcept { return params<control::SmcLaw>().gains.plane_limit_rad; }
+  // The steepest pitch the depth loop may ask for: guidance.max_pitch_deg within the envelope's.
+  [[nodiscard]] double depth_loop_max_pitch_rad() const noexcept {
+    return guidance.max_pitch_rad < envelope.max_pitch_rad ? guidance.max_pitch_rad : envelope.max_pitch_rad;
+  }
 };
 
 }  // namespace divepilot::autopilot

@@ -4,7 +4,6 @@
 // --law and --list-laws of the binaries, the scenario loader, tools/sil (through --list-laws).
 
 #include <array>
-#include <cmath>
 #include <optional>
 #include <string_view>
 
@@ -20,8 +19,7 @@ namespace divepilot::autopilot {
 /// What every law's design is given from the configuration besides its own table.
 [[nodiscard]] inline control::LawContext law_context(const AutopilotConfig& c) noexcept {
   const control::SmcParams& smc = c.params<control::SmcLaw>();
-  return {c.model, c.cycle_period_s, smc.gains.plane_limit_rad,
-          std::fmin(c.guidance.max_pitch_rad, c.envelope.max_pitch_rad), smc};
+  return {c.model, c.cycle_period_s, c.depth_loop_max_pitch_rad(), smc};
 }
 
 /// Designs `L` from the configuration into `law` (at init only: may take its time).

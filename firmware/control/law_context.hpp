@@ -27,11 +27,13 @@ struct LawInfo {
 struct LawContext {
   const model::DivePlaneModel& model;  // the 3-state design model, SI
   double period_s;                     // the cycle period
-  double plane_limit_rad;              // smc.plane_limit_rad: the autopilot's limit, every law's
   double max_pitch_rad;                // guidance.max_pitch_deg, never beyond envelope.max_pitch_deg
   // The plain SMC's parameters: every law shares its plane limit, and the self-tuning law starts
   // from its design.
   const SmcParams& smc;
+
+  /// smc.plane_limit_rad: the autopilot's limit, every law's.
+  [[nodiscard]] double plane_limit_rad() const noexcept { return smc.gains.plane_limit_rad; }
 };
 
 }  // namespace divepilot::control

@@ -10,7 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "autopilot/law_table.hpp"
+#include "app/config/law_names.hpp"
 #include "can_mode.hpp"
 #include "devices/emulated_devices.hpp"
 #include "memory_mode.hpp"
@@ -21,16 +21,6 @@
 #include "sim_options.hpp"
 
 namespace sil_app = divepilot::sil::app;
-
-namespace {
-
-std::vector<std::string> law_names() {
-  std::vector<std::string> v;
-  for (const auto& e : divepilot::autopilot::kLaws) v.emplace_back(e.name);
-  return v;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App cli{
@@ -66,7 +56,7 @@ int main(int argc, char** argv) {
   cli.add_option("--autopilot-config", o.autopilot_config,
                  "--bus memory: divepilot's configuration file (TOML; default: the scenario's [autopilot] config)");
   cli.add_option("--law", o.law, "--bus memory: control law instead of the configuration's (or the scenario's)")
-      ->check(CLI::IsMember(law_names()));
+      ->check(CLI::IsMember(divepilot::app::config::law_names()));
   bool check = false;
   bool check_json = false;
   auto* check_flag = cli.add_flag("--check", check, "load and validate the scenario, then exit (0 valid, 2 not)");

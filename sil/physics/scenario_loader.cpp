@@ -4,7 +4,7 @@
 #include <limits>
 #include <numbers>
 
-#include "autopilot/law_table.hpp"
+#include "app/config/law_names.hpp"
 #include "physics/fault_loader.hpp"
 #include "physics/scenario.hpp"
 #include "physics/scenario_document.hpp"
@@ -363,9 +363,7 @@ Scenario load_scenario(const std::string& path, std::optional<std::uint64_t> see
     if (!std::filesystem::exists(s.autopilot_config)) {
       a->fail("config", "no such file (" + s.autopilot_config + ")", "a divepilot configuration file, relative to the folder of the file that sets it");
     }
-    std::vector<std::string> laws;
-    for (const auto& e : autopilot::kLaws) laws.emplace_back(e.name);
-    s.autopilot_law = a->choice_or("law", "", laws, "not a law of this build");  // "": the configuration's
+    s.autopilot_law = a->choice_or("law", "", divepilot::app::config::law_names(), "not a law of this build");  // "": the configuration's
     a->finish();
   }
   root.finish();

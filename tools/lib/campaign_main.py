@@ -36,6 +36,7 @@ sys.path.insert(0, os.path.join(ROOT, "tools", "lib"))
 
 from divepilot_tools.fault_campaign import (CampaignError, evaluate, format_markdown, format_table,  # noqa: E402
                                             read_scenario, summary)
+from divepilot_tools.scenario_info import built  # noqa: E402
 
 FAULTS_DIR = os.path.join(ROOT, "sil", "scenarios", "faults")
 SIL = os.path.join(ROOT, "tools", "sil")
@@ -44,11 +45,6 @@ DEFAULT_BUILD = os.path.join(ROOT, "build", "release")
 
 def say(msg: str) -> None:
     print(f"fault-campaign: {msg}", file=sys.stderr, flush=True)
-
-
-def built(build: str) -> bool:
-    return all(os.access(os.path.join(build, *p), os.X_OK)
-               for p in (("sil", "app", "divepilot-sim"), ("firmware", "app", "divepilot")))
 
 
 def main() -> int:

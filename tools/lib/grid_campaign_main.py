@@ -42,6 +42,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__
 sys.path.insert(0, os.path.join(ROOT, "tools", "lib"))
 
 from divepilot_tools import grid_campaign as gc  # noqa: E402
+from divepilot_tools.scenario_info import built  # noqa: E402
 
 SIL = os.path.join(ROOT, "tools", "sil")
 CAMPAIGN = os.path.join(ROOT, "tools", "campaign")
@@ -72,21 +73,18 @@ class Parser(argparse.ArgumentParser):
         sys.exit(2)
 
 
-def built(build: str) -> bool:
-    return all(os.access(os.path.join(build, *p), os.X_OK)
-               for p in (("sil", "app", "divepilot-sim"), ("firmware", "app", "divepilot")))
-
-
 def known_laws(fw: str) -> list[str]:
-    r = subprocess.run([fw, "--list-laws"], capture_output=True, text=True, timeout=60)
-    if r.returncode != 0:
-        raise gc.CampaignError(f"{fw} --list-laws failed: {(r.stderr or r.stdout).strip()}")
-    return [line.split()[0] for line in r.stdout.splitlines() if line.strip()]
+    """The law names of divepilot --list-laws (its name first on each line)."""
+    from sil_main import SilError, list_laws
+    try:
+        return [line.split()[0] for line in list_laws(fw) if line.strip()]
+    except SilError as e:
+        raise gc.CampaignError(str(e))
 
 
 def read_scenarios(files: list[str], sim: str) -> list[dict]:
     """Each file as divepilot-sim resolves it (every key validated), before anything flies."""
-    from divepilot_tools.fault_campaign import read_scenario
+    from divepilot_tools.fault_campaign import scenario_info_of
     from divepilot_tools.scenario_info import ScenarioError, expect_table, first_comment, resolve
     out = []
     for f in files:
@@ -97,7 +95,7 @@ def read_scenarios(files: list[str], sim: str) -> list[dict]:
         if doc["autopilot"]["config"] is None:
             raise gc.CampaignError(f"{f}: no [autopilot] config: an open-loop scenario (divepilot-sim --open-loop), "
                                    "not one a law flies")
-        expect = read_scenario(f, sim) if expect_table(doc) else None  # checked as tools/fault-campaign does
+        expect = scenario_info_of(doc, f) if expect_table(doc) else None  # checked as tools/fault-campaign does
         out.append({"path": f, "name": doc["scenario"]["name"], "description": first_comment(f), "expect": expect})
     names = [s["name"] for s in out]
     dup = sorted({n for n in names if names.count(n) > 1})

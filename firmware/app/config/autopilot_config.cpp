@@ -15,6 +15,7 @@
 
 #include "safety/failsafe_policy.hpp"
 #include "cycle/fault_id.hpp"
+#include "app/config/law_names.hpp"
 #include "app/config/law_section_reader.hpp"
 #include "app/config/toml_reader.hpp"
 #include "autopilot/law_table.hpp"
@@ -61,12 +62,6 @@ struct Reader {
   // The name of a law of the table (autopilot/law_table.hpp); absent keeps `value`.
   void law(std::string_view key, autopilot::Law& value) {
     value = autopilot::find_law(top.choice_or(key, autopilot::to_string(value), law_names(), "not a law of this build"))->id;
-  }
-
-  [[nodiscard]] static std::vector<std::string> law_names() {
-    std::vector<std::string> names;
-    for (const auto& e : autopilot::kLaws) names.emplace_back(e.name);
-    return names;
   }
 
   // A number (integer or float) at a dotted path; absent keeps `value`.
@@ -379,7 +374,7 @@ std::string read_autopilot_config(const toml::table& root, const std::string& so
     const autopilot::LawEntry* e = autopilot::find_law(law_override);
     if (e == nullptr) {
       throw ConfigError("--law = \"" + std::string(law_override) + "\": not a law of this build; accepted " +
-                        TomlReader::quoted(Reader::law_names()));
+                        TomlReader::quoted(law_names()));
     }
     c.law = e->id;
     r.put("autopilot.law", std::string(e->name));

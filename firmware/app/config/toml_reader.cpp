@@ -15,9 +15,7 @@ std::string line_of(const toml::node& n) {
 }
 
 std::string quoted_list(std::initializer_list<std::string_view> allowed) {
-  std::string list;
-  for (auto a : allowed) list += (list.empty() ? "\"" : ", \"") + std::string(a) + "\"";
-  return list;
+  return TomlReader::quoted(std::vector<std::string>(allowed.begin(), allowed.end()));
 }
 
 }  // namespace

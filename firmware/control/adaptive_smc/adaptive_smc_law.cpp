@@ -19,7 +19,7 @@ core::DesignStatus AdaptiveSmcLaw::make(const LawContext& ctx, const Params& p,
   AdaptiveSmcDesign ad;
   if (auto st = design_adaptive_smc(ctx.model, p.poles, ad); !st.ok()) return st;
   AdaptiveSmcGains g = p.gains;
-  g.plane_limit_rad = ctx.plane_limit_rad;
+  g.plane_limit_rad = ctx.plane_limit_rad();
   out.emplace(ad, g, ctx.period_s);
   return core::DesignStatus::success();
 }

@@ -17,7 +17,7 @@ core::DesignStatus PidCascadeLaw::make(const LawContext& ctx, const Params& p, s
     return core::DesignStatus::failure(core::DesignError::bad_argument, "cycle period must be > 0");
   }
   Params g = p;
-  g.plane_limit_rad = ctx.plane_limit_rad;
+  g.plane_limit_rad = ctx.plane_limit_rad();
   g.max_pitch_rad = ctx.max_pitch_rad;
   out.emplace(g, ctx.model.b, ctx.period_s);
   return core::DesignStatus::success();

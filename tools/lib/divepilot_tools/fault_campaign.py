@@ -63,6 +63,11 @@ def read_scenario(path: str, sim: str | None = None) -> ScenarioInfo:
         doc = resolve(path, sim)
     except ScenarioError as e:
         raise CampaignError(str(e))
+    return scenario_info_of(doc, path)
+
+
+def scenario_info_of(doc: dict, path: str) -> ScenarioInfo:
+    """read_scenario() of a scenario already resolved (`doc`, divepilot-sim --check --json of `path`)."""
     sc = doc["scenario"]
     return ScenarioInfo(path=path, name=os.path.splitext(os.path.basename(path))[0],
                         control_rate_hz=float(sc["control_rate_hz"]), duration_s=float(sc["duration_s"]),

@@ -31,6 +31,12 @@ def sim_path(build_dir: str | None = None) -> str:
     return os.path.join(build_dir or os.path.join(ROOT, "build", "release"), "sil", "app", "divepilot-sim")
 
 
+def built(build_dir: str) -> bool:
+    """The build folder has both binaries a SIL run needs: divepilot-sim and divepilot."""
+    return all(os.access(os.path.join(build_dir, *p), os.X_OK)
+               for p in (("sil", "app", "divepilot-sim"), ("firmware", "app", "divepilot")))
+
+
 def resolve(path: str, sim: str | None = None) -> dict:
     """The resolved scenario: divepilot-sim's `--check --json` output, parsed. Raises ScenarioError
     with the loader's own message (file:line, key, value, accepted range) if it rejects the file."""
