@@ -3,6 +3,7 @@
 #include <array>
 #include <cinttypes>
 
+#include "cycle/autopilot_io.hpp"
 #include "cycle/mode.hpp"
 #include "cycle/transition.hpp"
 #include "divepilot/hal/can_port.hpp"
@@ -96,6 +97,12 @@ constexpr std::array kColumns{
     Column{"mission_leg", [](std::FILE* f, const CycleRecord& r) { integer(f, r.mission_leg); }},
     Column{"max_depth_limit_m", [](std::FILE* f, const CycleRecord& r) { real(f, r.max_depth_limit_m); }},
     Column{"depth_rate_m_s", [](std::FILE* f, const CycleRecord& r) { real(f, r.depth_rate_m_s); }},
+    // Speed through the water: the log's raw value, and what the cycle used with its source.
+    Column{"speed_log_m_s", [](std::FILE* f, const CycleRecord& r) { real(f, r.speed_log_m_s); }},
+    Column{"speed_m_s", [](std::FILE* f, const CycleRecord& r) { real(f, r.speed_m_s); }},
+    Column{"speed_source", [](std::FILE* f, const CycleRecord& r) {
+             std::fputs(autopilot::to_string(static_cast<autopilot::SpeedSource>(r.speed_source)), f);
+           }},
 };
 
 }  // namespace

@@ -43,10 +43,13 @@ struct CycleRecord {
   double rpm_feedback{0.0};
   double echo_forward_m{0.0};
   double echo_aft_m{0.0};
+  double speed_log_m_s{0.0};
   // Outputs of the core.
   double depth_m{0.0};
   double pitch_rad{0.0};
   double altitude_m{0.0};
+  double speed_m_s{0.0};
+  std::uint8_t speed_source{0};  // autopilot::SpeedSource by value
   double depth_setpoint_m{0.0};
   double depth_reference_m{0.0};
   double plane_cmd_rad{0.0};

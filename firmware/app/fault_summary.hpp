@@ -1,8 +1,8 @@
 #pragma once
-// AUTOPILOT_STATUS.faults: the 31 faults of cycle/fault_id.hpp folded into the 12 groups of the
+// AUTOPILOT_STATUS.faults: the 32 faults of cycle/fault_id.hpp folded into the 12 groups of the
 // status frame (hal::can::StatusFaultGroup; the grouping is documented in message_set.hpp). In
 // safety terms the groups follow what the vehicle loses: its depth, its attitude, its plane, its
-// propulsion, its seabed reference, its operator, a node, the bus, its timing, its envelope, a
+// propulsion (and the speed it gives), its seabed reference, its operator, a node, the bus, its timing, its envelope, a
 // sane command, or a device that says it is broken. The full set goes out in AUTOPILOT_HEALTH.
 
 #include <array>
@@ -50,6 +50,7 @@ inline constexpr std::array<G, safety::kFaultCount> kFaultGroup{{
     G::kEnvelope,   // min_altitude
     G::kEnvelope,   // setpoint_clipped
     G::kCommand,    // command_not_finite
+    G::kThruster,   // speed_invalid: the speed the propulsion gives is the thruster group's
 }};
 static_assert(kFaultGroup.size() == safety::kFaultCount);
 // Spot checks that the table did not shift against the catalogue.

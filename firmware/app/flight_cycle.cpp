@@ -202,9 +202,12 @@ void FlightCycle::fill_record(bool overrun) noexcept {
   r.rpm_feedback = in.thruster.speed_rpm;
   r.echo_forward_m = in.echo_forward.range_m;
   r.echo_aft_m = in.echo_aft.range_m;
+  r.speed_log_m_s = in.speed_log.speed_m_s;
   r.depth_m = out.depth_m;
   r.pitch_rad = out.pitch_rad;
   r.altitude_m = out.altitude_m;
+  r.speed_m_s = out.speed_m_s;
+  r.speed_source = static_cast<std::uint8_t>(out.speed_source);
   r.depth_setpoint_m = out.depth_setpoint_m;
   r.depth_reference_m = out.depth_reference_m;
   r.plane_cmd_rad = out.plane_cmd_rad;

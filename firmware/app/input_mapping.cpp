@@ -21,7 +21,7 @@ constexpr bool node_order_matches() noexcept {
       {NodeSlot::pressure, Node::kPressureSensor}, {NodeSlot::attitude, Node::kAttitudeSensor},
       {NodeSlot::servo, Node::kSternServo},        {NodeSlot::thruster, Node::kThruster},
       {NodeSlot::echo_forward, Node::kEchoSounderForward}, {NodeSlot::echo_aft, Node::kEchoSounderAft},
-      {NodeSlot::mission, Node::kMissionComputer},
+      {NodeSlot::speed_log, Node::kSpeedLog},      {NodeSlot::mission, Node::kMissionComputer},
   }};
   if (hal::drivers::NodeMonitor::kNodeCount != autopilot::kNodeSlots) return false;
   for (const auto& [slot, node] : expected) {
@@ -65,6 +65,9 @@ autopilot::Inputs map_inputs(const hal::drivers::AutopilotDevices& dev, const Cy
   const hal::EchoSounderReading& ea = dev.echo_aft.latest();
   in.echo_aft = {ea.range_m, ea.quality_percent, stamp_s(dev.echo_aft.has_value(), ea.stamp, e)};
 
+  const hal::SpeedLogReading& sl = dev.speed_log.latest();
+  in.speed_log = {sl.speed_m_s, stamp_s(dev.speed_log.has_value(), sl.stamp, e)};
+
   const hal::MissionSetpoints& sp = dev.mission.setpoints();
   in.setpoint = {sp.depth_m, sp.altitude_m, sp.speed_m_s, stamp_s(dev.mission.has_setpoints(), sp.stamp, e)};
 
@@ -86,6 +89,7 @@ autopilot::Inputs map_inputs(const hal::drivers::AutopilotDevices& dev, const Cy
   in.frame_errors.attitude = dev.attitude.statistics().rejected();
   in.frame_errors.servo = dev.stern_servo.statistics().rejected();
   in.frame_errors.thruster = dev.thruster.statistics().rejected();
+  in.frame_errors.speed_log = dev.speed_log.statistics().rejected();
   in.frame_errors.mission = dev.mission.setpoint_statistics().rejected() + dev.mission.mode_statistics().rejected();
   return in;
 }

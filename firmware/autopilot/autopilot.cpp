@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "autopilot/law_table.hpp"
+#include "autopilot/speed_estimate.hpp"
 #include "control/smc/sliding_mode_design.hpp"
 #include "core/saturation.hpp"
 #include "cycle/fault_id.hpp"
@@ -276,6 +277,8 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   const model::StateVector measured{q, theta, depth_ok ? depth : x_hat(model::kDepth)};
   const model::StateVector& x = control::select_state(config_.state_source, attitude_ok, measured, x_hat);
 
+  const SpeedEstimate speed = estimate_speed(h.speed_valid, h.speed_m_s, config_.guidance.speed_per_rpm_m_s,
+                                             thruster_model_->rpm());
   double depth_reference = tg.depth_m;
   if (config_.guidance.enabled) {
     if (!law_runs(mode) || !tg.depth_style) {
@@ -285,7 +288,7 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
       generator_primed_ = true;
     }
     if (generator_primed_) {
-      if (config_.guidance.speed_per_rpm_m_s > 0.0) generator_.set_max_rate(speed_depth_rate());
+      if (speed.source != SpeedSource::none) generator_.set_max_rate(speed_depth_rate(speed.m_s));
       depth_reference = generator_.step(tg.depth_m).z_m;
     }
   }
@@ -369,6 +372,8 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   out.depth_m = depth_ok ? depth : x_hat(model::kDepth);
   out.pitch_rad = attitude_ok ? theta : x_hat(model::kPitch);
   out.altitude_m = h.altitude_valid ? h.altitude_m : 0.0;
+  out.speed_m_s = speed.m_s;
+  out.speed_source = speed.source;
   out.depth_setpoint_m = tg.depth_style ? tg.depth_m : (depth_ok ? depth : x_hat(model::kDepth));
   out.depth_reference_m = tg.depth_style ? depth_reference : out.depth_setpoint_m;
   out.est_pitch_rate_rad_s = x_hat(model::kPitchRate);
@@ -389,12 +394,12 @@ Outputs Autopilot::stopped() const noexcept {
 }
 
 // The depth rate the vehicle can fly at its present speed within guidance.max_pitch_deg,
-// U sin(theta_max), with U from the thruster model's rpm (guidance.speed_per_rpm_m_s); never
-// below the configured max_depth_rate_m_s. Pitching to theta_max at speed U sinks the vehicle at
-// U sin(theta_max) less its heave, so the reference asks for what the pitch limit allows.
-double Autopilot::speed_depth_rate() const noexcept {
-  const double speed = config_.guidance.speed_per_rpm_m_s * std::fabs(thruster_model_->rpm());
-  return std::fmax(config_.guidance.max_depth_rate_m_s, speed * std::sin(config_.depth_loop_max_pitch_rad()));
+// U sin(theta_max) (U: speed_estimate.hpp); never below the configured max_depth_rate_m_s.
+// Pitching to theta_max at speed U sinks the vehicle at U sin(theta_max) less its heave, so the
+// reference asks for what the pitch limit allows.
+double Autopilot::speed_depth_rate(double speed_m_s) const noexcept {
+  return std::fmax(config_.guidance.max_depth_rate_m_s,
+                   std::fabs(speed_m_s) * std::sin(config_.depth_loop_max_pitch_rad()));
 }
 
 }  // namespace divepilot::autopilot

@@ -50,7 +50,7 @@ class Autopilot {
 
   [[nodiscard]] double clip_depth(double target_m, bool& clipped) const noexcept;
   [[nodiscard]] double leg_error(const safety::HealthReport& h, double pitch_rad) const noexcept;
-  [[nodiscard]] double speed_depth_rate() const noexcept;
+  [[nodiscard]] double speed_depth_rate(double speed_m_s) const noexcept;
   [[nodiscard]] Targets targets(const Inputs& in, const safety::HealthReport& h,
                                 const safety::FailsafeActions& act) noexcept;
 

@@ -86,9 +86,10 @@ struct GuidanceConfig {
   // guidance.speed_per_rpm_m_s: the vehicle's speed through the water per shaft rpm at steady
   // speed (U = k n: the propeller's thrust Xprop n|n| balances the hull's drag Xu|u| u|u| at
   // steady speed, as in Prestero's REMUS 100 model the simulator flies: 1500 rpm gives 1.5463 m/s,
-  // 1940 rpm 2.0 m/s, the same k). When > 0 the depth-rate limit is raised to what
-  // the vehicle can do at its present speed, U sin(max_pitch) (U from the thruster model's rpm),
-  // whenever that is above max_depth_rate_m_s, which stays the floor; 0: the fixed limit alone.
+  // 1940 rpm 2.0 m/s, the same k). The depth-rate limit is raised to what the vehicle can do at
+  // its present speed, U sin(max_pitch), whenever that is above max_depth_rate_m_s, which stays
+  // the floor. U is the speed log's while it is valid (safety.speed_log.fitted), else k times the
+  // thruster model's rpm when k > 0 (speed_estimate.hpp); with neither, the fixed limit alone.
   double speed_per_rpm_m_s{0.0};
 };
 

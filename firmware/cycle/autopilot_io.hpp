@@ -42,6 +42,11 @@ struct EchoSounderInput {
   double stamp_s{-1.0};
 };
 
+struct SpeedLogInput {
+  double speed_m_s{0.0};  // forward speed through the water
+  double stamp_s{-1.0};
+};
+
 struct MissionSetpointInput {
   double depth_m{0.0};
   double altitude_m{0.0};
@@ -63,7 +68,9 @@ struct BusHealth {
 };
 
 // The CANopen nodes the autopilot watches, in this order (Inputs::nodes).
-enum class NodeSlot : std::uint8_t { pressure, attitude, servo, thruster, echo_forward, echo_aft, mission, count };
+enum class NodeSlot : std::uint8_t {
+  pressure, attitude, servo, thruster, echo_forward, echo_aft, speed_log, mission, count
+};
 inline constexpr std::size_t kNodeSlots = static_cast<std::size_t>(NodeSlot::count);
 
 // Per node: its last heartbeat (0x700 + node) and its last emergency frame (0x080 + node).
@@ -82,6 +89,7 @@ struct FrameErrorCounts {
   std::uint32_t attitude{0};
   std::uint32_t servo{0};
   std::uint32_t thruster{0};
+  std::uint32_t speed_log{0};
   std::uint32_t mission{0};
 };
 
@@ -94,12 +102,20 @@ struct Inputs {
   ThrusterFeedbackInput thruster;
   EchoSounderInput echo_forward;
   EchoSounderInput echo_aft;
+  SpeedLogInput speed_log;
   MissionSetpointInput setpoint;
   ModeRequestInput mode_request;
   BusHealth bus;
   std::array<NodeInput, kNodeSlots> nodes{};
   FrameErrorCounts frame_errors{};
 };
+
+// Where the cycle's speed through the water came from: the speed log (valid), the shaft-rpm
+// estimate (guidance.speed_per_rpm_m_s > 0: no log fitted, or the fitted one invalid), or none.
+enum class SpeedSource : std::uint8_t { none = 0, log = 1, rpm = 2 };
+[[nodiscard]] constexpr const char* to_string(SpeedSource s) noexcept {
+  return s == SpeedSource::log ? "log" : s == SpeedSource::rpm ? "rpm" : "none";
+}
 
 struct Outputs {
   // Commands.
@@ -122,6 +138,8 @@ struct Outputs {
   double depth_m{0.0};            // measured depth from pressure
   double pitch_rad{0.0};
   double altitude_m{0.0};         // forward echo sounder's range while it has lock, else 0
+  double speed_m_s{0.0};          // speed through the water guidance used (0 with source none)
+  SpeedSource speed_source{SpeedSource::none};
   // Estimates and internals, for the log.
   double depth_setpoint_m{0.0};   // the set point in force (after envelope clipping)
   double max_depth_limit_m{0.0};  // the configured envelope limit (for the log and the metrics)

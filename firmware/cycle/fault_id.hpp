@@ -46,6 +46,10 @@ enum class FaultId : std::uint8_t {
   min_altitude,              // closer to the seabed than allowed (echo sounders valid)
   setpoint_clipped,          // a depth set point beyond the envelope was clipped
   command_not_finite,        // a law returned NaN/Inf: plane neutral for that cycle
+  // A fitted speed log gives no usable speed: stale, rejected frames, non-finite or outside its
+  // plausible range, or its node silent. One fault for all: the reaction is the same (the speed
+  // falls back to the rpm estimate), and the FaultSet's last bit is all there is.
+  speed_invalid,
   count
 };
 inline constexpr std::size_t kFaultCount = static_cast<std::size_t>(FaultId::count);
@@ -91,6 +95,7 @@ inline constexpr std::array<FaultInfo, kFaultCount> kFaultInfo{{
     {"min_altitude", 0xFF02},
     {"setpoint_clipped", 0xFF03},
     {"command_not_finite", 0x6100},
+    {"speed_invalid", 0x8100},
 }};
 
 [[nodiscard]] constexpr const char* to_string(FaultId f) noexcept {

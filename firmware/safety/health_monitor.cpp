@@ -55,10 +55,15 @@ bool increased(std::uint32_t now, std::uint32_t& last) noexcept {
   return up;
 }
 
+// The speed log's silence is part of speed_invalid (judged in update_speed, not in update_links).
 constexpr std::array<FaultId, autopilot::kNodeSlots> kNodeSilentFault{
     FaultId::pressure_node_silent, FaultId::attitude_node_silent, FaultId::servo_node_silent,
     FaultId::thruster_node_silent, FaultId::echo_node_silent,     FaultId::echo_node_silent,
-    FaultId::mission_node_silent};
+    FaultId::speed_invalid,        FaultId::mission_node_silent};
+
+bool node_timed_out(const autopilot::NodeInput& node, double now_s, double timeout_s) noexcept {
+  return node.heartbeat_stamp_s >= 0.0 && older_than(node.heartbeat_stamp_s, now_s, timeout_s);
+}
 
 }  // namespace
 
@@ -97,6 +102,11 @@ void HealthMonitor::init(const HealthConfig& config, double water_density_kg_m3,
   SignalLimits rate = plain;
   rate.stuck_after_s = limit_with_tolerance(config.attitude_stuck_s);
   rate_signal_ = SignalMonitor(rate);
+  SignalLimits speed = plain;
+  speed.min = config.speed_min_m_s;
+  speed.max = config.speed_max_m_s;
+  speed.stuck_after_s = limit_with_tolerance(config.speed_stuck_s);
+  speed_signal_ = SignalMonitor(speed);
   pitch_gate_ = JumpGate(config.pitch_max_rate_rad_s, config.pitch_jump_allowance_rad);
 
   overrun_window_ = std::clamp<std::size_t>(config.overrun_window_cycles, 1, kMaxOverrunWindow);
@@ -118,6 +128,7 @@ const HealthReport& HealthMonitor::update(const autopilot::Inputs& in,
   update_attitude(in);
   update_actuators(in, obs);
   update_altitude(in, obs);
+  update_speed(in);
   update_links(in);
   update_envelope(in);
   judge(FaultId::setpoint_clipped, obs.setpoint_clipped, in.time_s);
@@ -258,6 +269,21 @@ void HealthMonitor::update_altitude(const autopilot::Inputs& in, const CoreObser
   judge(FaultId::min_altitude, too_low, now);
 }
 
+void HealthMonitor::update_speed(const autopilot::Inputs& in) noexcept {
+  const double now = in.time_s;
+  const bool errors = increased(in.frame_errors.speed_log, speed_log_errors_);
+  if (!config_.speed_log_fitted) {
+    report_.speed_valid = false;
+    return;  // never judged: the latch stays clear
+  }
+  const std::uint8_t failed = speed_signal_.evaluate(in.speed_log.speed_m_s, in.speed_log.stamp_s, now);
+  const autopilot::NodeInput& node = in.nodes[static_cast<std::size_t>(autopilot::NodeSlot::speed_log)];
+  const bool silent = node_timed_out(node, now, config_.heartbeat_timeout_s);
+  judge(FaultId::speed_invalid, failed != 0U || errors || silent, now);
+  report_.speed_valid = failed == 0U && !silent && !active(FaultId::speed_invalid);
+  if (report_.speed_valid) report_.speed_m_s = in.speed_log.speed_m_s;
+}
+
 void HealthMonitor::update_links(const autopilot::Inputs& in) noexcept {
   const double now = in.time_s;
   const HealthConfig& c = config_;
@@ -272,7 +298,7 @@ void HealthMonitor::update_links(const autopilot::Inputs& in) noexcept {
   for (std::size_t i = 0; i < autopilot::kNodeSlots; ++i) {
     const autopilot::NodeInput& node = in.nodes[i];
     const bool seen = node.heartbeat_stamp_s >= 0.0;
-    const bool timed_out = seen && older_than(node.heartbeat_stamp_s, now, c.heartbeat_timeout_s);
+    const bool timed_out = node_timed_out(node, now, c.heartbeat_timeout_s);
     if (timed_out) silent[index(kNodeSilentFault[i])] = true;
     if (seen && !timed_out && node.nmt_state != kNmtOperational) not_operational = true;
     if (node.emcy_code != 0U) emergency = true;

@@ -69,6 +69,10 @@ struct LatchConfig {
   set(FaultId::servo_jammed, cycles_for(servo_jam_s, period_s), one_s);
   set(FaultId::servo_slow, cycles_for(servo_slow_s, period_s), one_s);
   set(FaultId::thruster_lost, cycles_for(thruster_lost_s, period_s), one_s);
+  // Speed log: stale (with sensor_stale_s's grace), rejected frames, implausible or stuck values
+  // and its node's silence are one fault; three cycles like the frame errors, so one bad frame
+  // is noise; 1 s of good ones before the measured speed is used again.
+  set(FaultId::speed_invalid, 3, one_s);
   // Echo sounders ping at about 5 Hz and lose a ping now and then over soft ground: 0.5 s.
   set(FaultId::altitude_invalid, half_s, half_s);
   // Timeouts (mission, heartbeats) and bus states are already integrated over time: at once.
@@ -127,6 +131,11 @@ struct HealthConfig {
   double max_depth_horizon_s{5.0};      // predicted depth z + max(dz/dt, 0) * horizon
   double depth_rate_time_constant_s{1.0};  // low-pass of the depth derivative
   double min_altitude_m{3.0};           // <= 0: not checked
+  // Speed log (speed through the water). Not fitted: never judged, its frames are ignored.
+  bool speed_log_fitted{false};
+  double speed_min_m_s{-1.0};           // plausible range of a dive-plane vehicle's surge
+  double speed_max_m_s{5.0};
+  double speed_stuck_s{10.0};           // <= 0: not checked (a live log is noisy)
 
   // Per FaultId. The default member initialiser and default_config() are the same table; if you
   // change period_s after construction, refresh it with default_latches(). servo_jammed,
@@ -161,6 +170,8 @@ struct HealthReport {
                                        // its gate, attitude_stale/jump/stuck not active
   bool altitude_valid{false};
   double altitude_m{0.0};              // from the echo sounder with lock (forward first)
+  bool speed_valid{false};             // a fitted speed log, fresh, plausible, speed_invalid not active
+  double speed_m_s{0.0};               // held while invalid, 0 before the first
 };
 
 class HealthMonitor {
@@ -187,6 +198,7 @@ class HealthMonitor {
   void update_attitude(const autopilot::Inputs& in) noexcept;
   void update_actuators(const autopilot::Inputs& in, const CoreObservations& obs) noexcept;
   void update_altitude(const autopilot::Inputs& in, const CoreObservations& obs) noexcept;
+  void update_speed(const autopilot::Inputs& in) noexcept;
   void update_links(const autopilot::Inputs& in) noexcept;
   void update_envelope(const autopilot::Inputs& in) noexcept;
   [[nodiscard]] bool active(FaultId f) const noexcept { return latch(f).active(); }
@@ -220,6 +232,8 @@ class HealthMonitor {
   // Actuators.
   SignalMonitor servo_signal_{SignalLimits{}};
   SignalMonitor thruster_signal_{SignalLimits{}};
+  SignalMonitor speed_signal_{SignalLimits{}};
+  std::uint32_t speed_log_errors_{0};
   bool servo_have_previous_{false};
   double servo_previous_rad_{0.0};
 

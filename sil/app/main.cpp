@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   CLI::App cli{
       "divepilot-sim: simulated AUV (vehicle, actuators, environment, sensors) driven by a scenario file, answering\n"
       "on the CAN bus as every device node: pressure sensor, attitude sensor, stern-plane servo, thruster, both echo\n"
-      "sounders and the mission computer (which plays the scenario's [mission] set points at 10 Hz, arms the\n"
+      "sounders, the speed log and the mission computer (which plays the scenario's [mission] set points at 10 Hz, arms the\n"
       "autopilot, then asks for each leg's mode), with 1 Hz heartbeats from each. The scenario's [[fault]] tables\n"
       "inject faults (sil/scenarios/faults/README.md). Start it first, then `divepilot --lockstep` on the same bus.\n"
       "Lockstep (default): each SYNC is answered with the sensor frames for t_k, that cycle's commands are awaited\n"

@@ -47,6 +47,7 @@ void BusDevices::sample(const Simulation& sim) noexcept {
   values_.thruster = readings_.thruster();
   values_.echo[0] = readings_.echo(0);
   values_.echo[1] = readings_.echo(1);
+  values_.speed_log = readings_.speed_log();
   faults_.apply(values_);
   // A bus-off actuator does not hear its commands over this step: it holds the last one.
   commands_.set_deaf(faults_.deaf(Device::kSternServo), faults_.deaf(Device::kThruster));
@@ -125,6 +126,7 @@ void BusDevices::send_sensor_frames(hal::CanPort& port) noexcept {
   device_frame(Device::kThruster, thruster_, values_.thruster, port);
   if (devices_.has(Device::kEchoForward)) device_frame(Device::kEchoForward, echo_forward_, values_.echo[0], port);
   if (devices_.has(Device::kEchoAft)) device_frame(Device::kEchoAft, echo_aft_, values_.echo[1], port);
+  if (devices_.has(Device::kSpeedLog)) device_frame(Device::kSpeedLog, speed_log_, values_.speed_log, port);
 }
 
 Incoming BusDevices::handle(const hal::CanFrame& frame) noexcept {

@@ -21,6 +21,7 @@
 #include "divepilot/hal/drivers/echo_sounder.hpp"
 #include "divepilot/hal/drivers/mission_link.hpp"
 #include "divepilot/hal/drivers/pressure_sensor.hpp"
+#include "divepilot/hal/drivers/speed_log.hpp"
 #include "physics/scenario.hpp"
 #include "physics/simulation.hpp"
 
@@ -105,6 +106,7 @@ class BusDevices {
   hal::drivers::ThrusterDevice thruster_{};
   hal::drivers::ForwardEchoSounderDevice echo_forward_{};
   hal::drivers::AftEchoSounderDevice echo_aft_{};
+  hal::drivers::SpeedLogDevice speed_log_{};
   hal::drivers::MissionSetpointSender setpoint_{};
   hal::drivers::MissionModeSender mode_{};
   hal::drivers::AutopilotStatusReceiver status_{};

@@ -17,6 +17,7 @@ static_assert(static_cast<int>(FaultNode::pressure) == static_cast<int>(Device::
                   static_cast<int>(FaultNode::thruster) == static_cast<int>(Device::kThruster) &&
                   static_cast<int>(FaultNode::echo_forward) == static_cast<int>(Device::kEchoForward) &&
                   static_cast<int>(FaultNode::echo_aft) == static_cast<int>(Device::kEchoAft) &&
+                  static_cast<int>(FaultNode::speed_log) == static_cast<int>(Device::kSpeedLog) &&
                   static_cast<int>(FaultNode::mission) == static_cast<int>(Device::kMission),
               "FaultNode names the devices in devices::Device order");
 
@@ -38,6 +39,7 @@ double* channel_value(DeviceValues& v, const FaultSpec& f) noexcept {
     case FaultChannel::range: return &v.echo[f.node == FaultNode::echo_aft ? 1 : 0].range_m;
     case FaultChannel::angle: return &v.servo.angle_rad;
     case FaultChannel::speed: return &v.thruster.speed_rpm;
+    case FaultChannel::water_speed: return &v.speed_log.speed_m_s;
     case FaultChannel::none: break;
   }
   return nullptr;
@@ -56,6 +58,7 @@ void hold(DeviceValues& v, const DeviceValues& held, FaultNode n) noexcept {
     case FaultNode::thruster: v.thruster = held.thruster; break;
     case FaultNode::echo_forward: v.echo[0] = held.echo[0]; break;
     case FaultNode::echo_aft: v.echo[1] = held.echo[1]; break;
+    case FaultNode::speed_log: v.speed_log = held.speed_log; break;
     case FaultNode::mission:
     case FaultNode::none: break;
   }
@@ -122,6 +125,7 @@ void BusFaults::apply(DeviceValues& v) noexcept {
   clip<can::kSternServoStatus>("angle", v.servo.angle_rad);
   clip<can::kThrusterStatus>("speed", v.thruster.speed_rpm);
   for (auto& e : v.echo) clip<can::kEchoSounderForward>("range", e.range_m);
+  clip<can::kSpeedLog>("speed", v.speed_log.speed_m_s);
 }
 
 bool BusFaults::draw(Entry& e) noexcept { return e.spec.fraction >= 1.0 || e.rng.uniform() < e.spec.fraction; }

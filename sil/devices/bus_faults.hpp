@@ -33,6 +33,7 @@ struct DeviceValues {
   hal::SternServoFeedback servo{};
   hal::ThrusterFeedback thruster{};
   std::array<hal::EchoSounderReading, 2> echo{};
+  hal::SpeedLogReading speed_log{};
 };
 
 struct FaultCounters {

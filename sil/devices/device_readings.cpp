@@ -84,6 +84,10 @@ void DeviceReadings::sample(const Simulation& sim) noexcept {
       saturate<can::kThrusterStatus>("current", thruster_current_a(sim.rpm(), rpm_max_), saturated_.thruster);
   thruster_.device_status = rf.valid ? kValid : can::kStatusInvalid;
 
+  const SensorReading& u = s.speed();
+  speed_log_.speed_m_s = saturate<can::kSpeedLog>("speed", u.value, saturated_.speed_log);
+  speed_log_.device_status = u.valid ? kValid : can::kStatusInvalid;
+
   for (int i = 0; i < 2; ++i) {
     const EchoSounder& e = s.echo(i);
     const SensorReading& r = e.reading();

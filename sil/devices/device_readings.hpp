@@ -22,6 +22,7 @@ struct SaturationCounters {
   std::uint32_t servo{0};
   std::uint32_t thruster{0};
   std::uint32_t echo{0};
+  std::uint32_t speed_log{0};
 };
 
 class DeviceReadings {
@@ -40,6 +41,7 @@ class DeviceReadings {
   [[nodiscard]] const hal::SternServoFeedback& servo() const noexcept { return servo_; }
   [[nodiscard]] const hal::ThrusterFeedback& thruster() const noexcept { return thruster_; }
   [[nodiscard]] const hal::EchoSounderReading& echo(int i) const noexcept { return echo_[i == 0 ? 0 : 1]; }
+  [[nodiscard]] const hal::SpeedLogReading& speed_log() const noexcept { return speed_log_; }
   [[nodiscard]] const SaturationCounters& saturations() const noexcept { return saturated_; }
 
   // The electrical models, exposed for tests: illustrative magnitudes for a REMUS-class vehicle,
@@ -59,6 +61,7 @@ class DeviceReadings {
   hal::SternServoFeedback servo_{};
   hal::ThrusterFeedback thruster_{};
   hal::EchoSounderReading echo_[2]{};
+  hal::SpeedLogReading speed_log_{};
   SaturationCounters saturated_{};
 };
 

@@ -10,7 +10,9 @@
 
 namespace divepilot::sil::devices {
 
-enum class Device : std::uint8_t { kPressure, kAttitude, kSternServo, kThruster, kEchoForward, kEchoAft, kMission, kCount };
+enum class Device : std::uint8_t {
+  kPressure, kAttitude, kSternServo, kThruster, kEchoForward, kEchoAft, kSpeedLog, kMission, kCount
+};
 
 class DeviceSet {
  public:
@@ -27,7 +29,8 @@ class DeviceSet {
   std::uint32_t mask_;
 };
 
-// The command-line names: pressure, attitude, stern-servo, thruster, echo-forward, echo-aft, mission.
+// The command-line names: pressure, attitude, stern-servo, thruster, echo-forward, echo-aft,
+// speed-log, mission.
 [[nodiscard]] std::optional<Device> device_from_name(std::string_view name) noexcept;
 [[nodiscard]] const char* device_name(Device d) noexcept;
 // "pressure, attitude, ..." for --help and error messages.

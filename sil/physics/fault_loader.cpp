@@ -13,11 +13,11 @@ constexpr std::array<const char*, kFaultKindCount> kKindNames{
     "sensor_dropout", "stuck_value",  "nan_payload", "bias_step", "noise_burst", "bad_crc",     "node_silence",
     "servo_jam",      "servo_slow",   "thruster_loss", "bus_off", "frame_flood", "emcy",        "mission_silence"};
 
-constexpr std::array<const char*, 6> kChannelNames{"depth", "pitch_rate", "pitch", "range", "angle", "speed"};
+constexpr std::array<const char*, 7> kChannelNames{"depth", "pitch_rate", "pitch", "range", "angle", "speed", "speed"};
 
 // The --no-device names, in FaultNode order.
-constexpr std::array<std::string_view, 7> kNodeNames{"pressure", "attitude", "stern-servo", "thruster",
-                                                      "echo-forward", "echo-aft", "mission"};
+constexpr std::array<std::string_view, 8> kNodeNames{"pressure", "attitude", "stern-servo", "thruster",
+                                                      "echo-forward", "echo-aft", "speed-log", "mission"};
 
 // Stream ids of the faults' random draws: far from the sensors' (100...) and the environment's.
 constexpr std::uint64_t kFaultStreamBase = 1000;
@@ -34,6 +34,7 @@ constexpr ChannelInfo kChannels[] = {
     {FaultChannel::depth, "m", 1000.0},     {FaultChannel::pitch_rate, "rad_s", 3.0},
     {FaultChannel::pitch, "rad", 3.1416},   {FaultChannel::range, "m", 200.0},
     {FaultChannel::angle, "rad", 0.6},      {FaultChannel::speed, "rpm", 3000.0},
+    {FaultChannel::water_speed, "m_s", 10.0},
 };
 
 const ChannelInfo& info(FaultChannel c) noexcept {
@@ -50,12 +51,12 @@ FaultNode node_of(std::string_view name) {
   return FaultNode::none;
 }
 
-// Device keys: the six frame-sending devices, plus the mission computer where the kind allows it.
+// Device keys: the seven frame-sending devices, plus the mission computer where the kind allows it.
 FaultNode read_node(TomlReader& t, std::string_view key, bool with_mission) {
   const std::string v = with_mission ? t.choice(key, {"pressure", "attitude", "stern-servo", "thruster", "echo-forward",
-                                                      "echo-aft", "mission"})
+                                                      "echo-aft", "speed-log", "mission"})
                                      : t.choice(key, {"pressure", "attitude", "stern-servo", "thruster", "echo-forward",
-                                                      "echo-aft"});
+                                                      "echo-aft", "speed-log"});
   return node_of(v);
 }
 
@@ -69,6 +70,7 @@ FaultChannel read_channel(TomlReader& t, FaultNode device) {
     case FaultNode::echo_aft: (void)t.choice_or("channel", "range", {"range"}); return FaultChannel::range;
     case FaultNode::stern_servo: (void)t.choice_or("channel", "angle", {"angle"}); return FaultChannel::angle;
     case FaultNode::thruster: (void)t.choice_or("channel", "speed", {"speed"}); return FaultChannel::speed;
+    case FaultNode::speed_log: (void)t.choice_or("channel", "speed", {"speed"}); return FaultChannel::water_speed;
     case FaultNode::mission:
     case FaultNode::none: break;
   }

@@ -37,15 +37,18 @@ inline constexpr std::size_t kFaultKindCount = 14;
 [[nodiscard]] const char* fault_kind_name(FaultKind k) noexcept;
 
 // The device nodes a fault can name, in the order (and with the names) of devices::Device.
-enum class FaultNode : std::uint8_t { pressure, attitude, stern_servo, thruster, echo_forward, echo_aft, mission, none };
+enum class FaultNode : std::uint8_t {
+  pressure, attitude, stern_servo, thruster, echo_forward, echo_aft, speed_log, mission, none
+};
 
 // The device's --no-device name ("pressure" ... "mission"); "none" for FaultNode::none.
 [[nodiscard]] const char* fault_node_name(FaultNode n) noexcept;
 
 // The value a channel fault (stuck is per device, not per channel) acts on, in the device's units:
 // depth m (pressure), pitch_rate rad/s and pitch rad (attitude), range m (echo sounders),
-// angle rad (stern servo feedback), speed rpm (thruster feedback).
-enum class FaultChannel : std::uint8_t { depth, pitch_rate, pitch, range, angle, speed, none };
+// angle rad (stern servo feedback), speed rpm (thruster feedback), and the speed log's speed m/s
+// (water_speed, named "speed" in a fault file: the device tells the two apart).
+enum class FaultChannel : std::uint8_t { depth, pitch_rate, pitch, range, angle, speed, water_speed, none };
 
 [[nodiscard]] const char* fault_channel_name(FaultChannel c) noexcept;
 

@@ -311,6 +311,7 @@ TEST(VcanCycle, AutopilotDevicesCompleteEveryCycleOverSocketCan) {
   ThrusterDevice thruster;
   ForwardEchoSounderDevice echo_fwd;
   AftEchoSounderDevice echo_aft;
+  SpeedLogDevice speed_log;
   SternPlaneServoCommandReceiver servo_commands;
   constexpr int kCycles = 20;
   for (int k = 0; k < kCycles; ++k) {
@@ -337,6 +338,8 @@ TEST(VcanCycle, AutopilotDevicesCompleteEveryCycleOverSocketCan) {
     (void)sim_port.send(f);
     CHECK(echo_aft.encode({{}, 13.0, 80.0, 0}, f).ok());
     (void)sim_port.send(f);
+    CHECK(speed_log.encode({{}, 1.5, 0}, f).ok());
+    (void)sim_port.send(f);
     // The autopilot side: collect, then command.
     while (!ap.cycle_complete() && ap_port.receive(f, clock.now() + 500ms) == ReceiveStatus::kFrame) (void)ap.handle(f);
     CHECK(ap.cycle_complete());
@@ -347,6 +350,7 @@ TEST(VcanCycle, AutopilotDevicesCompleteEveryCycleOverSocketCan) {
   while (sim_port.receive(in, clock.now() + 100ms) == ReceiveStatus::kFrame) (void)servo_commands.handle(in);
   UNSIGNED_LONGS_EQUAL(kCycles, ap.pressure.statistics().valid);
   UNSIGNED_LONGS_EQUAL(kCycles, ap.echo_aft.statistics().valid);
+  UNSIGNED_LONGS_EQUAL(kCycles, ap.speed_log.statistics().valid);
   UNSIGNED_LONGS_EQUAL(0, ap.unknown_frames());  // heartbeats never passed the kernel filter
   DOUBLES_EQUAL(150'000.0 + kCycles - 1, ap.pressure.latest().pressure_pa, 0.5);
   UNSIGNED_LONGS_EQUAL(kCycles, servo_commands.statistics().valid);

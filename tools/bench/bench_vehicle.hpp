@@ -9,7 +9,7 @@
 //                    models the core predicts them with, and deterministic sensor noise (so the
 //                    health monitor's stuck-sensor checks stay on, as on a vehicle);
 //   InputsDriver     turns the vehicle into autopilot::Inputs the way the app's input mapping does
-//                    (pressure, attitude, servo and thruster feedback, both echo sounders with
+//                    (pressure, attitude, servo and thruster feedback, the speed log, both echo sounders with
 //                    bottom lock, mission set points at 10 Hz, 1 Hz heartbeats of every node, and
 //                    the mission computer's ARM then DEPTH requests);
 //   BusDevices       the same vehicle as CAN nodes on a hal::memory bus: answers each SYNC with
@@ -44,6 +44,7 @@
 #include "divepilot/hal/drivers/attitude_sensor.hpp"
 #include "divepilot/hal/drivers/autopilot_reports.hpp"
 #include "divepilot/hal/drivers/echo_sounder.hpp"
+#include "divepilot/hal/drivers/speed_log.hpp"
 #include "divepilot/hal/drivers/mission_link.hpp"
 #include "divepilot/hal/drivers/node_monitor.hpp"
 #include "divepilot/hal/drivers/pressure_sensor.hpp"
@@ -152,6 +153,7 @@ class InputsDriver {
     in.thruster = {v_.rpm, t};
     in.echo_forward = {v_.altitude_m(), 90.0, t};
     in.echo_aft = {v_.altitude_m() + 0.5, 85.0, t};
+    in.speed_log = {1.5, t};
     const long setpoint_k = k - k % 5;  // 10 Hz
     in.setpoint = {setpoint_depth(setpoint_k), 0.0, 1.5, static_cast<double>(setpoint_k) * kCyclePeriod};
     const autopilot::ModeRequest wanted = next_request(mode_);
@@ -211,6 +213,7 @@ struct BusDevices {
     put(port, thruster_tx, hal::ThrusterFeedback{{}, v.rpm, 7.5, 0});
     put(port, echo_forward_tx, hal::EchoSounderReading{{}, v.altitude_m(), 90.0, 0});
     put(port, echo_aft_tx, hal::EchoSounderReading{{}, v.altitude_m() + 0.5, 85.0, 0});
+    put(port, speed_log_tx, hal::SpeedLogReading{{}, 1.5, 0});
   }
 
   /// One frame from the autopilot: SYNC is answered at once, everything else decoded.
@@ -249,6 +252,7 @@ struct BusDevices {
   hal::drivers::ThrusterDevice thruster_tx;
   hal::drivers::ForwardEchoSounderDevice echo_forward_tx;
   hal::drivers::AftEchoSounderDevice echo_aft_tx;
+  hal::drivers::SpeedLogDevice speed_log_tx;
   hal::drivers::MissionSetpointSender setpoint_tx;
   hal::drivers::MissionModeSender mode_tx;
   hal::drivers::SternPlaneServoCommandReceiver servo_commands;

@@ -114,6 +114,7 @@ struct Devices {
   drivers::ThrusterDevice thruster;
   drivers::ForwardEchoSounderDevice echo_forward;
   drivers::AftEchoSounderDevice echo_aft;
+  drivers::SpeedLogDevice speed_log;
   drivers::MissionSetpointSender setpoint;
   drivers::MissionModeSender mode;
   double plane_rad{0.0};
@@ -130,6 +131,7 @@ struct Devices {
     put(port, thruster, ThrusterFeedback{{}, 500.0, 5.0, 0});
     put(port, echo_forward, EchoSounderReading{{}, 20.0, 90.0, 0});
     put(port, echo_aft, EchoSounderReading{{}, 21.0, 90.0, 0});
+    put(port, speed_log, SpeedLogReading{{}, 1.5, 0});
     if (sync_index % 5 == 0) {  // 10 Hz at 50 Hz cycles, like the mission computer
       put(port, setpoint, MissionSetpoints{{}, 15.0, 10.0, 1.5});
       put(port, mode, MissionModeRequest{{}, ModeRequestCode::kDepth, 0.0});

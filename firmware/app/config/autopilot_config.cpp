@@ -140,6 +140,11 @@ void read_envelope_and_safety(Reader& r, AutopilotConfig& c) {
   }
   h.overrun_window_cycles = static_cast<std::uint16_t>(window);
   h.overruns_in_window = static_cast<std::uint16_t>(in_window);
+  // The speed log: fitted or not, and what a plausible speed is (health_monitor.hpp).
+  r.boolean("safety.speed_log.fitted", h.speed_log_fitted);
+  r.number("safety.speed_log.min_m_s", h.speed_min_m_s, -10.0, 0.0, "-10 .. 0 m/s (astern)");
+  r.number("safety.speed_log.max_m_s", h.speed_max_m_s, 0.1, 10.0, "0.1 .. 10 m/s");
+  r.number("safety.speed_log.stuck_s", h.speed_stuck_s, 0.0, 3600.0, "0 .. 3600 s (0: not checked)");
   r.number("safety.max_depth_horizon_s", h.max_depth_horizon_s, 0.0, 600.0, "0 .. 600 s (0: the depth now only)");
   r.number("safety.depth_rate_time_constant_s", h.depth_rate_time_constant_s, 0.0, 60.0, "0 .. 60 s");
   // The default hysteresis is counted in cycles of the configured period (health_monitor.hpp).

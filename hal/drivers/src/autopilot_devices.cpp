@@ -28,6 +28,10 @@ FrameStatus AutopilotDevices::handle(const CanFrame& frame) noexcept {
     mark(Device::kEchoAft);
     return s;
   }
+  if ((s = speed_log.handle(frame)) != FrameStatus::kNotMine) {
+    mark(Device::kSpeedLog);
+    return s;
+  }
   if ((s = mission.handle(frame)) != FrameStatus::kNotMine) return s;
   if ((s = nodes.handle(frame)) != FrameStatus::kNotMine) return s;
   if (const auto closes = lockstep_marker_counter(frame)) {

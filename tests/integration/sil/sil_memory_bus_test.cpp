@@ -170,7 +170,7 @@ TEST(SimFaults, EveryCampaignScenarioPassesTheCheck) {
     CHECK(r.out.find("scenario valid") != std::string::npos);
     ++n;
   }
-  LONGS_EQUAL(20, n);
+  LONGS_EQUAL(21, n);
 }
 
 TEST(SimFaults, AFaultOnADeviceLeftToAnotherNodeIsRefused) {

@@ -105,7 +105,8 @@ TEST(CsvLog, ARowParsesBackUnderItsHeader) {
 TEST(CsvLog, SafetyColumnsAreAppendedAndWrittenAsNames) {
   const std::vector<std::string> h = split(app::csv_header());
   const std::vector<std::string> appended{"degraded", "previous_mode", "cause", "cause_fault", "rejected", "rejected_request",
-                                          "mission_leg", "max_depth_limit_m", "depth_rate_m_s"};
+                                          "mission_leg", "max_depth_limit_m", "depth_rate_m_s",
+                                          "speed_log_m_s", "speed_m_s", "speed_source"};
   CHECK(h.size() >= appended.size());
   const std::size_t first = h.size() - appended.size();
   STRCMP_EQUAL("busy_us", h[first - 1].c_str());  // the last column before the safety columns

@@ -77,7 +77,7 @@ TEST(FlightCycleAllocation, TenThousandCyclesAllocateNothing) {
   constexpr int kEvery = 500;
   constexpr int kSilent = 15;  // 0.3 s: three times the 0.1 s staleness limit
   for (int k = 0; k < kCycles; ++k) {
-    rig.devices.answering = (k % kEvery) >= 100 && (k % kEvery) < 100 + kSilent ? (0x3FU & ~0x02U) : 0x3FU;
+    rig.devices.answering = (k % kEvery) >= 100 && (k % kEvery) < 100 + kSilent ? (test::ScriptedDevices::kAllDevices & ~0x02U) : test::ScriptedDevices::kAllDevices;
     if (k % 1000 == 7) {  // an echo sounder's error reset: decoded and stamped, no fault
       rig.devices.emcy_pending = true;
       rig.devices.emcy_slot = 5;

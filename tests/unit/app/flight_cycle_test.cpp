@@ -93,12 +93,12 @@ TEST(FlightCycleMapping, NeverReceivedDevicesHaveStampMinusOne) {
   const autopilot::Inputs& in = rig->cycle->last_inputs();
   DOUBLES_EQUAL(0.0, in.pressure.stamp_s, 1e-12);
   for (double s : {in.attitude.stamp_s, in.servo.stamp_s, in.thruster.stamp_s, in.echo_forward.stamp_s,
-                   in.echo_aft.stamp_s, in.setpoint.stamp_s, in.mode_request.stamp_s}) {
+                   in.echo_aft.stamp_s, in.speed_log.stamp_s, in.setpoint.stamp_s, in.mode_request.stamp_s}) {
     DOUBLES_EQUAL(-1.0, s, 0.0);
   }
-  UNSIGNED_LONGS_EQUAL(0x3E, in.bus.missing_frames);
-  UNSIGNED_LONGS_EQUAL(0x3E, r.missing_mask);
-  UNSIGNED_LONGS_EQUAL(5, r.missed_frames);
+  UNSIGNED_LONGS_EQUAL(0x7E, in.bus.missing_frames);
+  UNSIGNED_LONGS_EQUAL(0x7E, r.missing_mask);
+  UNSIGNED_LONGS_EQUAL(6, r.missed_frames);
   // The core sees the gyro as stale: within the staleness limit (0.1 s = 5 cycles) plus its
   // latch, well inside 10 cycles.
   bool stale = false;
@@ -138,7 +138,7 @@ TEST(FlightCycleMapping, OutputsReachTheirFramesAsTheDevicesDecodeThem) {
 
 TEST(FlightCycleMapping, MissingFrameSetsItsBitAndTheLastValueHolds) {
   (void)rig->step();  // everyone answers at t = 0
-  rig->devices.answering = 0x3F & ~0x02U;  // the gyro falls silent
+  rig->devices.answering = test::ScriptedDevices::kAllDevices & ~0x02U;  // the gyro falls silent
   rig->devices.attitude.pitch_rad = 0.3;   // never seen
   const CycleRecord& r = rig->step();
   const autopilot::Inputs& in = rig->cycle->last_inputs();
@@ -152,7 +152,7 @@ TEST(FlightCycleMapping, MissingFrameSetsItsBitAndTheLastValueHolds) {
 }
 
 TEST(FlightCycleMapping, ALateAnswerIsDecodedButDoesNotAnswerTheNextSync) {
-  rig->devices.answering = 0x3F & ~0x02U;
+  rig->devices.answering = test::ScriptedDevices::kAllDevices & ~0x02U;
   (void)rig->step();
   // The gyro's answer to SYNC 0 comes after the deadline, between the cycles.
   test::ScriptedDevices::put(rig->device_port, rig->devices.attitude_tx, rig->devices.attitude);
@@ -305,7 +305,7 @@ TEST(FlightCycleOverrun, RealTimeCollectionEndsAtTheDeadlineWithTheMissingBit) {
   timing.collect_window = 5ms;
   FlightRig rig{clock, timing};
   rig.cycle->start_at(Nanoseconds{0});
-  rig.devices.answering = 0x3F & ~0x10U;  // forward echo sounder silent
+  rig.devices.answering = test::ScriptedDevices::kAllDevices & ~0x10U;  // forward echo sounder silent
   const CycleRecord& r = rig.step();
   UNSIGNED_LONGS_EQUAL(0x10, r.missing_mask);
   UNSIGNED_LONGS_EQUAL(1, r.missed_frames);

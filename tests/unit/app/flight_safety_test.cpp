@@ -56,7 +56,7 @@ TEST(FlightSafetyInputs, HeartbeatsReachEveryNodeSlotWithTheirStampAndState) {
     UNSIGNED_LONGS_EQUAL(5, in.nodes[i].nmt_state);
     DOUBLES_EQUAL(-1.0, in.nodes[i].emcy_stamp_s, 0.0);  // no EMCY yet
   }
-  rig->devices.answering = 0x3F & ~0x04U;  // the stern servo node falls silent: no PDO, no heartbeat
+  rig->devices.answering = test::ScriptedDevices::kAllDevices & ~0x04U;  // the stern servo node falls silent: no PDO, no heartbeat
   for (int k = 3; k < 52; ++k) (void)rig->step();
   const autopilot::Inputs& later = rig->cycle->last_inputs();
   DOUBLES_EQUAL(1.0, later.nodes[static_cast<std::size_t>(autopilot::NodeSlot::pressure)].heartbeat_stamp_s, 1e-12);
@@ -140,7 +140,7 @@ TEST(FlightEmergencies, OneEmcyPerRaisedFaultAndAnErrorResetWhenAllCleared) {
   for (int k = 0; k < 5; ++k) (void)rig->step();
   CHECK_EQUAL(0U, rig->cycle->last_outputs().faults);
   UNSIGNED_LONGS_EQUAL(0, rig->devices.emcy_frames);
-  rig->devices.answering = 0x3F & ~0x02U;
+  rig->devices.answering = test::ScriptedDevices::kAllDevices & ~0x02U;
   for (int k = 0; k < 20; ++k) (void)rig->step();
   CHECK(rig->devices.emcy_frames >= 1);
   const hal::AutopilotEmergency& first = rig->devices.emcy_log[0];
@@ -149,7 +149,7 @@ TEST(FlightEmergencies, OneEmcyPerRaisedFaultAndAnErrorResetWhenAllCleared) {
   UNSIGNED_LONGS_EQUAL(1, first.times_raised);
   UNSIGNED_LONGS_EQUAL(0x11, first.error_register);
   UNSIGNED_LONGS_EQUAL(1, rig->cycle->emergencies().times_raised(FaultId::attitude_stale));
-  rig->devices.answering = 0x3F;
+  rig->devices.answering = test::ScriptedDevices::kAllDevices;
   for (int k = 0; k < 60; ++k) (void)rig->step();
   CHECK_EQUAL(0U, rig->cycle->last_outputs().faults);
   UNSIGNED_LONGS_EQUAL(1, rig->devices.emcy_resets);

@@ -54,7 +54,7 @@ TEST(FaultSummary, EveryFaultFallsInItsGroup) {
       {FaultId::bus_off, StatusFaultGroup::kBus},               {FaultId::bus_error_passive, StatusFaultGroup::kBus},
       {FaultId::overruns, StatusFaultGroup::kTiming},           {FaultId::max_depth, StatusFaultGroup::kEnvelope},
       {FaultId::min_altitude, StatusFaultGroup::kEnvelope},     {FaultId::setpoint_clipped, StatusFaultGroup::kEnvelope},
-      {FaultId::command_not_finite, StatusFaultGroup::kCommand},
+      {FaultId::command_not_finite, StatusFaultGroup::kCommand}, {FaultId::speed_invalid, StatusFaultGroup::kThruster},
   };
   UNSIGNED_LONGS_EQUAL(safety::kFaultCount, sizeof cases / sizeof cases[0]);
   for (const Case& c : cases) {
@@ -67,8 +67,8 @@ TEST(FaultSummary, GroupsAreOredAndTheSummaryFitsTwelveBits) {
   // depth_stale + depth_jump -> bit 0 once; servo_jammed -> bit 2; max_depth -> bit 9.
   UNSIGNED_LONGS_EQUAL(0x205, app::fault_summary(bit(FaultId::depth_stale) | bit(FaultId::depth_jump) |
                                                  bit(FaultId::servo_jammed) | bit(FaultId::max_depth)));
-  UNSIGNED_LONGS_EQUAL(0xFFF, app::fault_summary(0x7FFF'FFFFU));  // all 31 faults: all 12 groups
-  UNSIGNED_LONGS_EQUAL(0, app::fault_summary(0x8000'0000U));      // bit 31 is no fault
+  UNSIGNED_LONGS_EQUAL(0xFFF, app::fault_summary(0xFFFF'FFFFU));  // all 32 faults: all 12 groups
+  UNSIGNED_LONGS_EQUAL(0x008, app::fault_summary(0x8000'0000U));  // bit 31, speed_invalid: thruster
 }
 
 TEST_GROUP(HealthLatch){};

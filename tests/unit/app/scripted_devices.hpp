@@ -11,11 +11,13 @@
 #include "divepilot/hal/can_port.hpp"
 #include "divepilot/hal/device_data.hpp"
 #include "divepilot/hal/drivers/attitude_sensor.hpp"
+#include "divepilot/hal/drivers/autopilot_devices.hpp"
 #include "divepilot/hal/drivers/autopilot_reports.hpp"
 #include "divepilot/hal/drivers/echo_sounder.hpp"
 #include "divepilot/hal/drivers/mission_link.hpp"
 #include "divepilot/hal/drivers/node_monitor.hpp"
 #include "divepilot/hal/drivers/pressure_sensor.hpp"
+#include "divepilot/hal/drivers/speed_log.hpp"
 #include "divepilot/hal/drivers/stern_plane_servo.hpp"
 #include "divepilot/hal/drivers/sync_producer.hpp"
 #include "divepilot/hal/drivers/thruster.hpp"
@@ -31,8 +33,10 @@ struct ScriptedDevices {
   hal::ThrusterFeedback thruster{{}, 1180.0, 7.5, 0};
   hal::EchoSounderReading echo_forward{{}, 18.5, 90.0, 0};
   hal::EchoSounderReading echo_aft{{}, 19.25, 85.0, 0};
+  hal::SpeedLogReading speed_log{{}, 1.25, 0};
   // Which of them answer (bit per AutopilotDevices::Device).
-  std::uint32_t answering{0x3F};
+  static constexpr std::uint32_t kAllDevices = hal::drivers::AutopilotDevices::kAllDevices;
+  std::uint32_t answering{kAllDevices};
   // Mission computer: sent with the sensor frames when set.
   bool send_setpoint{false};
   hal::MissionSetpoints setpoint{{}, 15.0, 10.0, 1.5};
@@ -46,7 +50,7 @@ struct ScriptedDevices {
   bool one_shot_pending{false};
   hal::MissionModeRequest one_shot{{}, hal::ModeRequestCode::kNone, 0.0};
   // Heartbeats (CiA 301, 1 Hz): with the first SYNC answer and every 50th after it (50 Hz
-  // cycle), every node whose device answers (slot i = Device i; slot 6, the mission computer,
+  // cycle), every node whose device answers (slot i = Device i; slot 7, the mission computer,
   // while mission_heartbeat) sends one in `heartbeat_state`, as the simulator's nodes do, so the
   // core's heartbeat monitors see a healthy network. A device left out of `answering` falls
   // silent on both. extra_heartbeats: one more heartbeat per set slot bit with the next answer.
@@ -67,6 +71,7 @@ struct ScriptedDevices {
   hal::drivers::ThrusterDevice thruster_tx;
   hal::drivers::ForwardEchoSounderDevice echo_forward_tx;
   hal::drivers::AftEchoSounderDevice echo_aft_tx;
+  hal::drivers::SpeedLogDevice speed_log_tx;
   hal::drivers::MissionSetpointSender setpoint_tx;
   hal::drivers::MissionModeSender mode_tx;
 
@@ -117,7 +122,7 @@ struct ScriptedDevices {
     std::uint32_t beating = extra_heartbeats;
     extra_heartbeats = 0;
     if (node_heartbeats && heartbeat_every > 0U && (syncs - 1U) % heartbeat_every == 0U) {
-      beating |= (answering & 0x3FU) | (mission_heartbeat ? 0x40U : 0U);
+      beating |= (answering & kAllDevices) | (mission_heartbeat ? 0x80U : 0U);
     }
     for (std::size_t i = 0; i < hal::drivers::NodeMonitor::kNodeCount; ++i) {
       if ((beating & (1U << i)) != 0U) {
@@ -141,6 +146,7 @@ struct ScriptedDevices {
     if ((answering & 0x08U) != 0U) put(port, thruster_tx, thruster);
     if ((answering & 0x10U) != 0U) put(port, echo_forward_tx, echo_forward);
     if ((answering & 0x20U) != 0U) put(port, echo_aft_tx, echo_aft);
+    if ((answering & 0x40U) != 0U) put(port, speed_log_tx, speed_log);
   }
 
   /// Reads everything queued on `port`; answers each SYNC at once.

@@ -1,8 +1,10 @@
 // The depth-rate limit that follows the vehicle's speed (guidance.speed_per_rpm_m_s): on REMUS 100's
 // linear model at 1500 rpm the reference of a 30 m step dives at U sin(max_pitch) =
-// 1.5463 sin(20 deg) = 0.5289 m/s, never faster; without the key at the fixed 0.3 m/s.
+// 1.5463 sin(20 deg) = 0.5289 m/s, never faster; without the key at the fixed 0.3 m/s. With a
+// speed log fitted, U is the log's while it is valid, the rpm estimate when it is not.
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 #include "autopilot/autopilot.hpp"
 #include "autopilot_bench.hpp"
@@ -14,7 +16,15 @@ using namespace divepilot;
 namespace {
 
 // The peak rate of the depth reference over a 30 m step (10 -> 40 m), flown by the plain SMC.
-double peak_reference_rate(double speed_per_rpm) {
+// log_m_s: a fitted speed log reporting this speed every cycle; nullopt with fitted_log: a
+// fitted log that never answers.
+struct Flight {
+  double peak_rate{0.0};
+  autopilot::SpeedSource last_source{autopilot::SpeedSource::none};
+  bool speed_invalid{false};
+};
+
+Flight fly_step(double speed_per_rpm, bool fitted_log, std::optional<double> log_m_s) {
   autopilot::AutopilotConfig c = test::cristi1990_config();
   c.model = model::DivePlaneModel{0.36975, 0.70353, -1.75094, 1.5463};  // REMUS 100 at 1500 rpm, metres
   c.params<control::SmcLaw>().poles = {0.0, -0.2, -0.22};
@@ -26,20 +36,30 @@ double peak_reference_rate(double speed_per_rpm) {
   c.guidance.lambda_rad_s = 1.0;
   c.guidance.max_depth_rate_m_s = 0.3;
   c.guidance.speed_per_rpm_m_s = speed_per_rpm;
+  c.health.speed_log_fitted = fitted_log;
   autopilot::Autopilot ap;
   CHECK(ap.init(c).ok());
   test::LinearPlant p{c.model};
   p.x(2) = 10.0;
   autopilot::Outputs out{};
   double peak = 0.0, previous = 10.0;
+  Flight f;
   for (int k = 0; k < 6000; ++k) {  // 120 s
-    out = ap.step(test::sense(p, c, k * test::kPeriod, static_cast<std::uint32_t>(k), true, k > 0 ? &out : nullptr));
+    autopilot::Inputs in = test::sense(p, c, k * test::kPeriod, static_cast<std::uint32_t>(k), true, k > 0 ? &out : nullptr);
+    // 1 mm/s of dither: a log that repeats itself exactly for 10 s is stuck.
+    if (log_m_s) in.speed_log = {*log_m_s + ((k & 1) != 0 ? 0.001 : 0.0), in.time_s};
+    out = ap.step(in);
+    f.speed_invalid = f.speed_invalid || safety::has(out.faults, safety::FaultId::speed_invalid);
     p.step(out.plane_cmd_rad, test::kPeriod);
     if (k > 0) peak = std::fmax(peak, (out.depth_reference_m - previous) / test::kPeriod);
     previous = out.depth_reference_m;
   }
-  return peak;
+  f.peak_rate = peak;
+  f.last_source = out.speed_source;
+  return f;
 }
+
+double peak_reference_rate(double speed_per_rpm) { return fly_step(speed_per_rpm, false, std::nullopt).peak_rate; }
 
 }  // namespace
 
@@ -59,4 +79,32 @@ TEST(SpeedGuidance, WithoutASpeedTheFixedLimitHolds) {
 TEST(SpeedGuidance, TheFixedLimitIsTheFloorOfASlowVehicle) {
   // 1500 rpm x 1e-4 m/s per rpm = 0.15 m/s: U sin(20 deg) = 0.05 m/s is below the 0.3 m/s floor.
   DOUBLES_EQUAL(0.3, peak_reference_rate(1e-4), 1e-3);
+}
+
+TEST(SpeedGuidance, AFittedSpeedLogSetsTheRateByTheMeasuredSpeed) {
+  // The log says 2.0 m/s (a vehicle faster than its rpm suggests): 2.0 sin(20 deg) = 0.6840 m/s.
+  const Flight f = fly_step(1.5463 / 1500.0, true, 2.0);
+  DOUBLES_EQUAL(2.0 * std::sin(20.0 * M_PI / 180.0), f.peak_rate, 2e-3);  // not the rpm 0.5289
+  CHECK(f.last_source == autopilot::SpeedSource::log);
+  CHECK_FALSE(f.speed_invalid);
+}
+
+TEST(SpeedGuidance, ALostSpeedLogFallsBackToTheRpmEstimate) {
+  // Fitted but silent: speed_invalid, and the rate is the rpm estimate's 0.5289 m/s.
+  const Flight f = fly_step(1.5463 / 1500.0, true, std::nullopt);
+  CHECK(f.speed_invalid);
+  CHECK(f.last_source == autopilot::SpeedSource::rpm);
+  DOUBLES_EQUAL(1.5463 * std::sin(20.0 * M_PI / 180.0), f.peak_rate, 1e-3);
+}
+
+TEST(SpeedGuidance, ALogThatIsNotFittedIsIgnored) {
+  const Flight f = fly_step(1.5463 / 1500.0, false, 2.0);
+  CHECK(f.last_source == autopilot::SpeedSource::rpm);
+  DOUBLES_EQUAL(1.5463 * std::sin(20.0 * M_PI / 180.0), f.peak_rate, 1e-3);
+}
+
+TEST(SpeedGuidance, NeitherLogNorRpmEstimateIsNoSpeed) {
+  const Flight f = fly_step(0.0, true, std::nullopt);
+  CHECK(f.last_source == autopilot::SpeedSource::none);
+  DOUBLES_EQUAL(0.3, f.peak_rate, 1e-3);
 }

@@ -474,6 +474,42 @@ TEST(AutopilotConfig, SpeedPerRpmDrivesTheDepthRateLimitAndIsRangeChecked) {
   }
 }
 
+// [safety.speed_log]: fitted (boolean, off by default) and the plausible range and stuck time;
+// each bad value is the one-line message with the key and what is accepted.
+TEST(AutopilotConfig, SpeedLogKeysAreReadAndRangeChecked) {
+  AutopilotConfig c;
+  CHECK_FALSE(c.health.speed_log_fitted);
+  auto r = parse_autopilot_config("[safety.speed_log]\nfitted = true\nmin_m_s = -0.5\nmax_m_s = 3.0\nstuck_s = 0\n",
+                                  "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  CHECK(c.health.speed_log_fitted);
+  DOUBLES_EQUAL(-0.5, c.health.speed_min_m_s, 0.0);
+  DOUBLES_EQUAL(3.0, c.health.speed_max_m_s, 0.0);
+  DOUBLES_EQUAL(0.0, c.health.speed_stuck_s, 0.0);
+  struct Bad {
+    const char* line;
+    const char* message;
+  };
+  const Bad bad[] = {
+      {"fitted = 1", "inline:2: key 'safety.speed_log.fitted' = 1: not a boolean; accepted true, false"},
+      {"fitted = \"yes\"", "key 'safety.speed_log.fitted'"},
+      {"min_m_s = 0.5", "key 'safety.speed_log.min_m_s' = 0.5: "},
+      {"min_m_s = nan", "accepted -10 .. 0 m/s (astern)"},
+      {"max_m_s = 0", "accepted 0.1 .. 10 m/s"},
+      {"max_m_s = inf", "key 'safety.speed_log.max_m_s'"},
+      {"max_m_s = \"fast\"", "key 'safety.speed_log.max_m_s'"},
+      {"stuck_s = -1", "accepted 0 .. 3600 s (0: not checked)"},
+      {"log = true", "key 'safety.speed_log.log'"},
+  };
+  for (const Bad& b : bad) {
+    AutopilotConfig d;
+    r = parse_autopilot_config(std::string("[safety.speed_log]\n") + b.line + "\n", "inline", d);
+    CHECK_FALSE_TEXT(r.ok, b.line);
+    STRCMP_CONTAINS(b.message, r.message.c_str());
+    CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());  // one line
+  }
+}
+
 // Every law of the registry reads its own table through the loader (its descriptor's read()):
 // a key it does not know there is an error naming that table, and the example configuration
 // documents every law's table.

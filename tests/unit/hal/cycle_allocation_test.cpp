@@ -30,6 +30,7 @@ struct SimulatedDevices {
   ThrusterDevice thruster;
   ForwardEchoSounderDevice echo_fwd;
   AftEchoSounderDevice echo_aft;
+  SpeedLogDevice speed_log;
   SternPlaneServoCommandReceiver servo_commands;
   ThrusterCommandReceiver thruster_commands;
   AutopilotStatusReceiver status;
@@ -48,6 +49,7 @@ struct SimulatedDevices {
         (void)thruster.encode({{}, 1200.0, 8.0, 0}, f), (void)port.send(f);
         (void)echo_fwd.encode({{}, 20.0 - t_s, 90.0, 0}, f), (void)port.send(f);
         (void)echo_aft.encode({{}, 21.0 - t_s, 85.0, 0}, f), (void)port.send(f);
+        (void)speed_log.encode({{}, 1.5, 0}, f), (void)port.send(f);
       } else {
         (void)servo_commands.handle(in);
         (void)thruster_commands.handle(in);

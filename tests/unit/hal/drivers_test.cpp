@@ -255,6 +255,7 @@ TEST(AutopilotDevices, CycleCompletesWhenEverySensorAndActuatorAnswered) {
   ThrusterDevice t;
   ForwardEchoSounderDevice e1;
   AftEchoSounderDevice e2;
+  SpeedLogDevice u;
   CHECK(p.encode({{}, 101'325.0, 10, 0}, f).ok());
   ENUMS_EQUAL_INT(FrameStatus::kValid, devices.handle(f));
   CHECK(a.encode({{}, 0, 0, 0, 0}, f).ok());
@@ -265,6 +266,8 @@ TEST(AutopilotDevices, CycleCompletesWhenEverySensorAndActuatorAnswered) {
   (void)devices.handle(f);
   CHECK(e1.encode({{}, 10, 90, 0}, f).ok());
   (void)devices.handle(f);
+  CHECK(u.encode({{}, 1.5, 0}, f).ok());
+  ENUMS_EQUAL_INT(FrameStatus::kValid, devices.handle(f));
   CHECK_FALSE(devices.cycle_complete());
   UNSIGNED_LONGS_EQUAL(1U << static_cast<unsigned>(AutopilotDevices::Device::kEchoAft), devices.missing_this_cycle());
   CHECK(e2.encode({{}, 10, 90, 1}, f).ok());  // invalid, but it answered
@@ -279,13 +282,13 @@ TEST(AutopilotDevices, CycleCompletesWhenEverySensorAndActuatorAnswered) {
 
 TEST(AutopilotDevices, FiltersAreExactlyTheConsumedIds) {
   const auto filters = AutopilotDevices::filters();
-  // Six device frames, two mission frames, then the heartbeats (0x700 + id) and EMCYs (0x080 + id)
-  // of the seven watched nodes (0x10, 0x11, 0x20, 0x21, 0x30, 0x31, 0x40), and the SIL harness's
-  // lockstep marker 0x7F0.
-  const std::uint32_t expected[] = {0x190, 0x191, 0x1A0, 0x1A1, 0x1B0, 0x1B1, 0x201, 0x301,
-                                    0x710, 0x711, 0x720, 0x721, 0x730, 0x731, 0x740,
-                                    0x090, 0x091, 0x0A0, 0x0A1, 0x0B0, 0x0B1, 0x0C0, 0x7F0};
-  UNSIGNED_LONGS_EQUAL(23, filters.size());
+  // Seven device frames, two mission frames, then the heartbeats (0x700 + id) and EMCYs
+  // (0x080 + id) of the eight watched nodes (0x10, 0x11, 0x20, 0x21, 0x30, 0x31, 0x12, 0x40), and
+  // the SIL harness's lockstep marker 0x7F0.
+  const std::uint32_t expected[] = {0x190, 0x191, 0x1A0, 0x1A1, 0x1B0, 0x1B1, 0x192, 0x201, 0x301,
+                                    0x710, 0x711, 0x720, 0x721, 0x730, 0x731, 0x712, 0x740,
+                                    0x090, 0x091, 0x0A0, 0x0A1, 0x0B0, 0x0B1, 0x092, 0x0C0, 0x7F0};
+  UNSIGNED_LONGS_EQUAL(26, filters.size());
   UNSIGNED_LONGS_EQUAL(sizeof expected / sizeof expected[0], filters.size());
   for (std::size_t i = 0; i < filters.size(); ++i) {
     UNSIGNED_LONGS_EQUAL(expected[i], filters[i].id);

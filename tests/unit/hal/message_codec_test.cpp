@@ -178,12 +178,14 @@ TEST(MessageCodec, TableIdsFollowTheCanopenPredefinedConnectionSet) {
   UNSIGNED_LONGS_EQUAL(0x1A1, kThrusterStatus.cob_id());
   UNSIGNED_LONGS_EQUAL(0x1B0, kEchoSounderForward.cob_id());
   UNSIGNED_LONGS_EQUAL(0x1B1, kEchoSounderAft.cob_id());
+  UNSIGNED_LONGS_EQUAL(0x192, kSpeedLog.cob_id());
   UNSIGNED_LONGS_EQUAL(0x201, kMissionSetpoint.cob_id());
   UNSIGNED_LONGS_EQUAL(0x220, kSternServoCommand.cob_id());
   UNSIGNED_LONGS_EQUAL(0x221, kThrusterCommand.cob_id());
   UNSIGNED_LONGS_EQUAL(0x301, kMissionMode.cob_id());
   UNSIGNED_LONGS_EQUAL(0x701, kHeartbeats[0].cob_id());
-  UNSIGNED_LONGS_EQUAL(0x740, kHeartbeats[7].cob_id());
+  UNSIGNED_LONGS_EQUAL(0x712, kHeartbeats[7].cob_id());
+  UNSIGNED_LONGS_EQUAL(0x740, kHeartbeats[8].cob_id());
   UNSIGNED_LONGS_EQUAL(0x081, kEmergencies[0].cob_id());
   CHECK(find_message(0x220) == &kSternServoCommand);
   CHECK(find_message(0x7FF) == nullptr);

@@ -36,9 +36,9 @@ CanFrame stamped(CanFrame f, Nanoseconds t) {
 
 TEST_GROUP(NodeMonitor){};
 
-TEST(NodeMonitor, WatchesTheSevenDeviceNodesInNodeSlotOrder) {
-  UNSIGNED_LONGS_EQUAL(7, NodeMonitor::kNodeCount);
-  const std::uint32_t heartbeat_ids[] = {0x710, 0x711, 0x720, 0x721, 0x730, 0x731, 0x740};
+TEST(NodeMonitor, WatchesTheEightDeviceNodesInNodeSlotOrder) {
+  UNSIGNED_LONGS_EQUAL(8, NodeMonitor::kNodeCount);
+  const std::uint32_t heartbeat_ids[] = {0x710, 0x711, 0x720, 0x721, 0x730, 0x731, 0x712, 0x740};
   for (std::size_t i = 0; i < NodeMonitor::kNodeCount; ++i) {
     UNSIGNED_LONGS_EQUAL(heartbeat_ids[i], NodeMonitor::heartbeat_message(i).cob_id());
     UNSIGNED_LONGS_EQUAL(heartbeat_ids[i] - 0x700 + 0x080, NodeMonitor::emcy_message(i).cob_id());
@@ -138,6 +138,6 @@ TEST(AutopilotDevicesNodes, EveryWatchedIdPassesTheFiltersAndJunkDoesNot) {
   }
   CHECK_FALSE(accepted(0x701));  // the autopilot's own heartbeat
   CHECK_FALSE(accepted(0x081));  // and its own EMCY
-  CHECK_FALSE(accepted(0x712));  // a node nobody configured
+  CHECK_FALSE(accepted(0x713));  // a node nobody configured
   CHECK_FALSE(accepted(0x7FF));
 }

@@ -5,6 +5,7 @@ divepilot_add_cpputest(test_safety
     jump_gate_test.cpp
     health_monitor_test.cpp
     health_monitor_links_test.cpp
+    health_monitor_speed_test.cpp
     health_monitor_nominal_test.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)

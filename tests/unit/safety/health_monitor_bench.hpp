@@ -18,6 +18,10 @@ inline constexpr double kRho = 1025.0;
 inline constexpr double kGravity = 9.80665;
 inline constexpr double kSurfacePa = 101325.0;
 
+// Bench::until's `raised` argument.
+inline constexpr bool kRaised = true;
+inline constexpr bool kCleared = false;
+
 inline double t_of(int cycle) { return cycle * kPeriod; }
 inline double pressure_at(double depth_m) { return kSurfacePa + kRho * kGravity * depth_m; }
 
@@ -39,15 +43,18 @@ struct Bench {
   double range_aft_m{21.0};
   double quality_forward{100.0};
   double quality_aft{100.0};
+  double speed_m_s{1.5};      // the speed log's (dithered by 1 mm/s like the others)
   bool dither{true};
   bool pressure_on{true};
   bool attitude_on{true};
   bool servo_on{true};
   bool thruster_on{true};
   bool echo_on{true};
+  bool speed_log_on{true};
+  bool speed_dither{true};    // off: the log repeats its value exactly (stuck)
   bool mission_on{true};
-  std::array<bool, autopilot::kNodeSlots> heartbeat_on{true, true, true, true, true, true, true};
-  std::array<std::uint8_t, autopilot::kNodeSlots> nmt{5, 5, 5, 5, 5, 5, 5};
+  std::array<bool, autopilot::kNodeSlots> heartbeat_on{true, true, true, true, true, true, true, true};
+  std::array<std::uint8_t, autopilot::kNodeSlots> nmt{5, 5, 5, 5, 5, 5, 5, 5};
 
   Bench() {
     obs.plane_expected_rad = 0.0;
@@ -81,6 +88,7 @@ struct Bench {
       in.echo_forward = {range_forward_m, quality_forward, t};
       in.echo_aft = {range_aft_m, quality_aft, t};
     }
+    if (speed_log_on) in.speed_log = {speed_m_s + (speed_dither ? 0.001 * d : 0.0), t};
     if (mission_on && k % 5 == 0) in.setpoint.stamp_s = t;
     for (std::size_t i = 0; i < autopilot::kNodeSlots; ++i) {
       if (heartbeat_on[i] && k % 50 == 0) {

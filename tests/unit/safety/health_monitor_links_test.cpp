@@ -15,8 +15,6 @@ using namespace divepilot::safety::test;
 using divepilot::autopilot::NodeSlot;
 
 namespace {
-constexpr bool kRaised = true;
-constexpr bool kCleared = false;
 constexpr std::size_t slot(NodeSlot s) { return static_cast<std::size_t>(s); }
 }  // namespace
 
@@ -256,13 +254,16 @@ TEST(HealthMonitorMission, ModeRequestsAloneKeepItHeard) {
 TEST_GROUP(HealthMonitorNodes){};
 
 // Heartbeats once a second; the last on cycle 100. Timeout 3 s: silent from 151 cycles later
-// (3.02 s), raised at once; back with the heartbeat of cycle 300, cleared 50 cycles later.
+// (3.02 s), raised at once; back with the heartbeat of cycle 300, cleared 50 cycles later. The
+// speed log's silence is part of speed_invalid (health_monitor_speed_test.cpp).
 TEST(HealthMonitorNodes, EachNodeSilentThreeSecondsAfterItsLastHeartbeat) {
   const FaultId expected[] = {FaultId::pressure_node_silent, FaultId::attitude_node_silent,
                               FaultId::servo_node_silent,    FaultId::thruster_node_silent,
                               FaultId::echo_node_silent,     FaultId::echo_node_silent,
-                              FaultId::mission_node_silent};
+                              FaultId::count,                FaultId::mission_node_silent};
+  static_assert(sizeof expected / sizeof expected[0] == divepilot::autopilot::kNodeSlots);
   for (std::size_t i = 0; i < divepilot::autopilot::kNodeSlots; ++i) {
+    if (expected[i] == FaultId::count) continue;
     Bench b;
     b.start();
     b.run_to(101);

@@ -18,8 +18,6 @@ using namespace divepilot::safety::test;
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr bool kRaised = true;
-constexpr bool kCleared = false;
 }  // namespace
 
 // The table is a constant expression: HealthConfig's default member initialiser computes it.

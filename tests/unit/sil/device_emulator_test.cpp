@@ -50,7 +50,9 @@ TEST(DeviceEmulator, EverySyncIsAnsweredWithEverySensorFrame) {
   LONGS_EQUAL(0, b.ap.attitude.statistics().rejected());
   LONGS_EQUAL(0, b.ap.stern_servo.statistics().rejected());
   LONGS_EQUAL(0, b.ap.thruster.statistics().rejected());
+  LONGS_EQUAL(0, b.ap.speed_log.statistics().rejected());
   LONGS_EQUAL(20, b.ap.pressure.statistics().valid);
+  LONGS_EQUAL(20, b.ap.speed_log.statistics().valid);
 }
 
 TEST(DeviceEmulator, FramesDecodeBackToTheSensorOutputsOfTheSimulation) {
@@ -72,6 +74,9 @@ TEST(DeviceEmulator, FramesDecodeBackToTheSensorOutputsOfTheSimulation) {
   DOUBLES_EQUAL(s.echo(0).reading().value, b.ap.echo_forward.latest().range_m, 0.5e-2);
   DOUBLES_EQUAL(s.echo(1).reading().value, b.ap.echo_aft.latest().range_m, 0.5e-2);
   CHECK(b.ap.echo_forward.latest().quality_percent > 0.0);
+  // Speed log: the speed through the water, in 1 mm/s steps, near the 1.55 m/s of 1500 rpm.
+  DOUBLES_EQUAL(s.speed().value, b.ap.speed_log.latest().speed_m_s, 0.5e-3);
+  CHECK(b.ap.speed_log.latest().speed_m_s > 1.0);
   // Stamped with the autopilot's clock at delivery: the lockstep time of this cycle.
   CHECK(b.ap.pressure.latest().stamp == b.ap_clock.now());
 }
@@ -193,6 +198,6 @@ TEST(MissionComputerEmulator, EveryEmulatedNodeSendsAHeartbeatEverySecond) {
     ++count[f.id];
     LONGS_EQUAL(5, f.data[0]);  // operational
   }
-  LONGS_EQUAL(7, static_cast<long>(count.size()));
-  for (std::uint32_t id : {0x710U, 0x711U, 0x720U, 0x721U, 0x730U, 0x731U, 0x740U}) LONGS_EQUAL(3, count[id]);
+  LONGS_EQUAL(8, static_cast<long>(count.size()));
+  for (std::uint32_t id : {0x710U, 0x711U, 0x712U, 0x720U, 0x721U, 0x730U, 0x731U, 0x740U}) LONGS_EQUAL(3, count[id]);
 }

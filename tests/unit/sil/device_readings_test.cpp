@@ -51,6 +51,22 @@ TEST(DeviceReadings, NoBottomWithinRangeIsAValidFrameWithoutLock) {
   CHECK(r.echo(1).quality_percent > 0.0);  // the other one (60 m) has the bottom
 }
 
+TEST(DeviceReadings, TheSpeedLogSendsTheSpeedSensorAndFlagsItsDropouts) {
+  Scenario s = load_scenario(sil_path("scenarios/remus100-5-to-15m.toml"));
+  s.sensors.speed.noise_sd = 0.0;
+  s.sensors.speed.dropouts.push_back({1.0, 2.0});
+  Simulation sim(s);
+  DeviceReadings r(s);
+  r.sample(sim);
+  // Still water: the speed through the water is the surge the scenario starts with.
+  DOUBLES_EQUAL(s.initial_state[state_index::u], r.speed_log().speed_m_s, 1e-12);
+  CHECK(r.speed_log().speed_m_s > 1.0);  // it starts at cruise speed
+  LONGS_EQUAL(0, r.speed_log().device_status);
+  for (int k = 0; k < 60; ++k) sim.step(Commands{0.0, 1500.0});  // t = 1.2 s: inside the dropout
+  r.sample(sim);
+  LONGS_EQUAL(hal::can::kStatusInvalid, r.speed_log().device_status);
+}
+
 TEST(DeviceReadings, MotorCurrents) {
   DOUBLES_EQUAL(0.3, DeviceReadings::servo_current_a(0.0, 1.0), 1e-12);
   DOUBLES_EQUAL(2.3, DeviceReadings::servo_current_a(-2.0, 1.0), 1e-12);  // beyond the rate: capped

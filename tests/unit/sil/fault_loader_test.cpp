@@ -151,6 +151,23 @@ TEST(FaultLoader, AKeyOfAnotherKindOrAWrongUnitIsNamedWithTheKindsKeys) {
   CHECK_TEXT(contains(e, "'fault[0].angle_rad' = 0.1: not a key of a \"servo_jam\" fault"), e.c_str());
 }
 
+// The speed log's channel is "speed" in m/s (bias_m_s, noise_sd_m_s), the thruster's "speed" in
+// rpm: the device tells them apart.
+TEST(FaultLoader, TheSpeedLogsSpeedIsInMetresPerSecond) {
+  const Scenario s = load("[[fault]]\nkind = \"bias_step\"\ndevice = \"speed-log\"\nbias_m_s = 0.3\nstart_s = 1.0\n"
+                          "[[fault]]\nkind = \"node_silence\"\nnode = \"speed-log\"\nstart_s = 2.0\n");
+  CHECK(s.faults[0].node == FaultNode::speed_log);
+  CHECK(s.faults[0].channel == FaultChannel::water_speed);
+  DOUBLES_EQUAL(0.3, s.faults[0].bias, 0.0);
+  CHECK(s.faults[1].node == FaultNode::speed_log);
+  std::string e = error_of("[[fault]]\nkind = \"bias_step\"\ndevice = \"speed-log\"\nbias_rpm = 100\nstart_s = 1.0\n");
+  CHECK_TEXT(contains(e, "not a key of a \"bias_step\" fault; accepted its keys: kind, start_s, duration_s, device, channel, "
+                         "bias_m_s"),
+             e.c_str());
+  e = error_of("[[fault]]\nkind = \"bias_step\"\ndevice = \"speed-log\"\nbias_m_s = 11\nstart_s = 1.0\n");
+  CHECK_TEXT(contains(e, "'fault[0].bias_m_s' = 11"), e.c_str());
+}
+
 TEST(FaultLoader, MissionSetpointsTakeAnExplicitMode) {
   const Scenario s = load("[[mission.setpoint]]\nt_s = 0.0\ndepth_m = 5.0\n[[mission.setpoint]]\nt_s = 10.0\nmode = \"surface\"\n");
   CHECK(s.mission[1].mode == MissionMode::surface);
@@ -183,5 +200,5 @@ TEST(FaultLoader, EveryFaultCampaignFileLoads) {
     CHECK_TEXT(s.duration_s >= 90.0 && s.duration_s <= (linear ? 260.0 : 180.0), path.c_str());
     for (const FaultSpec& f : s.faults) CHECK_TEXT(f.start_s >= 60.0, path.c_str());  // after the first leg settled
   }
-  LONGS_EQUAL(20, files);
+  LONGS_EQUAL(21, files);
 }

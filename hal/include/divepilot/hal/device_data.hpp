@@ -50,6 +50,12 @@ struct EchoSounderReading {
   std::uint8_t device_status{0};
 };
 
+struct SpeedLogReading {
+  Nanoseconds stamp{0};
+  double speed_m_s{0};  // forward speed through the water
+  std::uint8_t device_status{0};
+};
+
 // ---- requests from the mission computer --------------------------------------------------------
 struct MissionSetpoints {
   Nanoseconds stamp{0};

@@ -17,7 +17,7 @@ namespace detail {
 inline constexpr std::uint32_t kAllDevices =
     node_bit(Node::kPressureSensor) | node_bit(Node::kAttitudeSensor) | node_bit(Node::kSternServo) |
     node_bit(Node::kThruster) | node_bit(Node::kEchoSounderForward) | node_bit(Node::kEchoSounderAft) |
-    node_bit(Node::kMissionComputer);
+    node_bit(Node::kSpeedLog) | node_bit(Node::kMissionComputer);
 inline constexpr std::uint32_t kSyncConsumers = kAllDevices & ~node_bit(Node::kMissionComputer);
 // Bit 0 of every device status byte: the device itself says this measurement is not valid.
 }  // namespace detail
@@ -51,14 +51,14 @@ inline constexpr MessageDefinition kSync{
     kSyncSignals, "Cycle start, produced by the autopilot"};
 
 // ---- autopilot -------------------------------------------------------------------------------
-// AUTOPILOT_STATUS.faults is a SUMMARY: one bit per group of the 31 faults of
+// AUTOPILOT_STATUS.faults is a SUMMARY: one bit per group of the 32 faults of
 // firmware/cycle/fault_id.hpp (a bit is set while any fault of its group is active), so a
 // listener that reads only the status frame still knows which part of the vehicle is in trouble;
 // AUTOPILOT_HEALTH carries every fault. The app maps fault -> group (firmware/app/fault_summary.hpp).
 //   bit 0 depth       depth_stale, depth_frame_errors, depth_out_of_range, depth_jump, depth_stuck
 //   bit 1 attitude    attitude_stale, attitude_frame_errors, attitude_jump, attitude_stuck
 //   bit 2 servo       servo_stale, servo_jammed, servo_slow
-//   bit 3 thruster    thruster_stale, thruster_lost
+//   bit 3 thruster    thruster_stale, thruster_lost, speed_invalid (the speed it gives)
 //   bit 4 altitude    altitude_invalid
 //   bit 5 mission     mission_silent (the mission computer's set points / requests)
 //   bit 6 network     *_node_silent (heartbeat timeouts), node_not_operational
@@ -75,7 +75,7 @@ static_assert(static_cast<unsigned>(StatusFaultGroup::kCount) == 12, "AUTOPILOT_
 inline constexpr std::array<SignalDefinition, 6> kAutopilotStatusSignals{{
     {"mode", 0, 4, false, 1, 0, 0, 7, "", SignalRole::kData, "Active mode"},
     {"faults", 4, 12, false, 1, 0, 0, 4095, "", SignalRole::kData,
-     "Fault groups: bit0 depth, 1 attitude, 2 servo, 3 thruster, 4 altitude, 5 mission link, 6 network (heartbeats/NMT), 7 bus, "
+     "Fault groups: bit0 depth, 1 attitude, 2 servo, 3 thruster/speed, 4 altitude, 5 mission link, 6 network (heartbeats/NMT), 7 bus, "
      "8 timing, 9 envelope, 10 command, 11 device emergency"},
     {"cycle_counter", 16, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "Low byte of the cycle counter"},
     {"depth", 24, 16, false, 0.01, 0, 0, 655.35, "m", SignalRole::kData, "Estimated depth, positive down"},
@@ -165,6 +165,17 @@ inline constexpr MessageDefinition kEchoSounderAft{
     "ECHO_SOUNDER_AFT", FunctionCode::kTpdo1, node_id(Node::kEchoSounderAft),
     node_index(Node::kEchoSounderAft), node_bit(Node::kAutopilot), 4, kEveryCycle, kEchoSounderSignals,
     "Downward echo sounder (seabed below)"};
+
+// A speed log (DVL water track, electromagnetic or paddle-wheel log): the vehicle's forward
+// speed through the water, which guidance and the speed-dependent terms need and the shaft rpm
+// only estimates (it does not see a fouled hull, a changed trim or a current-induced drag change).
+inline constexpr std::array<SignalDefinition, 2> kSpeedLogSignals{{
+    {"speed", 0, 16, true, 0.001, 0, -10, 10, "m/s", SignalRole::kData, "Forward speed through the water (surge relative to the water)"},
+    {"status", 16, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "bit0 invalid, bit1 degraded"},
+}};
+inline constexpr MessageDefinition kSpeedLog{
+    "SPEED_LOG", FunctionCode::kTpdo1, node_id(Node::kSpeedLog), node_index(Node::kSpeedLog),
+    node_bit(Node::kAutopilot), 3, kEveryCycle, kSpeedLogSignals, "Speed log (speed through the water)"};
 
 // ---- actuators: feedback (TPDO1 of the device) and commands (RPDO1 of the device) -------------
 inline constexpr std::array<SignalDefinition, 3> kSternServoStatusSignals{{
@@ -284,6 +295,7 @@ inline constexpr std::array<MessageDefinition, kNodes.size()> kHeartbeats{{
     detail::heartbeat("HEARTBEAT_THRUSTER", Node::kThruster),
     detail::heartbeat("HEARTBEAT_ECHO_SOUNDER_FWD", Node::kEchoSounderForward),
     detail::heartbeat("HEARTBEAT_ECHO_SOUNDER_AFT", Node::kEchoSounderAft),
+    detail::heartbeat("HEARTBEAT_SPEED_LOG", Node::kSpeedLog),
     detail::heartbeat("HEARTBEAT_MISSION_COMPUTER", Node::kMissionComputer),
 }};
 inline constexpr std::array<MessageDefinition, kNodes.size()> kEmergencies{{
@@ -294,19 +306,20 @@ inline constexpr std::array<MessageDefinition, kNodes.size()> kEmergencies{{
     detail::emcy("EMCY_THRUSTER", Node::kThruster),
     detail::emcy("EMCY_ECHO_SOUNDER_FWD", Node::kEchoSounderForward),
     detail::emcy("EMCY_ECHO_SOUNDER_AFT", Node::kEchoSounderAft),
+    detail::emcy("EMCY_SPEED_LOG", Node::kSpeedLog),
     detail::emcy("EMCY_MISSION_COMPUTER", Node::kMissionComputer),
 }};
 
 // Every frame on the bus, grouped (management, autopilot out, sensors, commands, mission, heartbeats,
 // emergencies); the DBC and the bus load iterate this.
-inline constexpr std::array<const MessageDefinition*, 14 + 2 * kNodes.size()> kMessageSet{{
+inline constexpr std::array<const MessageDefinition*, 15 + 2 * kNodes.size()> kMessageSet{{
     &kNmt, &kSync, &kAutopilotStatus, &kAutopilotHealth, &kPressure, &kAttitude, &kSternServoStatus, &kThrusterStatus,
-    &kEchoSounderForward, &kEchoSounderAft, &kMissionSetpoint, &kSternServoCommand, &kThrusterCommand,
+    &kEchoSounderForward, &kEchoSounderAft, &kSpeedLog, &kMissionSetpoint, &kSternServoCommand, &kThrusterCommand,
     &kMissionMode,
     &kHeartbeats[0], &kHeartbeats[1], &kHeartbeats[2], &kHeartbeats[3],
-    &kHeartbeats[4], &kHeartbeats[5], &kHeartbeats[6], &kHeartbeats[7],
+    &kHeartbeats[4], &kHeartbeats[5], &kHeartbeats[6], &kHeartbeats[7], &kHeartbeats[8],
     &kEmergencies[0], &kEmergencies[1], &kEmergencies[2], &kEmergencies[3],
-    &kEmergencies[4], &kEmergencies[5], &kEmergencies[6], &kEmergencies[7],
+    &kEmergencies[4], &kEmergencies[5], &kEmergencies[6], &kEmergencies[7], &kEmergencies[8],
 }};
 
 [[nodiscard]] constexpr const MessageDefinition* find_message(std::uint32_t cob_id) noexcept {

@@ -20,12 +20,13 @@ enum class Node : std::uint8_t {
   kThruster,
   kEchoSounderForward,
   kEchoSounderAft,
+  kSpeedLog,
   kMissionComputer,
 };
 
 // Node ids are grouped by kind (0x1x sensors, 0x2x actuators, 0x3x sounders, 0x40 mission) so a
 // candump line tells what sent it; all fit CANopen's 1..127.
-inline constexpr std::array<NodeDefinition, 8> kNodes{{
+inline constexpr std::array<NodeDefinition, 9> kNodes{{
     {"AUTOPILOT", 0x01},
     {"PRESSURE_SENSOR", 0x10},
     {"ATTITUDE_SENSOR", 0x11},
@@ -33,6 +34,7 @@ inline constexpr std::array<NodeDefinition, 8> kNodes{{
     {"THRUSTER", 0x21},
     {"ECHO_SOUNDER_FWD", 0x30},
     {"ECHO_SOUNDER_AFT", 0x31},
+    {"SPEED_LOG", 0x12},
     {"MISSION_COMPUTER", 0x40},
 }};
 

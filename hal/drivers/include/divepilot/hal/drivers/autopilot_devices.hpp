@@ -12,6 +12,7 @@
 #include "divepilot/hal/drivers/mission_link.hpp"
 #include "divepilot/hal/drivers/node_monitor.hpp"
 #include "divepilot/hal/drivers/pressure_sensor.hpp"
+#include "divepilot/hal/drivers/speed_log.hpp"
 #include "divepilot/hal/drivers/stern_plane_servo.hpp"
 #include "divepilot/hal/drivers/sync_producer.hpp"
 #include "divepilot/hal/drivers/thruster.hpp"
@@ -19,7 +20,7 @@
 namespace divepilot::hal::drivers {
 
 // Every driver the autopilot node owns, with what the cycle needs around them:
-//   filters()            the ids to open the CAN port with (kernel filters on SocketCAN): the six
+//   filters()            the ids to open the CAN port with (kernel filters on SocketCAN): the seven
 //                        sensor/feedback frames, the two mission frames, and the heartbeat and
 //                        EMCY of each watched node;
 //   begin_cycle()        after sending SYNC;
@@ -28,11 +29,13 @@ namespace divepilot::hal::drivers {
 // The autopilot's own outgoing reports (health, EMCY) are encoded by `health` and `emergency`.
 class AutopilotDevices {
  public:
-  enum class Device : std::uint8_t { kPressure, kAttitude, kSternServo, kThruster, kEchoForward, kEchoAft, kCount };
+  enum class Device : std::uint8_t {
+    kPressure, kAttitude, kSternServo, kThruster, kEchoForward, kEchoAft, kSpeedLog, kCount
+  };
   static constexpr std::uint32_t kAllDevices = (1U << static_cast<unsigned>(Device::kCount)) - 1U;
-  static constexpr std::size_t kDeviceFilterCount = 8;
+  static constexpr std::size_t kDeviceFilterCount = 9;
   // + the SIL harness's lockstep marker (lockstep_marker.hpp)
-  static constexpr std::size_t kFilterCount = kDeviceFilterCount + NodeMonitor::kFilterCount + 1;  // 23
+  static constexpr std::size_t kFilterCount = kDeviceFilterCount + NodeMonitor::kFilterCount + 1;  // 26
 
   [[nodiscard]] static constexpr std::array<CanFilter, kFilterCount> filters() noexcept {
     const std::array<CanFilter, kDeviceFilterCount> devices{
@@ -42,6 +45,7 @@ class AutopilotDevices {
         ThrusterDriver::filter(),
         ForwardEchoSounderDriver::filter(),
         AftEchoSounderDriver::filter(),
+        SpeedLogDriver::filter(),
         FrameReceiver<MissionSetpoints, can::kMissionSetpoint>::filter(),
         FrameReceiver<MissionModeRequest, can::kMissionMode>::filter()};
     const auto nmt = NodeMonitor::filters();
@@ -75,6 +79,7 @@ class AutopilotDevices {
   ThrusterDriver thruster{};
   ForwardEchoSounderDriver echo_forward{};
   AftEchoSounderDriver echo_aft{};
+  SpeedLogDriver speed_log{};
   MissionLinkDriver mission{};
   NodeMonitor nodes{};
   SyncProducer sync{};

@@ -20,13 +20,13 @@ namespace divepilot::hal::drivers {
 class NodeMonitor {
  public:
   // The watched nodes, in the order of the core's autopilot::NodeSlot (the app asserts it).
-  static constexpr std::array<can::Node, 7> kWatched{
+  static constexpr std::array<can::Node, 8> kWatched{
       can::Node::kPressureSensor, can::Node::kAttitudeSensor,     can::Node::kSternServo,
       can::Node::kThruster,       can::Node::kEchoSounderForward, can::Node::kEchoSounderAft,
-      can::Node::kMissionComputer};
+      can::Node::kSpeedLog,       can::Node::kMissionComputer};
   static constexpr std::size_t kNodeCount = kWatched.size();
   // One exact filter per heartbeat and per EMCY id: exact ids keep junk (a frame flood) out in
-  // the kernel, and 14 stay well inside SocketCanPort::kMaxFilters.
+  // the kernel, and 16 stay well inside SocketCanPort::kMaxFilters.
   static constexpr std::size_t kFilterCount = 2 * kNodeCount;
 
   struct Counts {
