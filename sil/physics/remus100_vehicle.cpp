@@ -25,26 +25,35 @@ GeneralisedForces Remus100Vehicle::forces(const StateVector& s, const ActuatorOu
   const double u = s[state_index::u];
   const double w = s[state_index::w];
   const double q = s[state_index::q];
-  // Hydrodynamic terms see the velocity relative to the water. The added-mass terms use the
-  // vehicle's own acceleration: exact for a current that is uniform and constant in the earth
-  // frame apart from the O(q·v_current·added mass) rotation term, which we neglect (currents here
-  // are ≲ 0.5 m/s and q ≲ 0.1 rad/s, i.e. < 2 N against the 30 N class inertial forces).
-  const double ur = u - (env.water_x_m_s * c - env.water_z_m_s * sn);
-  const double wr = w - (env.water_x_m_s * sn + env.water_z_m_s * c);
+  // Hydrodynamic terms see the velocity relative to the water, ν_r = ν − ν_c, ν_c the water's
+  // velocity in the body frame. The added mass acts on ν̇_r; the mass matrix multiplies ν̇, so
+  // M_A ν̇_c goes to the right-hand side. For water whose earth-frame velocity is constant over the
+  // step, ν̇_c is the rotation of ν_c with pitch, (−q w_c, q u_c, 0) (Fossen 2011, §10.3); the
+  // waves' own fluid acceleration is in their loads (heave_force_N, pitch_moment_Nm). Neglecting
+  // it was not small: −Zẇ q u_c is 17.8 q N at 0.5 m/s beside (m + Zuq) u q ≈ 39 q N, and a
+  // ±0.5 m/s current changed a 5 m step's settling by a third (tests/unit/sil/remus100_current_test).
+  const double uc = env.water_x_m_s * c - env.water_z_m_s * sn;
+  const double wc = env.water_x_m_s * sn + env.water_z_m_s * c;
+  const double ur = u - uc;
+  const double wr = w - wc;
+  // M_A = −[Xu̇ 0 0; 0 Zẇ Zq̇; 0 Mẇ Mq̇]: M_A (−q w_c, q u_c, 0).
+  const double X_current = p_.Xudot * q * wc;
+  const double Z_current = -p_.Zwdot * q * uc;
+  const double M_current = -p_.Mwdot * q * uc;
   const double m = p_.mass_kg;
   const double W = p_.weight_N;
   const double B = p_.buoyancy_N * submerged_fraction(s[state_index::z], p_.diameter_m);
   const double d = act.plane_rad;
   const double n = act.shaft_speed_rad_s;
 
-  const double X = -(W - B) * sn + p_.Xuu * ur * std::abs(ur) + p_.Xwq * wr * q + p_.Xqq * q * q +
+  const double X = X_current - (W - B) * sn + p_.Xuu * ur * std::abs(ur) + p_.Xwq * wr * q + p_.Xqq * q * q +
                    p_.thrust_coeff * n * std::abs(n)  // hydrodynamic + propeller
                    - m * w * q + m * p_.xG_m * q * q;  // rigid-body coupling moved across
-  const double Z = (W - B) * c + p_.Zww * wr * std::abs(wr) + p_.Zqq * q * std::abs(q) +
+  const double Z = Z_current + (W - B) * c + p_.Zww * wr * std::abs(wr) + p_.Zqq * q * std::abs(q) +
                    p_.Zuw * ur * wr + p_.Zuq * ur * q + p_.Zuuds * ur * ur * d +
                    env.heave_force_N  //
                    + m * u * q + m * p_.zG_m * q * q;
-  const double M = -(p_.zG_m * W - p_.zB_m * B) * sn - (p_.xG_m * W - p_.xB_m * B) * c +
+  const double M = M_current - (p_.zG_m * W - p_.zB_m * B) * sn - (p_.xG_m * W - p_.xB_m * B) * c +
                    p_.Mww * wr * std::abs(wr) + p_.Mqq * q * std::abs(q) + p_.Muw * ur * wr +
                    p_.Muq * ur * q + p_.Muuds * ur * ur * d + env.pitch_moment_Nm  //
                    - m * p_.xG_m * u * q - m * p_.zG_m * w * q;

@@ -4,6 +4,7 @@ divepilot_add_cpputest(test_sil_physics
     remus100_trim_test.cpp
     remus100_hydrostatics_test.cpp
     remus100_energy_test.cpp
+    remus100_current_test.cpp
     linearise_test.cpp
     full_order_observer_test.cpp
     actuators_test.cpp
