@@ -133,7 +133,22 @@ def entry_of(job: gc.Job, out: str, command: str, flown: dict | None, scenario: 
         ev = evaluate(scenario["expect"], run_dir, 0 if status == 0 else 1)
         e["verdict"] = ev["verdict"]
         e["failed"] = ev.get("failed", [])
+        e["check"] = ev  # what was scheduled, expected and measured, one check per expectation
     return e
+
+
+def expect_checks(entries: list[dict], laws: list[str], seeds: list) -> list[dict]:
+    """The [expect] records of the runs that have one, each named by its scenario, and by law and
+    seed too when the grid flies more than one of them."""
+    out = []
+    for e in entries:
+        if "check" not in e:
+            continue
+        c = dict(e["check"])
+        if len(laws) > 1 or len(seeds) > 1:
+            c["scenario"] = f"{e['scenario']} {e['law']} seed {'own' if e['seed'] is None else e['seed']}"
+        out.append(c)
+    return out
 
 
 def overlay_plots(jobs: list[gc.Job], out: str, seed: int) -> None:
@@ -252,6 +267,10 @@ def main() -> int:
                   indent=2)
         f.write("\n")
     md = gc.format_markdown(table, laws, seeds, {s["name"]: s["description"] for s in scenarios}, first)
+    checks = expect_checks(entries, laws, seeds)
+    if checks:
+        from divepilot_tools.fault_campaign import format_markdown as checks_markdown
+        md += "\n" + checks_markdown(checks, args.bus, heading="##")
     with open(os.path.join(out, "campaign.md"), "w") as f:
         f.write(md + "\n")
     if not args.no_plot:
@@ -259,8 +278,13 @@ def main() -> int:
     failed = [e for e in entries if e["status"] != 0]
     unmet = [e for e in entries if e.get("verdict") not in (None, "PASS")]
     print(md)
+    worst = None
+    if checks:
+        from divepilot_tools.fault_campaign import summary as checks_summary
+        worst = checks_summary(checks)["worst_max_depth_margin"]
     say(f"{len(entries) - len(failed)} of {len(entries)} runs flew"
-        + (f", {len(unmet)} did not meet their [expect]" if unmet else "")
+        + (f", {len(checks) - len(unmet)} of {len(checks)} met their [expect]" if checks else "")
+        + (f" (worst max-depth margin {worst['margin_m']:.3f} m, {worst['scenario']})" if worst else "")
         + f"; {time.monotonic() - t_all:.0f} s; results in {os.path.relpath(out, os.getcwd())}")
     return 0 if not failed and not unmet else 1
 

@@ -14,6 +14,7 @@ import unittest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__)))))
 CAMPAIGN = os.path.join(ROOT, "tools", "campaign")
+FAULT_CAMPAIGN = os.path.join(ROOT, "tools", "fault-campaign")
 BUILD = sys.argv[1]
 SCENARIOS = [os.path.join(ROOT, "sil", "scenarios", "default.toml"),
              os.path.join(ROOT, "sil", "scenarios", "yang2016-step-10-15m.toml")]
@@ -99,6 +100,42 @@ class CampaignCommand(unittest.TestCase):
         with open(os.path.join(out3, "campaign.json")) as f:
             runs = json.load(f)["runs"]
         self.assertEqual([(e["law"], e["seed"], e["verdict"]) for e in runs], [("scenario", None, "PASS")])
+
+    def test_the_fault_campaign_is_tools_campaign_with_each_scenarios_own_law_and_seed(self):
+        out4 = os.path.join(self.tmp, "fault-campaign")
+        r = subprocess.run([FAULT_CAMPAIGN, os.path.join(ROOT, "sil", "scenarios", "faults", "servo-jam.toml"),
+                            "--build-dir", BUILD, "--out", out4], capture_output=True, text=True, timeout=1800)
+        self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+        with open(os.path.join(out4, "campaign.json")) as f:
+            runs = json.load(f)["runs"]
+        self.assertEqual([(e["law"], e["seed"], e["verdict"]) for e in runs], [("scenario", None, "PASS")])
+        self.assertEqual(runs[0]["check"]["measured"]["first_detection"]["fault"], "servo_jammed")
+        with open(os.path.join(out4, "campaign.md")) as f:
+            md = f.read()
+        self.assertIn("## Checks against [expect] (memory bus)", md)
+        self.assertIn("| servo-jam ", md)
+        self.assertIn("1 of 1 runs pass their [expect].", md)
+        self.assertFalse([p for p in os.listdir(out4) if p.endswith(".png")])  # --no-plot
+
+    def test_the_fault_campaigns_bad_input_is_one_line_and_exit_2(self):
+        cases = {
+            "a law": (["--law", "smc"], "--law: not an option of the fault campaign"),
+            "seeds": (["--seeds=1-3"], "--seeds: not an option of the fault campaign"),
+            "unknown option": (["--fast"], "--fast: unknown option"),
+            "out without a folder": (["--out"], "--out: needs a folder"),
+            "word jobs": (["-j", "many", "--build-dir", BUILD], "-j: 'many' is not an integer"),
+            "missing file": ([os.path.join(self.tmp, "none.toml"), "--build-dir", BUILD], "no such scenario file"),
+        }
+        for what, (args, text) in cases.items():
+            with self.subTest(what):
+                r = subprocess.run([FAULT_CAMPAIGN, *args], capture_output=True, text=True, timeout=600)
+                self.assertEqual(r.returncode, 2, f"{what}: {r.stdout[-500:]} {r.stderr[-500:]}")
+                lines = r.stderr.strip().splitlines()
+                self.assertEqual(len(lines), 1, f"{what}: {r.stderr}")
+                self.assertIn(text, lines[0], what)
+        h = subprocess.run([FAULT_CAMPAIGN, "--help"], capture_output=True, text=True, timeout=60)
+        self.assertEqual(h.returncode, 0)
+        self.assertIn("--law scenario --seeds scenario", h.stdout)
 
     def test_bad_input_is_one_line_and_exit_2(self):
         d = tempfile.mkdtemp(dir=self.tmp)

@@ -315,14 +315,16 @@ def summary(entries: list[dict]) -> dict:
             "worst_max_depth_margin": None if worst is None else {"scenario": worst[1], "margin_m": worst[0]}}
 
 
-def format_markdown(entries: list[dict], bus: str) -> str:
+def format_markdown(entries: list[dict], bus: str, heading: str = "#") -> str:
+    """The checks of `entries` (evaluate()'s records) as a Markdown section; tools/campaign appends
+    it to its report, with heading "##", for every run of a scenario with an [expect] table."""
     s = summary(entries)
-    text = [f"# Fault campaign ({bus} bus)", "",
+    text = [f"{heading} Checks against [expect] ({bus} bus)", "",
             "Latency: control cycles from the first [[fault]]'s start_s (from the scenario's start for a "
             "fault-free provocation) to the fault's first raise; mode reached: the first SURFACE/ABORT after "
             "that time, else the mode kept; margin: configured max depth - max truth depth.", "",
             format_table(entries), "",
-            f"{s['passed']} of {s['scenarios']} scenarios pass their [expect]."]
+            f"{s['passed']} of {s['scenarios']} runs pass their [expect]."]
     if s["worst_max_depth_margin"]:
         w = s["worst_max_depth_margin"]
         text.append(f"Worst max-depth margin: {w['margin_m']:.3f} m ({w['scenario']}).")
