@@ -315,6 +315,7 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   li.depth_style = tg.depth_style;
   li.previous_plane_rad = previous_plane_rad_;
   li.dt_s = config_.cycle_period_s;
+  li.speed_m_s = speed.source != SpeedSource::none ? speed.m_s : std::numeric_limits<double>::quiet_NaN();
 
   // 7. Law.
   Outputs out;

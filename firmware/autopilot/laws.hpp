@@ -14,9 +14,11 @@
 #include <variant>
 
 #include "control/adaptive_smc/adaptive_smc_law.hpp"
+#include "control/csmc/csmc_law.hpp"
 #include "control/pid_cascade/pid_cascade_law.hpp"
 #include "control/self_tuning/self_tuning_law.hpp"
 #include "control/smc/smc_law.hpp"
+#include "control/sosm/sosm_rhnn_law.hpp"
 
 namespace divepilot::autopilot {
 
@@ -28,7 +30,8 @@ struct LawList {
   using Controllers = std::variant<std::monostate, typename L::Controller...>;
 };
 
-using Laws = LawList<control::SmcLaw, control::AdaptiveSmcLaw, control::SelfTuningSmcLaw, control::PidCascadeLaw>;
+using Laws = LawList<control::SmcLaw, control::AdaptiveSmcLaw, control::SelfTuningSmcLaw, control::PidCascadeLaw,
+                     control::SosmRhnnLaw, control::CsmcLaw>;
 
 // A law's identity: its place in Laws (so there is no enumeration to keep in step with the list).
 enum class Law : std::uint8_t {};

@@ -13,4 +13,10 @@ target_sources(divepilot_firmware PRIVATE
   pid_cascade/pid.cpp
   pid_cascade/pid_cascade.cpp
   pid_cascade/pid_cascade_law.cpp
+  sosm/fast_smooth_sosm.cpp
+  sosm/rhnn_observer.cpp
+  sosm/sosm_rhnn.cpp
+  sosm/sosm_rhnn_law.cpp
+  csmc/csmc.cpp
+  csmc/csmc_law.cpp
 )

@@ -31,6 +31,9 @@ struct LawInput {
   double previous_plane_rad{0.0};   // the plane flown over the last cycle (actuator model)
   double dt_s{0.02};
   double disturbance_estimate{0.0}; // a disturbance observer's output, plane radians (0: none)
+  // Speed through the water (autopilot/speed_estimate.hpp: the speed log's, else the rpm
+  // estimate); NaN without either.
+  double speed_m_s{std::numeric_limits<double>::quiet_NaN()};
 };
 
 }  // namespace divepilot::control

@@ -253,7 +253,7 @@ def main() -> int:
                 elapsed = time.monotonic() - t_all
                 eta = elapsed / done * (len(jobs) - done)
                 ok = "ok" if flown[j.index]["status"] == 0 else f"FAILED (see {j.run_dir(out)}.log)"
-                say(f"[{done}/{len(jobs)}] {j.name} {j.law} seed {j.seed}: {ok} in "
+                say(f"[{done}/{len(jobs)}] {j.name} {j.law} seed {'own' if j.seed is None else j.seed}: {ok} in "
                     f"{flown[j.index]['wall_time_s']:.1f} s; ETA {eta:.0f} s")
     entries = [entry_of(j, out, job_command(j), flown.get(j.index) if not args.report else None, by_name[j.name])
                for j in jobs]

@@ -48,7 +48,7 @@ TEST(LawTable, EveryLawHasOneNameADescriptionASectionAndAFactory) {
   }
   CHECK(autopilot::find_law("pid") == nullptr);
   CHECK(autopilot::find_law("") == nullptr);
-  LONGS_EQUAL(4, static_cast<long>(kLaws.size()));
+  LONGS_EQUAL(6, static_cast<long>(kLaws.size()));
 }
 
 TEST(LawTable, AnEmptyLawCommandsNothing) {

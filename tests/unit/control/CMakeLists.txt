@@ -8,5 +8,6 @@ divepilot_add_cpputest(test_control
     closed_loop_adaptive_test.cpp
     actuator_model_test.cpp
     pid_cascade_test.cpp
+    sosm_test.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)
