@@ -43,6 +43,10 @@ void FlightCycle::send(const hal::CanFrame& f) noexcept {
 
 void FlightCycle::begin() noexcept {
   if (!started_) start_at(clock_.now());
+  using Device = hal::drivers::AutopilotDevices::Device;
+  dev_.expect(autopilot_.config().health.speed_log_fitted
+                  ? hal::drivers::AutopilotDevices::kAllDevices
+                  : hal::drivers::AutopilotDevices::kAllDevices & ~hal::drivers::AutopilotDevices::bit(Device::kSpeedLog));
   clock_.sleep_until(slot_);
   const Nanoseconds now = clock_.now();
   Nanoseconds late = now - slot_;

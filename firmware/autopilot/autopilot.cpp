@@ -288,7 +288,9 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
       generator_primed_ = true;
     }
     if (generator_primed_) {
-      if (speed.source != SpeedSource::none) generator_.set_max_rate(speed_depth_rate(speed.m_s));
+      // Without a speed (the log lost, no rpm estimate) the configured limit, not the last one.
+      generator_.set_max_rate(speed.source != SpeedSource::none ? speed_depth_rate(speed.m_s)
+                                                                : config_.guidance.max_depth_rate_m_s);
       depth_reference = generator_.step(tg.depth_m).z_m;
     }
   }

@@ -23,7 +23,8 @@
 //                                        a rise, not the rest of a mission flown blind; the
 //                                        status frame then says why)
 // Faults in no rule (bus_error_passive, node_not_operational, device_emergency, setpoint_clipped,
-// command_not_finite, mission_node_silent) are logged and announced only.
+// command_not_finite, mission_node_silent, speed_invalid) are logged and announced only; a lost speed
+// log has its own fallback, the rpm estimate (autopilot/speed_estimate.hpp).
 
 #include <array>
 #include <cstdint>

@@ -1,6 +1,6 @@
 # divepilot_sim_devices: the device emulators of divepilot-sim. The simulated vehicle answers on the
 # CAN bus as every device node (pressure sensor, attitude sensor, stern-plane servo, thruster, both
-# echo sounders, mission computer), through hal's device-side senders and command receivers, so the
+# echo sounders, speed log, mission computer), through hal's device-side senders and command receivers, so the
 # SIL exercises the same codecs, counters and CRCs as the vehicle. Host only; includes are
 # "devices/<file>.hpp". Everything per cycle is allocation-free after construction.
 add_library(divepilot_sim_devices STATIC

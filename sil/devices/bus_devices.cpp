@@ -119,6 +119,10 @@ void BusDevices::send_periodic_frames(std::int64_t step, double t_s, hal::CanPor
 }
 
 void BusDevices::send_sensor_frames(hal::CanPort& port) noexcept {
+  // The speed log first: an autopilot that has not fitted one stops collecting without it, and a
+  // frame queued behind the last one it waits for would land in this cycle on one back end and in
+  // the next on another (see send_step_frames).
+  if (devices_.has(Device::kSpeedLog)) device_frame(Device::kSpeedLog, speed_log_, values_.speed_log, port);
   if (devices_.has(Device::kPressure)) device_frame(Device::kPressure, pressure_, values_.pressure, port);
   if (devices_.has(Device::kAttitude)) device_frame(Device::kAttitude, attitude_, values_.attitude, port);
   // The actuators always answer: they are the simulation's inputs (see emulated_devices.hpp).
@@ -126,7 +130,6 @@ void BusDevices::send_sensor_frames(hal::CanPort& port) noexcept {
   device_frame(Device::kThruster, thruster_, values_.thruster, port);
   if (devices_.has(Device::kEchoForward)) device_frame(Device::kEchoForward, echo_forward_, values_.echo[0], port);
   if (devices_.has(Device::kEchoAft)) device_frame(Device::kEchoAft, echo_aft_, values_.echo[1], port);
-  if (devices_.has(Device::kSpeedLog)) device_frame(Device::kSpeedLog, speed_log_, values_.speed_log, port);
 }
 
 Incoming BusDevices::handle(const hal::CanFrame& frame) noexcept {

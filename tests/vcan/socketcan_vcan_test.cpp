@@ -294,7 +294,7 @@ TEST_GROUP(VcanCycle) {
 };
 
 // The autopilot's drivers over the real kernel: its port opened with AutopilotDevices::filters(),
-// a device port answering each SYNC with the six sensor/feedback frames plus traffic the autopilot
+// a device port answering each SYNC with the seven sensor/feedback frames plus traffic the autopilot
 // must not see (other nodes' commands, heartbeats); every cycle completes with valid readings.
 TEST(VcanCycle, AutopilotDevicesCompleteEveryCycleOverSocketCan) {
   using namespace divepilot::hal::drivers;

@@ -8,7 +8,8 @@ divepilot_warnings(divepilot-bench)
 # row and writes the JSON; bad input exits 2 with one line on stderr.
 set(DIVEPILOT_BENCH_ROWS
   smc observer adaptive_smc rls_update self_tuning_smc pipeline.decimation_25 pipeline.decimation_1
-  autopilot.smc autopilot.adaptive_smc autopilot.self_tuning_smc autopilot.pid_cascade
+  autopilot.smc autopilot.adaptive_smc autopilot.self_tuning_smc autopilot.pid_cascade autopilot.sosm_rhnn
+  autopilot.csmc
   flight_cycle.smc flight_cycle.self_tuning_smc flight_cycle.devices)
 add_test(NAME bench_cli.TinyRunPrintsEveryRow
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:divepilot-bench>

@@ -13,7 +13,7 @@
 //                    bottom lock, mission set points at 10 Hz, 1 Hz heartbeats of every node, and
 //                    the mission computer's ARM then DEPTH requests);
 //   BusDevices       the same vehicle as CAN nodes on a hal::memory bus: answers each SYNC with
-//                    the six sensor/feedback frames (the set points every 5th SYNC, heartbeats every
+//                    the seven sensor/feedback frames (the set points every 5th SYNC, heartbeats every
 //                    50th, a mode request when one is pending) and decodes the autopilot's frames
 //                    with the HAL's device-side receivers, the servo and thruster following the
 //                    commands they receive;

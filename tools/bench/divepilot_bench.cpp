@@ -20,7 +20,7 @@
 //    too (plant, input building and recording included) and printed below the table as a check.
 //  - flight_cycle.<law>: the cycle cannot be replayed (it sends and receives through the bus), so
 //    the timed step is the whole single-threaded lockstep cycle INCLUDING the vehicle's CAN nodes:
-//    begin() (SYNC), the nodes answer (the vehicle model advances, six sensor frames, set points,
+//    begin() (SYNC), the nodes answer (the vehicle model advances, seven sensor frames, set points,
 //    heartbeats), finish() (collect, decode, Autopilot::step, encode, send, push the log record),
 //    the nodes decode the commands. flight_cycle.devices is the nodes' part alone, replayed: a copy
 //    of the nodes handed the frames they read in a recorded batch, answering on a port alone on its

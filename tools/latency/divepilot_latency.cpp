@@ -1,6 +1,6 @@
 // divepilot-latency: end-to-end latency of the flight binary on a CAN interface.
 // Plays every sensor device (and the mission computer at 10 Hz, so the law flies in depth mode):
-// answers each SYNC at once with the six sensor frames, and measures, from the kernel receive
+// answers each SYNC at once with the seven sensor frames, and measures, from the kernel receive
 // stamps of one socket, the time from SYNC on the bus to the cycle's last command frame
 // (THRUSTER_COMMAND 0x221) and to its AUTOPILOT_STATUS (0x181, the last frame of a cycle).
 // Optionally starts divepilot itself (the command after `--`) and stops it with SIGINT at the end.

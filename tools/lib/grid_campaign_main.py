@@ -6,7 +6,7 @@
                                               *.autopilot.toml and base.toml)
   tools/campaign sil/scenarios/faults sil/scenarios/faults/variants --law scenario --seeds scenario
                                               the fault campaign: each file as it is, its [expect]
-                                              checked (tools/fault-campaign prints its own table)
+                                              checked (tools/fault-campaign is this, --require-expect)
 
 Every run is tools/sil --no-plot with --law and --seed, in -j parallel processes (default: the
 number of cores), into OUT/runs/<scenario>/<law>-seed<S>/. The PID-cascade baseline
@@ -82,8 +82,9 @@ def known_laws(fw: str) -> list[str]:
         raise gc.CampaignError(str(e))
 
 
-def read_scenarios(files: list[str], sim: str) -> list[dict]:
-    """Each file as divepilot-sim resolves it (every key validated), before anything flies."""
+def read_scenarios(files: list[str], sim: str, require_expect: bool = False) -> list[dict]:
+    """Each file as divepilot-sim resolves it (every key validated), before anything flies. With
+    require_expect, a file without an [expect] table is checked too, and fails ("nothing to check")."""
     from divepilot_tools.fault_campaign import scenario_info_of
     from divepilot_tools.scenario_info import ScenarioError, expect_table, first_comment, resolve
     out = []
@@ -95,7 +96,7 @@ def read_scenarios(files: list[str], sim: str) -> list[dict]:
         if doc["autopilot"]["config"] is None:
             raise gc.CampaignError(f"{f}: no [autopilot] config: an open-loop scenario (divepilot-sim --open-loop), "
                                    "not one a law flies")
-        expect = scenario_info_of(doc, f) if expect_table(doc) else None  # checked as tools/fault-campaign does
+        expect = scenario_info_of(doc, f) if expect_table(doc) or require_expect else None
         out.append({"path": f, "name": doc["scenario"]["name"], "description": first_comment(f), "expect": expect})
     names = [s["name"] for s in out]
     dup = sorted({n for n in names if names.count(n) > 1})
@@ -191,6 +192,9 @@ def main() -> int:
     ap.add_argument("--job-index", type=positive_int("--job-index", 0, 10**9),
                     help="fly only run I of the grid (0-based, as --emit-jobs numbers them) into --out")
     ap.add_argument("--report", action="store_true", help="fly nothing: write the report from the runs in --out")
+    ap.add_argument("--require-expect", action="store_true",
+                    help="every scenario must have an [expect] table: one without fails its check "
+                         "(tools/fault-campaign sets it)")
     args = ap.parse_args()
 
     seeds = gc.parse_seeds(args.seeds)
@@ -210,7 +214,7 @@ def main() -> int:
     all_laws = known_laws(fw)
     laws = gc.parse_laws(args.law, all_laws, BASELINE) if args.law is not None else all_laws
     files = gc.scenario_files([os.path.abspath(s) for s in args.scenarios], SUITE_DIR)
-    scenarios = read_scenarios(files, sim)
+    scenarios = read_scenarios(files, sim, args.require_expect)
     by_name = {s["name"]: s for s in scenarios}
     jobs = gc.grid([(s["path"], s["name"]) for s in scenarios], laws, seeds)
     out = os.path.abspath(args.out or os.path.join(ROOT, "out", "campaign",

@@ -50,11 +50,13 @@ double Csmc::step(const LawInput& in) noexcept {
   const double q_c = -p_.c_pitch * e_theta - p_.k_pitch_rad_s * sgn(sigma_theta);
   const double e_q = q - q_c;
   sigma_q_ = e_q + p_.c_rate * i_q_;
-  const double q_dot = -p_.c_rate * e_q - p_.k_rate_rad_s2 * sgn(sigma_q_);
-  const double raw = (q_dot + m_.a1 * q + m_.a2 * theta) / m_.b;
+  const double equivalent = (-p_.c_rate * e_q + m_.a1 * q + m_.a2 * theta) / m_.b;
+  const double raw = equivalent - p_.k_rate_rad_s2 * sgn(sigma_q_) / m_.b;
   if (!std::isfinite(raw)) return 0.0;
   const double plane = std::clamp(raw, -lim_.plane_rad, lim_.plane_rad);
-  const bool hold = plane != raw;
+  // Anti-windup on the equivalent control: the switching term saturates the plane by design
+  // (bang-bang), so holding the integrals on the clipped command would keep them at 0 for good.
+  const bool hold = std::fabs(equivalent) > lim_.plane_rad;
   if (depth) {
     integrate(i_z_, e_z, dt, hold || pitch_clipped);
   } else {

@@ -46,7 +46,8 @@ core::DesignStatus SosmRhnnLaw::make(const LawContext& ctx, const Params& p, std
     return core::DesignStatus::failure(core::DesignError::bad_argument,
                                        "sosm_rhnn needs a period, a plane limit and a pitch limit > 0");
   }
-  // The observer's forward-Euler step is stable for lambda * period < 2.
+  // The observer's forward-Euler step is stable for lambda * period < 2 and free of sign-
+  // alternating (oscillating) error below 1: the law asks for the latter.
   if (p.observer.lambda * ctx.period_s >= 1.0) {
     return core::DesignStatus::failure(core::DesignError::bad_argument,
                                        "sosm_rhnn.observer_lambda_per_s times the cycle period must be < 1");

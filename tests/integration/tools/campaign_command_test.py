@@ -117,6 +117,24 @@ class CampaignCommand(unittest.TestCase):
         self.assertIn("1 of 1 runs pass their [expect].", md)
         self.assertFalse([p for p in os.listdir(out4) if p.endswith(".png")])  # --no-plot
 
+    def test_a_fault_scenario_without_expect_fails_the_fault_campaign(self):
+        d = tempfile.mkdtemp(dir=self.tmp)
+        bare = os.path.join(d, "bare.toml")
+        with open(bare, "w") as f:
+            f.write(f'[scenario]\nbase = "{os.path.join(ROOT, "sil", "scenarios", "default.toml")}"\n'
+                    'name = "bare"\nduration_s = 10.0\n')
+        r = subprocess.run([FAULT_CAMPAIGN, bare, "--build-dir", BUILD, "--out", os.path.join(d, "o")],
+                           capture_output=True, text=True, timeout=600)
+        self.assertEqual(r.returncode, 1, r.stderr[-2000:])
+        with open(os.path.join(d, "o", "campaign.json")) as f:
+            run = json.load(f)["runs"][0]
+        self.assertEqual(run["verdict"], "FAIL")
+        self.assertEqual(run["failed"], ["expect"])
+        # tools/campaign without --require-expect flies it as a plain scenario: no verdict.
+        r = campaign(bare, "--law", "scenario", "--seeds", "scenario", "--build-dir", BUILD, "--no-plot",
+                     "--out", os.path.join(d, "p"))
+        self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+
     def test_the_fault_campaigns_bad_input_is_one_line_and_exit_2(self):
         cases = {
             "a law": (["--law", "smc"], "--law: not an option of the fault campaign"),

@@ -96,9 +96,10 @@ TEST(FlightCycleMapping, NeverReceivedDevicesHaveStampMinusOne) {
                    in.echo_aft.stamp_s, in.speed_log.stamp_s, in.setpoint.stamp_s, in.mode_request.stamp_s}) {
     DOUBLES_EQUAL(-1.0, s, 0.0);
   }
-  UNSIGNED_LONGS_EQUAL(0x7E, in.bus.missing_frames);
-  UNSIGNED_LONGS_EQUAL(0x7E, r.missing_mask);
-  UNSIGNED_LONGS_EQUAL(6, r.missed_frames);
+  // Every device but the pressure sensor; not the speed log, which this vehicle has not fitted.
+  UNSIGNED_LONGS_EQUAL(0x3E, in.bus.missing_frames);
+  UNSIGNED_LONGS_EQUAL(0x3E, r.missing_mask);
+  UNSIGNED_LONGS_EQUAL(5, r.missed_frames);
   // The core sees the gyro as stale: within the staleness limit (0.1 s = 5 cycles) plus its
   // latch, well inside 10 cycles.
   bool stale = false;
@@ -311,6 +312,24 @@ TEST(FlightCycleOverrun, RealTimeCollectionEndsAtTheDeadlineWithTheMissingBit) {
   UNSIGNED_LONGS_EQUAL(1, r.missed_frames);
   CHECK_FALSE(r.overrun);
   UNSIGNED_LONGS_EQUAL(1, rig.cycle->statistics().incomplete_cycles);
+}
+
+// The speed log is waited for only when it is fitted (safety.speed_log.fitted): a vehicle without
+// one must not hold every cycle to its deadline nor log a missed frame in every one.
+TEST(FlightCycleOverrun, AnUnfittedSpeedLogIsNotWaitedForAFittedOneIs) {
+  for (const bool fitted : {false, true}) {
+    hal::memory::LockstepClock clock;
+    app::FlightTiming timing;
+    timing.collect_window = 5ms;
+    autopilot::AutopilotConfig c = test::flying_config();
+    c.health.speed_log_fitted = fitted;
+    FlightRig rig{clock, timing, c};
+    rig.cycle->start_at(Nanoseconds{0});
+    rig.devices.answering = test::ScriptedDevices::kAllDevices & ~0x40U;  // no speed log on the bus
+    const CycleRecord& r = rig.step();
+    UNSIGNED_LONGS_EQUAL_TEXT(fitted ? 0x40U : 0U, r.missing_mask, fitted ? "fitted" : "not fitted");
+    UNSIGNED_LONGS_EQUAL(fitted ? 1U : 0U, rig.cycle->statistics().incomplete_cycles);
+  }
 }
 
 TEST(FlightCycleOverrun, AWakeWithinTheToleranceIsNotAnOverrun) {

@@ -163,7 +163,8 @@ TEST(FailsafePolicy, OverrunsDegradeToThePlainSmc) {
 
 TEST(FailsafePolicy, LoggedOnlyFaultsDoNothing) {
   for (FaultId f : {FaultId::bus_error_passive, FaultId::node_not_operational, FaultId::device_emergency,
-                    FaultId::setpoint_clipped, FaultId::command_not_finite, FaultId::mission_node_silent}) {
+                    FaultId::setpoint_clipped, FaultId::command_not_finite, FaultId::mission_node_silent,
+                    FaultId::speed_invalid}) {
     const auto a = decide(in(Mode::depth, bit(f), bit(f)), kDefaults);
     CHECK_TEXT(!a.abort && !a.surface && !a.degraded(), safety::to_string(f));
   }

@@ -20,11 +20,12 @@ namespace {
 // fitted log that never answers.
 struct Flight {
   double peak_rate{0.0};
+  double peak_rate_after_40s{0.0};
   autopilot::SpeedSource last_source{autopilot::SpeedSource::none};
   bool speed_invalid{false};
 };
 
-Flight fly_step(double speed_per_rpm, bool fitted_log, std::optional<double> log_m_s) {
+Flight fly_step(double speed_per_rpm, bool fitted_log, std::optional<double> log_m_s, double log_until_s = 1e9) {
   autopilot::AutopilotConfig c = test::cristi1990_config();
   c.model = model::DivePlaneModel{0.36975, 0.70353, -1.75094, 1.5463};  // REMUS 100 at 1500 rpm, metres
   c.params<control::SmcLaw>().poles = {0.0, -0.2, -0.22};
@@ -47,11 +48,13 @@ Flight fly_step(double speed_per_rpm, bool fitted_log, std::optional<double> log
   for (int k = 0; k < 6000; ++k) {  // 120 s
     autopilot::Inputs in = test::sense(p, c, k * test::kPeriod, static_cast<std::uint32_t>(k), true, k > 0 ? &out : nullptr);
     // 1 mm/s of dither: a log that repeats itself exactly for 10 s is stuck.
-    if (log_m_s) in.speed_log = {*log_m_s + ((k & 1) != 0 ? 0.001 : 0.0), in.time_s};
+    if (log_m_s && in.time_s < log_until_s) in.speed_log = {*log_m_s + ((k & 1) != 0 ? 0.001 : 0.0), in.time_s};
     out = ap.step(in);
     f.speed_invalid = f.speed_invalid || safety::has(out.faults, safety::FaultId::speed_invalid);
     p.step(out.plane_cmd_rad, test::kPeriod);
-    if (k > 0) peak = std::fmax(peak, (out.depth_reference_m - previous) / test::kPeriod);
+    const double rate = (out.depth_reference_m - previous) / test::kPeriod;
+    if (k > 0) peak = std::fmax(peak, rate);
+    if (k * test::kPeriod >= 40.0) f.peak_rate_after_40s = std::fmax(f.peak_rate_after_40s, rate);
     previous = out.depth_reference_m;
   }
   f.peak_rate = peak;
@@ -107,4 +110,14 @@ TEST(SpeedGuidance, NeitherLogNorRpmEstimateIsNoSpeed) {
   const Flight f = fly_step(0.0, true, std::nullopt);
   CHECK(f.last_source == autopilot::SpeedSource::none);
   DOUBLES_EQUAL(0.3, f.peak_rate, 1e-3);
+}
+
+TEST(SpeedGuidance, ALogLostInFlightWithoutAnRpmEstimateGivesTheConfiguredLimitBack) {
+  // 2.0 m/s for the first 20 s (13.7 m of the 30 m at 0.684 m/s), then silent: from then on the
+  // fixed 0.3 m/s, not the last measured limit (the remaining 16 m take another 54 s).
+  const Flight f = fly_step(0.0, true, 2.0, 20.0);
+  DOUBLES_EQUAL(2.0 * std::sin(20.0 * M_PI / 180.0), f.peak_rate, 2e-3);
+  DOUBLES_EQUAL(0.3, f.peak_rate_after_40s, 1e-3);
+  CHECK(f.speed_invalid);
+  CHECK(f.last_source == autopilot::SpeedSource::none);
 }

@@ -56,8 +56,8 @@ TEST_GROUP(FastSmoothSosm){};
 
 // On sigma' = v(sigma) from sigma0 = 1 with the paper's gains (k1 = k3 = 0.1, k2 = 0.2, m = 3):
 // the first zero comes within 3 sigma0^(1/3) / k1 = 30 s (fast_smooth_sosm.hpp), and sigma is
-// held at zero to within 1e-6 afterwards, where the linear term alone (e^(-0.2 t)) would still
-// be at 1e-3 after 35 s.
+// held at zero to within 1e-6 from 40 s on, where the linear term alone would still be at
+// e^(-0.2 * 40) = 3e-4.
 TEST(FastSmoothSosm, ReachesZeroInFiniteTimeWithinTheBound) {
   FastSmoothSosm s(SosmGains{0.1, 0.2, 0.1, 3.0});
   double sigma = 1.0;
@@ -76,7 +76,6 @@ TEST(FastSmoothSosm, ReachesZeroInFiniteTimeWithinTheBound) {
   CHECK(first_zero > 0.0);
   CHECK_TEXT(first_zero <= 30.0, std::to_string(first_zero).c_str());
   CHECK_TEXT(worst_after_40 < 1e-6, std::to_string(worst_after_40).c_str());
-  CHECK(std::exp(-0.2 * 35.0) > 1e-3 * 0.9);
 }
 
 TEST(FastSmoothSosm, HeldIntegratorOnlyUnwinds) {
@@ -284,4 +283,33 @@ TEST(Csmc, NonFiniteInputsGiveANeutralPlane) {
   LawInput bad = input_of(p, 12.0, 0.0);
   bad.error(model::kPitchRate) = kNaN;
   DOUBLES_EQUAL(0.0, law.step(bad), 0.0);
+}
+
+// Its integral surfaces integrate although the plane is bang-bang (anti-windup on the equivalent
+// control): under a constant disturbance the integrals take up the offset, so the mean depth
+// error over the last 50 s is smaller than without integral action (c = 0). The chattering
+// itself (the depth's oscillation about its mean) is the same either way.
+TEST(Csmc, TheIntegralSurfacesIntegrateDespiteTheBangBangPlane) {
+  const auto final_error = [](double c) {
+    CsmcParams p;
+    p.c_depth = p.c_pitch = p.c_rate = c;
+    Csmc law(p, kRemus, SosmLimits{0.4, 20.0 * std::numbers::pi / 180.0});
+    Plant pl;
+    double plane = 0.0;
+    double sum = 0.0;
+    int n = 0;
+    for (int k = 0; k * kDt < 300.0; ++k) {
+      plane = law.step(input_of(pl, 12.0, plane));
+      pl.step(plane, 0.05, kDt);
+      if (k * kDt >= 250.0) {
+        sum += pl.z - 12.0;
+        ++n;
+      }
+    }
+    return std::fabs(sum / n);
+  };
+  const double with_integral = final_error(0.1);
+  const double without = final_error(0.0);
+  CHECK_TEXT(with_integral < 0.5 * without,
+             (std::to_string(with_integral) + " vs " + std::to_string(without)).c_str());
 }

@@ -66,7 +66,7 @@ TEST(MemoryBus, FiltersPassOnlyTheConfiguredIds) {
   ENUMS_EQUAL_INT(ReceiveStatus::kTimeout, deaf.receive(got, clock.now()));
 }
 
-// The autopilot's 23 filters fit; a list longer than SocketCAN's 32 is refused, not shortened.
+// The autopilot's 26 filters fit; a list longer than SocketCAN's 32 is refused, not shortened.
 TEST(MemoryBus, TheAutopilotsFiltersFitAndTooManyAreRefused) {
   static_assert(MemoryCanPort::kMaxFilters == 32);
   std::array<CanFilter, 32> full{};

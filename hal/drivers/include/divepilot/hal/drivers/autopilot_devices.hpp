@@ -67,10 +67,16 @@ class AutopilotDevices {
   // so a node that only sends its heartbeat has not answered.
   FrameStatus handle(const CanFrame& frame) noexcept;
 
-  [[nodiscard]] bool cycle_complete() const noexcept { return arrived_ == kAllDevices; }
+  /// The devices a cycle waits for and reports missing (default: every one). A device the vehicle
+  /// does not have (the speed log without safety.speed_log.fitted) must not hold every cycle to
+  /// its deadline nor count as a missed frame in every one.
+  void expect(std::uint32_t devices) noexcept { expected_ = devices & kAllDevices; }
+  [[nodiscard]] static constexpr std::uint32_t bit(Device d) noexcept { return 1U << static_cast<unsigned>(d); }
+
+  [[nodiscard]] bool cycle_complete() const noexcept { return (arrived_ & expected_) == expected_; }
   /// The SIL harness said it sent everything for the SYNC with this counter (lockstep only).
   [[nodiscard]] bool marker_closes(std::uint8_t sync_counter) const noexcept { return marker_ == sync_counter; }
-  [[nodiscard]] std::uint32_t missing_this_cycle() const noexcept { return kAllDevices & ~arrived_; }
+  [[nodiscard]] std::uint32_t missing_this_cycle() const noexcept { return expected_ & ~arrived_; }
   [[nodiscard]] std::uint32_t unknown_frames() const noexcept { return unknown_frames_; }
 
   PressureSensorDriver pressure{};
@@ -90,6 +96,7 @@ class AutopilotDevices {
   void mark(Device d) noexcept { arrived_ |= 1U << static_cast<unsigned>(d); }
 
   std::uint32_t arrived_{0};
+  std::uint32_t expected_{kAllDevices};
   std::optional<std::uint8_t> marker_{};
   std::uint32_t unknown_frames_{0};
 };
