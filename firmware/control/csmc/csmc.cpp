@@ -3,14 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "control/sosm/cascade.hpp"
+
 namespace divepilot::control {
 namespace {
 
 double sgn(double x) noexcept { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
-
-void integrate(double& integral, double e, double dt, bool hold) noexcept {
-  if (!hold || e * integral < 0.0) integral += e * dt;
-}
 
 }  // namespace
 
@@ -40,10 +38,7 @@ double Csmc::step(const LawInput& in) noexcept {
     const double sigma_z = e_z + p_.c_depth * i_z_;
     const double z_rate = (std::isfinite(in.reference.rate_m_s) ? in.reference.rate_m_s : 0.0) -
                           p_.c_depth * e_z - p_.k_depth_m_s * sgn(sigma_z);
-    const double s = (w * std::cos(theta) - z_rate) / u;
-    const double s_max = std::sin(lim_.max_pitch_rad);
-    pitch_clipped = std::fabs(s) > s_max;
-    theta_c_ = std::asin(std::clamp(s, -s_max, s_max));
+    theta_c_ = cascade::pitch_for_depth_rate(z_rate, w, theta, u, lim_.max_pitch_rad, pitch_clipped);
   }
   const double e_theta = theta - theta_c_;
   const double sigma_theta = e_theta + p_.c_pitch * i_theta_;
@@ -58,12 +53,12 @@ double Csmc::step(const LawInput& in) noexcept {
   // (bang-bang), so holding the integrals on the clipped command would keep them at 0 for good.
   const bool hold = std::fabs(equivalent) > lim_.plane_rad;
   if (depth) {
-    integrate(i_z_, e_z, dt, hold || pitch_clipped);
+    cascade::integrate(i_z_, e_z, dt, hold || pitch_clipped);
   } else {
     i_z_ = 0.0;
   }
-  integrate(i_theta_, e_theta, dt, hold);
-  integrate(i_q_, e_q, dt, hold);
+  cascade::integrate(i_theta_, e_theta, dt, hold);
+  cascade::integrate(i_q_, e_q, dt, hold);
   return plane;
 }
 

@@ -3,15 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "control/sosm/cascade.hpp"
+
 namespace divepilot::control {
 namespace {
 
 bool finite(double x) noexcept { return std::isfinite(x); }
-
-// An integral step that may only unwind while `hold` (a saturated output downstream).
-void integrate(double& integral, double e, double dt, bool hold) noexcept {
-  if (!hold || e * integral < 0.0) integral += e * dt;
-}
 
 }  // namespace
 
@@ -59,10 +56,7 @@ double SosmRhnn::step(const LawInput& in) noexcept {
     sigma_z = e_z + p_.c_depth * i_z_;
     const double z_rate = (finite(in.reference.rate_m_s) ? in.reference.rate_m_s : 0.0) - p_.c_depth * e_z +
                           depth_.rate(sigma_z);
-    const double s = (w * std::cos(theta) - z_rate) / u;
-    const double s_max = std::sin(lim_.max_pitch_rad);
-    pitch_clipped = std::fabs(s) > s_max;
-    theta_c_ = std::asin(std::clamp(s, -s_max, s_max));
+    theta_c_ = cascade::pitch_for_depth_rate(z_rate, w, theta, u, lim_.max_pitch_rad, pitch_clipped);
   }
 
   // Outer loop, pitch: the pitch rate asked for.
@@ -88,15 +82,15 @@ double SosmRhnn::step(const LawInput& in) noexcept {
   // Integrators, after the outputs (this cycle's command used last cycle's integrals).
   const bool hold = plane_clipped;
   if (depth) {
-    integrate(i_z_, e_z, dt, hold || pitch_clipped);
+    cascade::integrate(i_z_, e_z, dt, hold || pitch_clipped);
     depth_.advance(sigma_z, dt, hold || pitch_clipped);
   } else {
     i_z_ = 0.0;
     depth_.reset();
   }
-  integrate(i_theta_, e_theta, dt, hold);
+  cascade::integrate(i_theta_, e_theta, dt, hold);
   pitch_.advance(sigma_theta, dt, hold);
-  integrate(i_q_, e_q, dt, hold);
+  cascade::integrate(i_q_, e_q, dt, hold);
   rate_.advance(sigma_q, dt, hold);
   return plane;
 }
