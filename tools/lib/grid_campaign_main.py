@@ -262,9 +262,12 @@ def main() -> int:
     entries = [entry_of(j, out, job_command(j), flown.get(j.index) if not args.report else None, by_name[j.name])
                for j in jobs]
     table = gc.aggregate(entries)
+    # One run of each scenario again, as the tools/sil command that flies it (campaign.json keeps the
+    # grid's own --job-index command of every run, which names every file of the grid).
     first = {}
-    for e in entries:
-        first.setdefault(e["scenario"], e["command"])
+    for j, e in zip(jobs, entries):
+        e["sil_command"] = gc.shell_line(gc.sil_command(SIL, j, out, build, args.bus, args.timeout, args.duration))
+        first.setdefault(e["scenario"], e["sil_command"])
     with open(os.path.join(out, "campaign.json"), "w") as f:
         json.dump({"laws": laws, "seeds": seeds, "bus": args.bus, "build_dir": build, "baseline": BASELINE,
                    "wall_time_s": round(time.monotonic() - t_all, 1), "runs": entries, "aggregate": table}, f,

@@ -70,6 +70,24 @@ class CampaignCommand(unittest.TestCase):
         for name in ("default.png", "yang2016-step-10-15m.png"):
             self.assertGreater(os.path.getsize(os.path.join(self.out, name)), 10000, name)
 
+    def test_the_reports_one_run_again_line_is_a_sil_command_that_flies_the_same_run(self):
+        import re
+        import shlex
+        with open(os.path.join(self.out, "campaign.md")) as f:
+            md = f.read()
+        lines = re.findall(r"^One run again: `(.*)`$", md, flags=re.M)
+        self.assertEqual(len(lines), 2)  # one per scenario
+        argv = shlex.split(lines[-1])
+        self.assertTrue(argv[0].endswith(os.path.join("tools", "sil")), argv[0])
+        run_dir = argv[argv.index("--out") + 1]
+        with open(os.path.join(run_dir, "metrics.json")) as f:
+            before = json.load(f)["overall"]
+        r = subprocess.run(argv, capture_output=True, text=True, timeout=600)
+        self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+        with open(os.path.join(run_dir, "metrics.json")) as f:
+            self.assertEqual(json.load(f)["overall"], before)
+        self.assertTrue(all(e["sil_command"] for e in self.doc["runs"]))
+
     def test_a_job_printed_by_emit_jobs_runs_as_printed_and_flies_the_same_run(self):
         out2 = os.path.join(self.tmp, "spread")
         r = campaign(*GRID, "--out", out2, "--emit-jobs")
