@@ -30,6 +30,11 @@ FlightCycle::FlightCycle(hal::CanPort& port, hal::Clock& clock, autopilot::Autop
 }
 
 void FlightCycle::start_at(Nanoseconds first_slot) noexcept {
+  // Which devices a cycle waits for follows the configuration, fixed once the autopilot is designed.
+  using Device = hal::drivers::AutopilotDevices::Device;
+  dev_.expect(autopilot_.config().health.speed_log_fitted
+                  ? hal::drivers::AutopilotDevices::kAllDevices
+                  : hal::drivers::AutopilotDevices::kAllDevices & ~hal::drivers::AutopilotDevices::bit(Device::kSpeedLog));
   started_ = true;
   epoch_ = first_slot;
   slot_ = first_slot;
@@ -43,10 +48,6 @@ void FlightCycle::send(const hal::CanFrame& f) noexcept {
 
 void FlightCycle::begin() noexcept {
   if (!started_) start_at(clock_.now());
-  using Device = hal::drivers::AutopilotDevices::Device;
-  dev_.expect(autopilot_.config().health.speed_log_fitted
-                  ? hal::drivers::AutopilotDevices::kAllDevices
-                  : hal::drivers::AutopilotDevices::kAllDevices & ~hal::drivers::AutopilotDevices::bit(Device::kSpeedLog));
   clock_.sleep_until(slot_);
   const Nanoseconds now = clock_.now();
   Nanoseconds late = now - slot_;

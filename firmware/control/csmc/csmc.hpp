@@ -7,7 +7,7 @@
 // comparison, so it is not smoothed. Allocation-free.
 
 #include "control/law_input.hpp"
-#include "control/sosm/sosm_rhnn.hpp"
+#include "control/sosm/cascade.hpp"
 #include "model/dive_plane_model.hpp"
 
 namespace divepilot::control {

@@ -6,6 +6,16 @@
 #include <algorithm>
 #include <cmath>
 
+namespace divepilot::control {
+
+// The autopilot's limits both cascades respect (LawContext).
+struct SosmLimits {
+  double plane_rad{0.4};
+  double max_pitch_rad{0.3490658503988659};
+};
+
+}  // namespace divepilot::control
+
 namespace divepilot::control::cascade {
 
 /// The pitch that flies the depth rate `z_rate` (positive down) at speed `u`, from the kinematics

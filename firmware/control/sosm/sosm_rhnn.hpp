@@ -26,6 +26,7 @@
 // without a speed (no log, no rpm estimate) U is the design model's. Allocation-free.
 
 #include "control/law_input.hpp"
+#include "control/sosm/cascade.hpp"
 #include "control/sosm/fast_smooth_sosm.hpp"
 #include "control/sosm/rhnn_observer.hpp"
 #include "model/dive_plane_model.hpp"
@@ -43,11 +44,6 @@ struct SosmRhnnParams {
   double c_rate{0.1};
   bool observer_on{true};
   RhnnParams observer{};
-};
-
-struct SosmLimits {
-  double plane_rad{0.4};
-  double max_pitch_rad{0.3490658503988659};
 };
 
 class SosmRhnn {
