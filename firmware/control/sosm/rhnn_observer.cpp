@@ -44,7 +44,7 @@ double RhnnObserver::update(double x, double f, double aux, double dt_s) noexcep
 
   // Hidden layer: every node sees the same scaled inputs (one input weight each) and its own
   // previous output; the Hermite functions of different order make the nodes differ.
-  const double u = e / p_.error_scale + x_ / p_.state_scale + aux / p_.aux_scale;
+  const double u = x_ / p_.state_scale + aux / p_.aux_scale;
   for (std::size_t j = 0; j < kHidden; ++j) {
     psi_[j] = hermite_function(static_cast<int>(j), u + p_.recurrence * psi_[j]);
   }

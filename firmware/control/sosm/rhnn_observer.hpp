@@ -6,11 +6,14 @@
 //   observer      ż = f + f̂ + ι + λ (x − z),   e = x − z              (27), (28)
 //   network       f̂ = (W_P + W_I)ᵀ ψ,  ψ_j = h_j(s_j),  s_j = vᵀ u + ρ ψ_j(k−1)
 //                 h_j the orthonormal Hermite functions of order j = 0..4 (5 hidden nodes),
-//                 u the scaled inputs [e, x, aux], ρ the recurrent self-feedback
+//                 u the scaled inputs [x, aux], ρ the recurrent self-feedback
 //   adaptation    W_P = β_P ψ e (proportional), Ẇ_I = β_I ψ e projected onto ‖W_I‖ ≤ M_I  (30), (31)
 //   robust term   ι = ε̂² e / (ε̂ |e| + a),  ε̂̇ = b2 |e| (ε̂ ≤ ε_max),  ȧ = −b1 a              (32), (33)
 // The learning signal is the observer error e (the paper writes the inner sliding variable
-// beside it; e is what the observer's Lyapunov function (34) differentiates). Allocation-free.
+// beside it; e is what the observer's Lyapunov function (34) differentiates). The network's input
+// is the state alone (the paper does not print it): Δf is a function of the state, and with e in
+// the input (e/0.05, mostly gyro noise) the learnt weights turned the noise into plane motion,
+// 40 % of the plane's travel on yang2016-step-10-15m. Allocation-free.
 
 #include <array>
 #include <cstddef>
@@ -37,7 +40,6 @@ struct RhnnParams {
   double max_bound{0.05};
   double recurrence{0.3};   // ρ, |ρ| < 1
   // Input scales: the inputs enter the network divided by these (a unit-order argument).
-  double error_scale{0.05};
   double state_scale{0.2};
   double aux_scale{0.3};
 };

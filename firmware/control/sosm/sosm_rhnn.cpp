@@ -25,6 +25,7 @@ void SosmRhnn::reset(const LawInput& in, double plane_now_rad) noexcept {
   d_hat_ = 0.0;
   bumpless_ = finite(plane_now_rad);
   bumpless_plane_ = plane_now_rad;
+  plane_out_ = finite(plane_now_rad) ? plane_now_rad : 0.0;
 }
 
 double SosmRhnn::step(const LawInput& in) noexcept {
@@ -63,6 +64,11 @@ double SosmRhnn::step(const LawInput& in) noexcept {
   const double e_theta = theta - theta_c_;
   const double sigma_theta = e_theta + p_.c_pitch * i_theta_;
   q_c_ = -p_.c_pitch * e_theta + pitch_.rate(sigma_theta);
+  bool rate_clipped = false;
+  if (p_.max_pitch_rate_rad_s > 0.0 && std::fabs(q_c_) > p_.max_pitch_rate_rad_s) {
+    q_c_ = std::copysign(p_.max_pitch_rate_rad_s, q_c_);
+    rate_clipped = true;
+  }
 
   // Inner loop: the plane that gives the pitch acceleration asked for, on the design model.
   const double e_q = q - q_c_;
@@ -82,17 +88,20 @@ double SosmRhnn::step(const LawInput& in) noexcept {
   // Integrators, after the outputs (this cycle's command used last cycle's integrals).
   const bool hold = plane_clipped;
   if (depth) {
-    cascade::integrate(i_z_, e_z, dt, hold || pitch_clipped);
-    depth_.advance(sigma_z, dt, hold || pitch_clipped);
+    cascade::integrate(i_z_, e_z, dt, hold || pitch_clipped || rate_clipped);
+    depth_.advance(sigma_z, dt, hold || pitch_clipped || rate_clipped);
   } else {
     i_z_ = 0.0;
     depth_.reset();
   }
-  cascade::integrate(i_theta_, e_theta, dt, hold);
-  pitch_.advance(sigma_theta, dt, hold);
+  cascade::integrate(i_theta_, e_theta, dt, hold || rate_clipped);
+  pitch_.advance(sigma_theta, dt, hold || rate_clipped);
   cascade::integrate(i_q_, e_q, dt, hold);
   rate_.advance(sigma_q, dt, hold);
-  return plane;
+  // The filter, exact for a command held over the cycle (as core::LowPass, at this cycle's dt).
+  plane_out_ = p_.plane_filter_s > 0.0 ? plane_out_ - (plane - plane_out_) * std::expm1(-dt / p_.plane_filter_s)
+                                       : plane;
+  return plane_out_;
 }
 
 }  // namespace divepilot::control

@@ -21,7 +21,7 @@
 // on the design model q̇ = −a1 q − a2 θ + b δ + d (d: the composite disturbance, d̂ its estimate).
 // The derivatives of the internal virtual controls (θ̇c, q̇c) are left out: the next loop's
 // integral and SOSM integrator take them up (time-scale separation); żr is the guidance's exact one.
-// Anti-windup: while θc or δ is clipped, no integral or SOSM integrator winds further.
+// Anti-windup: while θc, qc or δ is clipped, no integral or SOSM integrator winds further.
 // Without a heave-velocity estimate (the 3-state observer, or the 4-state one degraded) w = 0;
 // without a speed (no log, no rpm estimate) U is the design model's. Allocation-free.
 
@@ -43,6 +43,17 @@ struct SosmRhnnParams {
   double c_pitch{0.1};
   double c_rate{0.1};
   bool observer_on{true};
+  // Two additions to the paper, both off by default (0). The REMUS 100 configurations set them;
+  // measured in the note of issue 14.
+  // max_pitch_rate: |qc| is clipped to it, and the outer loops' integrators hold while it is: a
+  // buoyant, perturbed vehicle cannot pitch as fast as the outer loops ask near the plane's limit,
+  // and their wound-up integrators then overshoot the pitch 7 to 8 deg past max_pitch.
+  double max_pitch_rate_rad_s{0.0};
+  // plane_filter: a first-order low-pass on the plane command. Three cascaded loops with fractional
+  // powers (infinite gain at σ = 0) pass the sensors' noise to the plane at up to 25 Hz, where the
+  // servo (τ 0.1 s) cannot follow it; filtered at the servo's own time constant, the plane's travel
+  // falls 4x with the same step response.
+  double plane_filter_s{0.0};
   RhnnParams observer{};
 };
 
@@ -78,6 +89,7 @@ class SosmRhnn {
   double d_hat_{0.0};
   bool bumpless_{false};
   double bumpless_plane_{0.0};
+  double plane_out_{0.0};
 };
 
 }  // namespace divepilot::control

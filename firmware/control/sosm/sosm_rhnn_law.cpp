@@ -26,6 +26,8 @@ void SosmRhnnLaw::read(LawSection& s, Params& p) noexcept {
   s.number("c_depth_per_s", p.c_depth, 0.0, 10.0, "0 .. 10 1/s");
   s.number("c_pitch_per_s", p.c_pitch, 0.0, 10.0, "0 .. 10 1/s");
   s.number("c_rate_per_s", p.c_rate, 0.0, 10.0, "0 .. 10 1/s");
+  s.number("max_pitch_rate_rad_s", p.max_pitch_rate_rad_s, 0.0, 10.0, "0 (no limit) .. 10 rad/s");
+  s.number("plane_filter_s", p.plane_filter_s, 0.0, 10.0, "0 (off) .. 10 s");
   RhnnParams& o = p.observer;
   s.number("observer_lambda_per_s", o.lambda, 0.1, 100.0, "0.1 .. 100 1/s");
   s.number("observer_beta_p", o.beta_p, 0.0, 100.0, "0 .. 100");

@@ -249,6 +249,64 @@ TEST(SosmRhnn, ResetFliesThePlaneNowFlown) {
   const LawInput in = input_of(p, 12.0, 0.15);
   law.reset(in, 0.15);
   DOUBLES_EQUAL(0.15, law.step(in), 1e-12);
+  SosmRhnnParams prm;
+  prm.plane_filter_s = 0.1;  // the filter starts at the plane flown too
+  SosmRhnn filtered(prm, kRemus, SosmLimits{});
+  filtered.reset(in, 0.15);
+  DOUBLES_EQUAL(0.15, filtered.step(in), 1e-12);
+}
+
+// The plane filter is the first-order lag y+ = y + (1 - e^(-T/tau)) (u - y) on the command the
+// law would give without it: fed the same inputs, the filtered law's output follows the unfiltered
+// one's through exactly that recursion (alpha = 1 - e^(-0.2) = 0.1813 at tau 0.1 s, T 0.02 s).
+TEST(SosmRhnn, ThePlaneFilterIsAFirstOrderLagOnTheCommand) {
+  SosmRhnnParams prm;
+  SosmRhnn raw(prm, kRemus, SosmLimits{0.4, 0.35});
+  prm.plane_filter_s = 0.1;
+  SosmRhnn filtered(prm, kRemus, SosmLimits{0.4, 0.35});
+  const double alpha = 1.0 - std::exp(-kDt / 0.1);
+  Plant p;
+  double y = 0.0;
+  double plane = 0.0;
+  double largest_step = 0.0;
+  for (int k = 0; k < 500; ++k) {
+    const LawInput in = input_of(p, 12.0, plane);
+    const double u = raw.step(in);
+    y += alpha * (u - y);
+    const double f = filtered.step(in);
+    DOUBLES_EQUAL(y, f, 1e-12);
+    largest_step = std::fmax(largest_step, std::fabs(u - f));
+    plane = f;
+    p.step(plane, 0.0, kDt);
+  }
+  CHECK(largest_step > 1e-3);  // the two differ: the filter is on
+}
+
+// A pitch-rate limit: qc never exceeds it, and while it is clipped the depth and pitch loops do
+// not wind up. On a 10 m step of the linear plant the pitch then stays within 2 deg of max_pitch
+// (20 deg), where without the limit it overshoots it by more (measured: 20.8 deg with, 22.5 without).
+TEST(SosmRhnn, ThePitchRateCommandIsClippedToItsLimit) {
+  SosmRhnnParams prm;
+  prm.depth = {0.05, 0.1, 0.02, 3.0};
+  prm.pitch = {0.3, 0.5, 0.1, 3.0};
+  prm.rate = {0.5, 2.0, 0.3, 3.0};
+  const double max_pitch = 20.0 * std::numbers::pi / 180.0;
+  double worst_pitch[2] = {0.0, 0.0};
+  for (int limited = 0; limited < 2; ++limited) {
+    prm.max_pitch_rate_rad_s = limited ? 0.12 : 0.0;
+    SosmRhnn law(prm, kRemus, SosmLimits{0.26, max_pitch});
+    Plant p;
+    double plane = 0.0;
+    for (int k = 0; k * kDt < 120.0; ++k) {
+      plane = law.step(input_of(p, 20.0, plane));
+      if (limited) CHECK(std::fabs(law.rate_command()) <= 0.12);
+      p.step(plane, 0.0, kDt);
+      worst_pitch[limited] = std::fmax(worst_pitch[limited], std::fabs(p.theta));
+    }
+    DOUBLES_EQUAL(20.0, p.z, 0.05);
+  }
+  CHECK(worst_pitch[1] < max_pitch + 2.0 * std::numbers::pi / 180.0);
+  CHECK(worst_pitch[0] > max_pitch + 2.0 * std::numbers::pi / 180.0);
 }
 
 TEST_GROUP(Csmc){};
