@@ -57,6 +57,8 @@ def read_table(path: str) -> Table:
             rows = list(csv.reader(f))
     except OSError as e:
         raise RunDirectoryError(f"cannot read {path}: {e.strerror}") from e
+    except (UnicodeDecodeError, csv.Error) as e:
+        raise RunDirectoryError(f"{path}: not a CSV text file ({e})") from e
     if not rows:
         raise RunDirectoryError(f"{path}: empty file (no header)")
     header, body = rows[0], rows[1:]
