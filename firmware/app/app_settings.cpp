@@ -2,6 +2,8 @@
 
 #include <string_view>
 
+#include "app/config/autopilot_config.hpp"
+
 namespace divepilot::app {
 namespace {
 
@@ -61,7 +63,7 @@ SettingsResult parse_app_settings(const std::string& toml_text, const std::strin
 
 SettingsResult load_app_settings(const std::string& path, double period_s, AppSettings& out) {
   try {
-    const toml::table root = config::TomlReader::parse_file(path);
+    const toml::table root = config::parse_autopilot_file(path);  // [app] may come from a base
     config::TomlReader r(root, path);
     read_app_settings(r, period_s, out);
   } catch (const config::ConfigError& e) {

@@ -14,7 +14,7 @@ namespace divepilot::app {
 CoreConfigResult load_flight_config(const std::string& path, const std::string& law, autopilot::AutopilotConfig& core,
                                     AppSettings& settings) {
   try {
-    const toml::table root = config::TomlReader::parse_file(path);  // once, for both readers
+    const toml::table root = config::parse_autopilot_file(path);  // once (bases merged), for both readers
     autopilot::AutopilotConfig c = core;
     CoreConfigResult r{true, {}, config::read_autopilot_config(root, path, c, law)};
     AppSettings s = settings;

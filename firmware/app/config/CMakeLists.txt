@@ -2,7 +2,7 @@
 # (tools/design) read the same file the same way. Start-up code: exceptions allowed (toml++).
 # The one strict TOML reader (toml_reader.hpp): the flight binary, the simulator's scenario and
 # vehicle files and the host tools all read through it. Needs only toml++.
-add_library(divepilot_toml_reader STATIC toml_reader.cpp)
+add_library(divepilot_toml_reader STATIC toml_reader.cpp base_files.cpp)
 target_include_directories(divepilot_toml_reader PUBLIC "${PROJECT_SOURCE_DIR}/firmware")
 target_link_libraries(divepilot_toml_reader PUBLIC tomlplusplus::tomlplusplus)
 divepilot_warnings(divepilot_toml_reader)

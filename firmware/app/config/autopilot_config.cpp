@@ -15,6 +15,7 @@
 
 #include "safety/failsafe_policy.hpp"
 #include "cycle/fault_id.hpp"
+#include "app/config/base_files.hpp"
 #include "app/config/law_names.hpp"
 #include "app/config/law_section_reader.hpp"
 #include "app/config/toml_reader.hpp"
@@ -494,10 +495,23 @@ std::string read_autopilot_config(const toml::table& root, const std::string& so
   return json.str();
 }
 
+namespace {
+constexpr BaseChain kConfigBase{
+    "", "an autopilot configuration (TOML), its path relative to the folder of the file that names it"};
+}  // namespace
+
+toml::table parse_autopilot_file(const std::string& path) {
+  return with_bases(TomlReader::parse_file(path), path, kConfigBase).table;
+}
+
+toml::table parse_autopilot_text(const std::string& toml_text, const std::string& source_name) {
+  return with_bases(TomlReader::parse_text(toml_text, source_name), source_name, kConfigBase).table;
+}
+
 LoadResult parse_autopilot_config(const std::string& toml_text, const std::string& source_name,
                                   AutopilotConfig& out, std::string_view law_override) {
   try {
-    const toml::table root = TomlReader::parse_text(toml_text, source_name);
+    const toml::table root = parse_autopilot_text(toml_text, source_name);
     return {true, {}, read_autopilot_config(root, source_name, out, law_override)};
   } catch (const ConfigError& e) {
     return {false, e.what(), {}};
@@ -506,7 +520,7 @@ LoadResult parse_autopilot_config(const std::string& toml_text, const std::strin
 
 LoadResult load_autopilot_config(const std::string& path, AutopilotConfig& out, std::string_view law_override) {
   try {
-    const toml::table root = TomlReader::parse_file(path);
+    const toml::table root = parse_autopilot_file(path);
     return {true, {}, read_autopilot_config(root, path, out, law_override)};
   } catch (const ConfigError& e) {
     return {false, e.what(), {}};

@@ -5,6 +5,9 @@
 // autopilot::AutopilotConfig; bad ones are reported with the key, the value and the range, and
 // keys the loader does not know are errors (a misspelt key must not silently keep a default).
 // The [app] table belongs to the flight binary (app/app_settings) and is not read here.
+// A configuration may build on another: a top-level `base = "FILE"` (relative to its folder)
+// merges it under this file's keys (app/config/base_files.hpp), so a variant states only what
+// differs and messages still name the file and line each value came from.
 
 #include <string>
 #include <string_view>
@@ -26,6 +29,12 @@ struct LoadResult {
   // file's value or the default (a key read only when present, abort.rpm, only then).
   std::string resolved_json;
 };
+
+/// Parses an autopilot configuration file with its chain of bases merged in (ConfigError on a bad
+/// file or base). What the flight binary, the loaders below and the design tool read.
+[[nodiscard]] toml::table parse_autopilot_file(const std::string& path);
+/// Same for TOML text; `source_name` stands for its file (a relative base is looked for in its folder).
+[[nodiscard]] toml::table parse_autopilot_text(const std::string& toml_text, const std::string& source_name);
 
 /// Reads every key but [app] of a parsed file over the defaults in `out` and returns the resolved
 /// values as JSON (--check --json); throws ConfigError (`out` is then unchanged). The flight binary

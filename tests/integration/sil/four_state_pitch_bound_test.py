@@ -33,6 +33,40 @@ def run(cmd: list[str]) -> str:
     return r.stdout
 
 
+def merged_config(path: str) -> dict:
+    """The configuration with its top-level `base` chain merged (tables key by key, the naming
+    file winning; app/config/base_files.hpp), for the keys this test reads itself."""
+    with open(path, "rb") as f:
+        doc = tomllib.load(f)
+    base = doc.pop("base", None)
+    if base is None:
+        return doc
+    out = merged_config(os.path.join(os.path.dirname(path), base))
+
+    def merge(into: dict, src: dict) -> None:
+        for k, v in src.items():
+            if isinstance(v, dict) and isinstance(into.get(k), dict):
+                merge(into[k], v)
+            else:
+                into[k] = v
+    merge(out, doc)
+    return out
+
+
+def absolute_base(config_text: str, config_path: str) -> str:
+    """The text with its top-level `base` made absolute, so the copy flies from another folder."""
+    base = tomllib.loads(config_text).get("base")
+    if base is None:
+        return config_text
+    target = json.dumps(os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(config_path)), base)))
+    lines = config_text.splitlines()
+    for i, line in enumerate(lines):
+        if line.split("=")[0].strip() == "base":
+            lines[i] = f"base = {target}"
+            break
+    return "\n".join(lines) + "\n"
+
+
 def with_four_state(config_text: str, heave_pitch_table: str) -> str:
     lines = config_text.splitlines()
     if "[observer]" in (l.strip() for l in lines):
@@ -53,13 +87,14 @@ def main() -> int:
     if vehicle["kind"] == "linear":
         print(f"skipped: {scenario} flies a linear vehicle without heave ({vehicle['file']})")
         return SKIP
-    with open(info["autopilot"]["config"], encoding="utf-8") as f:
-        text = f.read()
+    config_path = info["autopilot"]["config"]
+    with open(config_path, encoding="utf-8") as f:
+        text = absolute_base(f.read(), config_path)
     # The design speed: the configuration's 3-state model's u0 (the speed its laws are designed at,
     # which an off-design-speed scenario or one in a current does not start at), else the
     # scenario's initial speed.
-    speed = tomllib.loads(text).get("vehicle", {}).get("linear_model", {}).get("u0_length_per_s",
-                                                                              info["initial"]["u_m_s"])
+    speed = merged_config(config_path).get("vehicle", {}).get("linear_model", {}).get(
+        "u0_length_per_s", info["initial"]["u_m_s"])
     table = run([design, "--vehicle", vehicle["file"], "--speed", repr(float(speed)), "--emit-config"])
     config = with_four_state(text, table)
     with tempfile.TemporaryDirectory() as d:
@@ -78,7 +113,7 @@ def main() -> int:
         # Afloat (truth depth under surface.depth_m) the hull is partly out of the water and the
         # submerged heave-pitch model the observer runs on does not hold: those cycles are not
         # judged, and the largest estimate there is reported beside the verdict.
-        surface_m = tomllib.loads(config).get("surface", {}).get("depth_m", 0.5)
+        surface_m = merged_config(config_path).get("surface", {}).get("depth_m", 0.5)
         afloat_worst = 0.0
         with open(os.path.join(out, "firmware.csv"), newline="") as f, \
                 open(os.path.join(out, "truth.csv"), newline="") as g:

@@ -1,6 +1,7 @@
 divepilot_add_cpputest(test_config
   SOURCES
     autopilot_config_test.cpp
+    autopilot_config_base_test.cpp
     toml_reader_test.cpp
     law_section_reader_test.cpp
   LIBRARIES divepilot_config
