@@ -116,6 +116,7 @@ struct AutopilotConfig {
   ObserverModel observer_model{ObserverModel::three_state};
   model::HeavePitchModel heave_pitch_model{};          // [vehicle.heave_pitch_model]
   core::Poles<4> observer_poles_4{-1.0, -1.2, -1.4, -1.6};  // observer.poles_4state_per_s
+  double observer_offset_pole{-0.3};  // observer.plane_offset_pole_per_s (full_order_observer.hpp)
   // observer.max_coast_s: how long the 4-state observer predicts without its measurements before
   // it holds (control/observer/full_order_observer.hpp); about half a doubling time of REMUS 100's
   // unstable pitch pair at cruise.

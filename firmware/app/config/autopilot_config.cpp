@@ -231,6 +231,8 @@ void read_four_state_observer(Reader& r, AutopilotConfig& c) {
            std::array<std::pair<const char*, autopilot::ObserverModel>, 2>{
                {{"3state", autopilot::ObserverModel::three_state}, {"4state", autopilot::ObserverModel::four_state}}});
   r.poles<4>("observer.poles_4state_per_s", c.observer_poles_4);
+  r.number("observer.plane_offset_pole_per_s", c.observer_offset_pole, -20.0, -0.01,
+           "-20 .. -0.01 1/s (the 4-state observer's plane offset: its learning rate)");
   r.number("observer.max_coast_s", c.observer_max_coast_s, 0.0, 60.0,
            "0 .. 60 s of prediction without measurements, then the 4-state estimate is held");
   model::HeavePitchModel& m = c.heave_pitch_model;

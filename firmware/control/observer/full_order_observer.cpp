@@ -13,13 +13,17 @@ using core::DesignError;
 using core::DesignStatus;
 
 DesignStatus design_full_order_observer(const model::HeavePitchModel& model, const FullOrderChannels& channels,
-                                        const core::Poles<4>& continuous_poles, double period_s,
+                                        const core::Poles<4>& continuous_poles, double offset_pole, double period_s,
                                         FullOrderDesign& out) noexcept {
   if (!model.finite()) return DesignStatus::failure(DesignError::not_finite, "4-state model not finite");
   if (!(period_s > 0.0)) return DesignStatus::failure(DesignError::bad_argument, "period must be > 0");
+  if (!(offset_pole < 0.0) || !std::isfinite(offset_pole)) {
+    return DesignStatus::failure(DesignError::bad_argument, "the plane offset's pole must be < 0");
+  }
+  constexpr int n = kObserverStates;
   FullOrderDesign d;
   d.period_s = period_s;
-  d.c = model::HeavePitchRow::Zero();
+  d.c = ObserverRow::Zero();
   if (channels.pitch_rate) d.c(model::kHpPitchRate) = channels.weights[0];
   if (channels.pitch) d.c(model::kHpPitch) = channels.weights[1];
   if (channels.depth) d.c(model::kHpDepth) = channels.weights[2];
@@ -31,17 +35,25 @@ DesignStatus design_full_order_observer(const model::HeavePitchModel& model, con
   // 0.02 s), below the rank test's 1e-10, though sampling keeps (Ad, c) as observable as (A, c)
   // unless two eigenvalues of A differ by a multiple of 2 pi i / T. Ackermann on (Ad, c) then
   // loses ~5 of its ~16 digits, which the pole test of the unit tests checks.
-  if (core::hadamard_ratio<4>(core::controllability_matrix<4>(model.a.transpose(), d.c.transpose())) <
+  // The offset enters where the plane does: A_aug = [[A, b], [0, 0]].
+  ObserverMatrix a = ObserverMatrix::Zero();
+  a.topLeftCorner<4, 4>() = model.a;
+  a.topRightCorner<4, 1>() = model.b;
+  if (core::hadamard_ratio<n>(core::controllability_matrix<n>(a.transpose(), d.c.transpose())) <
       core::kRankRatioTolerance) {
-    return DesignStatus::failure(DesignError::not_observable, "(A, c) is not observable");
+    return DesignStatus::failure(DesignError::not_observable, "(A, c) with the plane offset is not observable");
   }
   core::DiscreteModel<4> disc;
   if (const auto st = core::discretise_zoh<4>(model.a, model.b, period_s, disc); !st.ok()) return st;
-  d.ad = disc.ad;
-  d.bd = disc.bd;
-  core::Poles<4> z_poles;
-  for (std::size_t i = 0; i < z_poles.size(); ++i) z_poles[i] = std::exp(continuous_poles[i] * period_s);
-  if (const auto st = core::observer_gain<4>(d.ad, d.c, z_poles, d.lp, 0.0); !st.ok()) return st;
+  d.ad = ObserverMatrix::Identity();
+  d.ad.topLeftCorner<4, 4>() = disc.ad;
+  d.ad.topRightCorner<4, 1>() = disc.bd;  // a constant offset is held over the cycle like δ
+  d.bd = ObserverVector::Zero();
+  d.bd.head<4>() = disc.bd;
+  core::Poles<n> z_poles;
+  for (std::size_t i = 0; i < 4; ++i) z_poles[i] = std::exp(continuous_poles[i] * period_s);
+  z_poles[4] = std::exp(offset_pole * period_s);
+  if (const auto st = core::observer_gain<n>(d.ad, d.c, z_poles, d.lp, 0.0); !st.ok()) return st;
   d.m = d.ad.partialPivLu().solve(d.lp);
   if (!d.m.allFinite()) return DesignStatus::failure(DesignError::not_finite, "observer gain overflowed");
   out = d;
@@ -49,11 +61,11 @@ DesignStatus design_full_order_observer(const model::HeavePitchModel& model, con
 }
 
 DesignStatus FullOrderObserver::init(const model::HeavePitchModel& model, const FullOrderChannels& channels,
-                                     const core::Poles<4>& continuous_poles, double period_s,
+                                     const core::Poles<4>& continuous_poles, double offset_pole, double period_s,
                                      int max_coast_cycles) noexcept {
   if (max_coast_cycles < 0) return DesignStatus::failure(DesignError::bad_argument, "max_coast_cycles < 0");
   FullOrderDesign configured;
-  if (const auto st = design_full_order_observer(model, channels, continuous_poles, period_s, configured); !st.ok()) {
+  if (const auto st = design_full_order_observer(model, channels, continuous_poles, offset_pole, period_s, configured); !st.ok()) {
     return st;
   }
   FullOrderDesign twin;
@@ -61,7 +73,7 @@ DesignStatus FullOrderObserver::init(const model::HeavePitchModel& model, const 
   if (has_twin) {
     FullOrderChannels depth_only;
     depth_only.weights = channels.weights;
-    if (const auto st = design_full_order_observer(model, depth_only, continuous_poles, period_s, twin); !st.ok()) {
+    if (const auto st = design_full_order_observer(model, depth_only, continuous_poles, offset_pole, period_s, twin); !st.ok()) {
       return st;
     }
   }
@@ -73,7 +85,13 @@ DesignStatus FullOrderObserver::init(const model::HeavePitchModel& model, const 
   max_coast_cycles_ = max_coast_cycles;
   coasting_ = 0;
   x_hat_.setZero();
+  x_out_.setZero();
   return DesignStatus::success();
+}
+
+const model::HeavePitchVector& FullOrderObserver::out() noexcept {
+  x_out_ = x_hat_.head<4>();
+  return x_out_;
 }
 
 const model::HeavePitchVector& FullOrderObserver::update(double q, double theta, double z, double previous_delta,
@@ -82,12 +100,13 @@ const model::HeavePitchVector& FullOrderObserver::update(double q, double theta,
   const FullOrderDesign& d = on_twin_ ? twin_ : configured_;
   if (!started_) {
     // The first measurements are the estimate: nothing to converge from.
-    if (!std::isfinite(z)) return x_hat_;
-    x_hat_ << 0.0, (attitude_valid && std::isfinite(q)) ? q : 0.0, (attitude_valid && std::isfinite(theta)) ? theta : 0.0,
-        z;
+    if (!std::isfinite(z)) return out();
+    // The offset learnt before a restart is kept: the vehicle's trim did not change with the outage.
+    x_hat_.head<4>() << 0.0, (attitude_valid && std::isfinite(q)) ? q : 0.0,
+        (attitude_valid && std::isfinite(theta)) ? theta : 0.0, z;
     started_ = true;
     coasting_ = 0;
-    return x_hat_;
+    return out();
   }
   const double y[3] = {q, theta, z};
   bool measured = true;
@@ -102,16 +121,16 @@ const model::HeavePitchVector& FullOrderObserver::update(double q, double theta,
     if (coasting_ <= max_coast_cycles_) ++coasting_;
     if (coasting_ > max_coast_cycles_) {
       started_ = false;  // hold; the next measurements are the estimate again
-      return x_hat_;
+      return out();
     }
     if (std::isfinite(previous_delta)) x_hat_ = d.ad * x_hat_ + d.bd * previous_delta;
-    return x_hat_;
+    return out();
   }
   coasting_ = 0;
   if (std::isfinite(previous_delta)) x_hat_ = d.ad * x_hat_ + d.bd * previous_delta;
   innovation -= d.c.dot(x_hat_);
   x_hat_ += d.m * innovation;
-  return x_hat_;
+  return out();
 }
 
 }  // namespace divepilot::control

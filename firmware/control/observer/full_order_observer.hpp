@@ -11,6 +11,16 @@
 // one's prediction). The first update initialises the estimate from the measurements (w = 0,
 // unmeasured q, theta = 0), so there is no start-up transient from a zero state.
 //
+// A fifth state, a constant offset d on the plane (x' = A x + b (delta + d), d' = 0), makes the
+// estimates unbiased on a vehicle that is not trimmed neutral. Without it the plane the vehicle
+// holds its depth with is read as a pitch moment the model does not expect: on Yang2016's REMUS
+// (9 N buoyant, +-30 % coefficients, yang2016-step-10-15m-raw.toml) the trim plane of -8 deg gave
+// a pitch estimate of 75 to 90 deg from depth alone (1.58 rad at worst) while the vehicle flew
+// within 20 deg of level; with the offset state the worst is 0.76 rad, in the transient of the
+// raw step, and 7 deg in the steady state (what remains is the perturbed coefficients, which no
+// single offset absorbs). Its pole is configured beside the four of the vehicle's states (the
+// offset is learnt with that time constant).
+//
 // Without the measurements it corrects on (depth lost), the observer predicts on the model alone
 // for at most `max_coast_cycles`, then holds its estimate and re-initialises from the next
 // measurements. The model is open-loop unstable for a real vehicle (REMUS 100 at 1.54 m/s: a pitch
@@ -18,6 +28,8 @@
 // depth-loss scenarios the pitch estimate reached 1e8 rad before this bound.
 
 #include <array>
+
+#include <Eigen/Core>
 
 #include "core/design_status.hpp"
 #include "core/poles.hpp"
@@ -32,26 +44,35 @@ struct FullOrderChannels {
   std::array<double, 3> weights{1.0, 1.0, 1.0};  // innovation weights of q, theta, z
 };
 
+// The observer's state: the model's [w, q, theta, z] and the plane offset d (rad).
+inline constexpr int kObserverStates = 5;
+inline constexpr int kPlaneOffset = 4;
+using ObserverMatrix = Eigen::Matrix<double, kObserverStates, kObserverStates>;
+using ObserverVector = Eigen::Matrix<double, kObserverStates, 1>;
+using ObserverRow = Eigen::Matrix<double, 1, kObserverStates>;
+
 struct FullOrderDesign {
-  model::HeavePitchMatrix ad;
-  model::HeavePitchVector bd;
-  model::HeavePitchRow c;       // combined output row (zero for w and unmeasured channels)
-  model::HeavePitchVector lp;   // eig(Ad - lp c) = e^(p_i T)
-  model::HeavePitchVector m;    // Ad^-1 lp
+  ObserverMatrix ad;   // [[Ad, bd], [0, 1]]: the model discretised (ZOH), d held
+  ObserverVector bd;   // [bd; 0]
+  ObserverRow c;       // combined output row (zero for w, d and unmeasured channels)
+  ObserverVector lp;   // eig(Ad - lp c) = e^(p_i T)
+  ObserverVector m;    // Ad^-1 lp
   double period_s{0.0};
 };
 
+// `continuous_poles`: the four of the vehicle's states; `offset_pole`: the plane offset's (< 0).
 [[nodiscard]] core::DesignStatus design_full_order_observer(const model::HeavePitchModel& model,
                                                             const FullOrderChannels& channels,
                                                             const core::Poles<4>& continuous_poles,
-                                                            double period_s, FullOrderDesign& out) noexcept;
+                                                            double offset_pole, double period_s,
+                                                            FullOrderDesign& out) noexcept;
 
 class FullOrderObserver {
  public:
   /// Designs the configured observer and, when it measures q or theta, its depth-only twin.
   [[nodiscard]] core::DesignStatus init(const model::HeavePitchModel& model, const FullOrderChannels& channels,
-                                        const core::Poles<4>& continuous_poles, double period_s,
-                                        int max_coast_cycles) noexcept;
+                                        const core::Poles<4>& continuous_poles, double offset_pole,
+                                        double period_s, int max_coast_cycles) noexcept;
 
   /// y = [q, theta, z] (NaN where invalid this cycle); `attitude_valid` false runs the depth-only
   /// twin. Returns [w, q, theta, z]. A non-finite measured channel skips the correction
@@ -59,7 +80,9 @@ class FullOrderObserver {
   const model::HeavePitchVector& update(double q, double theta, double z, double previous_delta,
                                         bool attitude_valid) noexcept;
 
-  [[nodiscard]] const model::HeavePitchVector& estimate() const noexcept { return x_hat_; }
+  [[nodiscard]] const model::HeavePitchVector& estimate() const noexcept { return x_out_; }
+  /// The plane offset d the vehicle's trim asks for, rad (the plane the model needs beyond δ).
+  [[nodiscard]] double plane_offset() const noexcept { return x_hat_(kPlaneOffset); }
   [[nodiscard]] bool on_depth_only() const noexcept { return on_twin_; }
   [[nodiscard]] bool holding() const noexcept { return coasting_ > max_coast_cycles_; }
   [[nodiscard]] const FullOrderDesign& design() const noexcept { return configured_; }
@@ -73,7 +96,9 @@ class FullOrderObserver {
   bool started_{false};
   int max_coast_cycles_{0};
   int coasting_{0};  // updates in a row without the measurements
-  model::HeavePitchVector x_hat_{model::HeavePitchVector::Zero()};
+  ObserverVector x_hat_{ObserverVector::Zero()};
+  model::HeavePitchVector x_out_{model::HeavePitchVector::Zero()};  // x_hat_'s model states
+  const model::HeavePitchVector& out() noexcept;
 };
 
 }  // namespace divepilot::control

@@ -111,7 +111,7 @@ TEST(AllocationFree, FullOrderObserverAndItsTwin) {
   FullOrderChannels ch;
   ch.pitch = true;
   FullOrderObserver obs;
-  CHECK(obs.init(m, ch, {-1.0, -1.2, -1.4, -1.6}, kPeriod, 50).ok());
+  CHECK(obs.init(m, ch, {-1.0, -1.2, -1.4, -1.6}, -0.3, kPeriod, 50).ok());
   double sum = 0.0;
   arm();
   for (int k = 0; k < kSteps; ++k) sum += obs.update(0.0, 0.01, 10.0, 0.01, (k / 100) % 2 == 0)(3);

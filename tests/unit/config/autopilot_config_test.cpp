@@ -455,6 +455,17 @@ TEST(AutopilotConfig, FourStateObserverModelIsReadWithItsChecks) {
   r = parse_autopilot_config("[observer]\npoles_4state_per_s = [-1, -2, -3]\n", "inline", d);
   CHECK_FALSE(r.ok);
   CHECK_TEXT(r.message.find("not an array of 4") != std::string::npos, r.message.c_str());
+  DOUBLES_EQUAL(-0.3, d.observer_offset_pole, 0.0);  // the plane offset's pole: default, read, checked
+  r = parse_autopilot_config("[observer]\nplane_offset_pole_per_s = -0.5\n", "inline", d);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  DOUBLES_EQUAL(-0.5, d.observer_offset_pole, 0.0);
+  for (const char* bad : {"0.0", "0.3", "-50", "nan", "-inf", "\"slow\""}) {
+    AutopilotConfig e;
+    r = parse_autopilot_config(std::string("[observer]\nplane_offset_pole_per_s = ") + bad + "\n", "inline", e);
+    CHECK_FALSE_TEXT(r.ok, bad);
+    STRCMP_CONTAINS("key 'observer.plane_offset_pole_per_s'", r.message.c_str());
+    CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
+  }
 }
 
 // guidance.speed_per_rpm_m_s: m/s per rpm, 0 (off) .. 1; a negative, too large or non-number value

@@ -45,6 +45,7 @@ struct PitchErrors {
 };
 
 const core::Poles<4> kPoles4{-1.0, -1.2, -1.4, -1.6};
+constexpr double kOffsetPole = -0.3;  // the plane offset's (observer.plane_offset_pole_per_s default)
 const core::Poles<3> kPoles3{-1.0, -1.2, -1.4};
 
 // 120 s of REMUS at 1500 rpm under a PD pitch loop on the true state (an oracle: the test is about
@@ -57,7 +58,7 @@ PitchErrors fly(double noise_m) {
   const Linearisation lin = linearise(vehicle, kTrimSpeed);
   control::FullOrderObserver full;
   control::FullOrderChannels depth_only;
-  CHECK(full.init(remus_model(lin), depth_only, kPoles4, kPeriod, 50).ok());
+  CHECK(full.init(remus_model(lin), depth_only, kPoles4, kOffsetPole, kPeriod, 50).ok());
   control::ObserverDesign d3;
   const model::DivePlaneModel reduced{lin.pitch.a1, lin.pitch.a2, lin.pitch.b, lin.pitch.speed_m_s};
   CHECK(control::design_observer(reduced, control::MeasuredChannels{}, kPoles3, kPeriod, d3).ok());
@@ -122,33 +123,69 @@ TEST(FullOrderObserverOnRemus, GyroLostPitchEstimateStaysWithinTheBound) {
 }
 
 // The error of the estimate evolves as e(k) = (I - M c) Ad e(k-1): its eigenvalues are the
-// designed poles mapped by the period, e^(p T), for the configured observer and its twin.
+// designed poles mapped by the period, e^(p T), the plane offset's among them, for the configured
+// observer and its twin.
 TEST(FullOrderObserverOnRemus, ErrorPolesAreTheDesignedPolesMapped) {
   const Linearisation lin = linearise(Remus100Vehicle(neutral_remus100()), kTrimSpeed);
   control::FullOrderObserver obs;
   control::FullOrderChannels with_attitude;
   with_attitude.pitch = true;
   with_attitude.pitch_rate = true;
-  const core::DesignStatus st = obs.init(remus_model(lin), with_attitude, kPoles4, kPeriod, 50);
+  const core::DesignStatus st = obs.init(remus_model(lin), with_attitude, kPoles4, kOffsetPole, kPeriod, 50);
   CHECK_TEXT(st.ok(), st.message);
+  const double poles[5] = {kPoles4[0].real(), kPoles4[1].real(), kPoles4[2].real(), kPoles4[3].real(), kOffsetPole};
   for (const control::FullOrderDesign* d : {&obs.design(), &obs.depth_only_design()}) {
-    const model::HeavePitchMatrix e = (model::HeavePitchMatrix::Identity() - d->m * d->c) * d->ad;
+    const control::ObserverMatrix e = (control::ObserverMatrix::Identity() - d->m * d->c) * d->ad;
     const Eigen::EigenSolver<Eigen::MatrixXd> es{Eigen::MatrixXd(e)};
-    for (const auto& p : kPoles4) {
+    for (const double p : poles) {
       double best = 1.0;
-      for (int i = 0; i < 4; ++i) best = std::fmin(best, std::abs(es.eigenvalues()(i) - std::exp(p * kPeriod)));
+      for (int i = 0; i < 5; ++i) best = std::fmin(best, std::abs(es.eigenvalues()(i) - std::exp(p * kPeriod)));
       char msg[64];
       std::snprintf(msg, sizeof msg, "%.3e", best);
-      // Four poles within 0.012 of each other near 0.98: a cluster whose eigenvalues move by
-      // ~1e-8 for coefficient errors of ~1e-15; 1e-7 here is 5e-6 1/s on the continuous poles.
-      CHECK_TEXT(best < 1e-7, msg);
+      // Five poles within 0.015 of each other near 0.98: a cluster whose eigenvalues move by
+      // ~1e-6 for coefficient errors of ~1e-15 (Ackermann on 5 states; measured 1.4e-6, where 4
+      // states without the offset kept 1e-7); 5e-6 here is 2.5e-4 1/s on the continuous poles.
+      CHECK_TEXT(best < 5e-6, msg);
     }
   }
   CHECK(obs.depth_only_design().c(model::kHpPitch) == 0.0);  // the twin measures depth only
   // Unmeasurable: nothing measured at all.
   control::FullOrderChannels none;
   none.depth = false;
-  CHECK_FALSE(obs.init(remus_model(lin), none, kPoles4, kPeriod, 50).ok());
+  CHECK_FALSE(obs.init(remus_model(lin), none, kPoles4, kOffsetPole, kPeriod, 50).ok());
+  CHECK_FALSE(obs.init(remus_model(lin), with_attitude, kPoles4, 0.0, kPeriod, 50).ok());  // offset pole >= 0
+}
+
+// A vehicle not trimmed neutral holds its depth with a plane offset d0 the model does not have.
+// On the linear model itself as the plant (x+ = Ad x + bd (delta + d0), a PD pitch loop on the
+// truth), the observer's fifth state learns d0 from depth alone and the estimates of the model's
+// states converge to the truth: the error decays with the designed poles, the slowest the
+// offset's (-0.3 1/s: e^(-0.3 * 60) = 1.5e-8 of the initial error after 60 s). The observer
+// without the offset state read a trim plane as pitch: on yang2016-step-10-15m-raw (-8 deg of
+// trim plane) its estimate stood at 75 to 90 deg while the vehicle flew within 20 deg of level.
+TEST(FullOrderObserverOnRemus, ThePlaneOffsetIsLearntAndTheEstimatesAreUnbiased) {
+  const Linearisation lin = linearise(Remus100Vehicle(neutral_remus100()), kTrimSpeed);
+  control::FullOrderObserver obs;
+  control::FullOrderChannels depth_only;
+  CHECK(obs.init(remus_model(lin), depth_only, kPoles4, kOffsetPole, kPeriod, 50).ok());
+  const control::FullOrderDesign& d = obs.design();
+  const model::HeavePitchMatrix ad = d.ad.topLeftCorner<4, 4>();
+  const model::HeavePitchVector bd = d.bd.head<4>();
+  constexpr double kOffset = -0.1;  // rad of plane the trim needs
+  model::HeavePitchVector x = model::HeavePitchVector::Zero();
+  x(model::kHpDepth) = 20.0;
+  double delta = 0.0;
+  for (int k = 0; k <= 3000; ++k) {  // 60 s
+    (void)obs.update(NAN, NAN, x(model::kHpDepth), delta, false);
+    const double theta_d = 0.05 * std::sin(0.3 * k * kPeriod);  // keep the vehicle moving
+    delta = (-2.0 * (theta_d - x(model::kHpPitch)) + 1.5 * x(model::kHpPitchRate)) / 1.751 - kOffset;
+    x = ad * x + bd * (delta + kOffset);
+  }
+  (void)obs.update(NAN, NAN, x(model::kHpDepth), delta, false);
+  DOUBLES_EQUAL(kOffset, obs.plane_offset(), 1e-4);
+  DOUBLES_EQUAL(x(model::kHpPitch), obs.estimate()(model::kHpPitch), 1e-4);
+  DOUBLES_EQUAL(x(model::kHpHeave), obs.estimate()(model::kHpHeave), 1e-4);
+  DOUBLES_EQUAL(x(model::kHpDepth), obs.estimate()(model::kHpDepth), 1e-4);
 }
 
 // No start-up transient: the first update takes the measurements as the estimate (w = 0), and a
@@ -159,13 +196,14 @@ TEST(FullOrderObserverOnRemus, TheFirstMeasurementsAreTheFirstEstimate) {
   control::FullOrderChannels ch;
   ch.pitch = true;
   ch.pitch_rate = true;
-  CHECK(obs.init(remus_model(lin), ch, kPoles4, kPeriod, 50).ok());
+  CHECK(obs.init(remus_model(lin), ch, kPoles4, kOffsetPole, kPeriod, 50).ok());
   const model::HeavePitchVector x0 = obs.update(0.01, -0.05, 12.0, 0.0, true);
   DOUBLES_EQUAL(0.0, x0(model::kHpHeave), 0.0);
   DOUBLES_EQUAL(0.01, x0(model::kHpPitchRate), 0.0);
   DOUBLES_EQUAL(-0.05, x0(model::kHpPitch), 0.0);
   DOUBLES_EQUAL(12.0, x0(model::kHpDepth), 0.0);
-  const model::HeavePitchVector predicted = obs.design().ad * x0 + obs.design().bd * 0.02;
+  const control::ObserverVector x0_full = (control::ObserverVector() << x0, 0.0).finished();  // no offset yet
+  const model::HeavePitchVector predicted = (obs.design().ad * x0_full + obs.design().bd * 0.02).head<4>();
   const model::HeavePitchVector x1 = obs.update(0.01, -0.05, NAN, 0.02, true);
   CHECK((x1 - predicted).cwiseAbs().maxCoeff() < 1e-15);
 }
@@ -177,11 +215,12 @@ TEST(FullOrderObserverOnRemus, WithoutItsMeasurementsItPredictsForMaxCoastThenHo
   const Linearisation lin = linearise(Remus100Vehicle(neutral_remus100()), kTrimSpeed);
   control::FullOrderObserver obs;
   control::FullOrderChannels depth_only;
-  CHECK(obs.init(remus_model(lin), depth_only, kPoles4, kPeriod, 50).ok());
+  CHECK(obs.init(remus_model(lin), depth_only, kPoles4, kOffsetPole, kPeriod, 50).ok());
   (void)obs.update(0.0, 0.0, 10.0, 0.0, true);
   model::HeavePitchVector x = obs.update(0.0, 0.0, 10.0, 0.05, true);  // a plane step: the state moves
   for (int i = 0; i < 50; ++i) {
-    const model::HeavePitchVector predicted = obs.design().ad * x + obs.design().bd * 0.05;
+    const control::ObserverVector x_full = (control::ObserverVector() << x, obs.plane_offset()).finished();
+    const model::HeavePitchVector predicted = (obs.design().ad * x_full + obs.design().bd * 0.05).head<4>();
     x = obs.update(NAN, NAN, NAN, 0.05, true);
     CHECK((x - predicted).cwiseAbs().maxCoeff() < 1e-15);  // predicting
     CHECK_FALSE(obs.holding());
