@@ -6,5 +6,6 @@ divepilot_add_cpputest(test_core
     matrix_exponential_test.cpp
     filters_test.cpp
     rls_test.cpp
+    riccati_test.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)
