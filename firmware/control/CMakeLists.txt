@@ -19,4 +19,5 @@ target_sources(divepilot_firmware PRIVATE
   sosm/sosm_rhnn_law.cpp
   csmc/csmc.cpp
   csmc/csmc_law.cpp
+  nmp/output_redefinition.cpp
 )

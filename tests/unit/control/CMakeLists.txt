@@ -9,5 +9,6 @@ divepilot_add_cpputest(test_control
     actuator_model_test.cpp
     pid_cascade_test.cpp
     sosm_test.cpp
+    output_redefinition_test.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)

@@ -7,6 +7,7 @@ divepilot_add_cpputest(test_sil_physics
     remus100_current_test.cpp
     linearise_test.cpp
     full_order_observer_test.cpp
+    output_redefinition_remus_test.cpp
     actuators_test.cpp
     scenario_loader_test.cpp
     fault_loader_test.cpp
