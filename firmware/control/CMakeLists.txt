@@ -20,4 +20,5 @@ target_sources(divepilot_firmware PRIVATE
   csmc/csmc.cpp
   csmc/csmc_law.cpp
   nmp/output_redefinition.cpp
+  nmp/inverse_servo.cpp
 )

@@ -11,6 +11,7 @@
 #include "control/actuator_model/stern_plane_servo.hpp"
 #include "control/actuator_model/thruster_shaft.hpp"
 #include "control/adaptive_smc/adaptive_sliding_mode.hpp"
+#include "control/nmp/inverse_servo.hpp"
 #include "control/observer/full_order_observer.hpp"
 #include "control/observer/luenberger_observer.hpp"
 #include "control/self_tuning/self_tuning_smc.hpp"
@@ -115,6 +116,24 @@ TEST(AllocationFree, FullOrderObserverAndItsTwin) {
   double sum = 0.0;
   arm();
   for (int k = 0; k < kSteps; ++k) sum += obs.update(0.0, 0.01, 10.0, 0.01, (k / 100) % 2 == 0)(3);
+  LONGS_EQUAL(0, disarm());
+  CHECK(std::isfinite(sum));
+}
+
+// Chockalingam's inverse law with its servocompensator (designed at init, stepped here).
+TEST(AllocationFree, InverseServo) {
+  model::HeavePitchModel m;  // REMUS 100 at 1.54 m/s (inverse_servo_test.cpp)
+  m.a << -1.13918, 0.60431, 0.01324, 0.0, 4.76480, -0.50376, -0.70556, 0.0, 0.0, 1.0, 0.0, 0.0, 0.99853, 0.0,
+      -1.54227, 0.0;
+  m.b << -0.29730, -1.68206, 0.0, 0.0;
+  InverseServoParams p;
+  p.servo_omega_rad_s = 0.657;
+  InverseServo law;
+  CHECK(law.init(m, p, kPeriod).ok());
+  model::HeavePitchVector x(0.01, 0.0, -0.02, 10.0);
+  double sum = 0.0;
+  arm();
+  for (int k = 0; k < kSteps; ++k) sum += law.step(x, 10.5, 0.1, 0.0, 0.0);
   LONGS_EQUAL(0, disarm());
   CHECK(std::isfinite(sum));
 }

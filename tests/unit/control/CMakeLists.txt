@@ -10,5 +10,6 @@ divepilot_add_cpputest(test_control
     pid_cascade_test.cpp
     sosm_test.cpp
     output_redefinition_test.cpp
+    inverse_servo_test.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)

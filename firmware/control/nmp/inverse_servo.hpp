@@ -1,0 +1,69 @@
+#pragma once
+// Chockalingam's inverse control of the redefined output with integral action (thesis §4.5),
+// and its servocompensator against waves (§4.6), on the 4-state model x = [w, q, θ, z]. With
+// ya = C x of relative degree 3 (output_redefinition.hpp), ξ = [ya, ẏa, ÿa] = [C x, CA x, CA² x]
+// and ⃛ya = CA³ x + CA² b δ, the plane
+//     δ = (zr⃛ + v − CA³ x) / (CA² b)
+// makes ξ̃ = ξ − [zr, żr, z̈r] a chain of three integrators driven by v. Without the
+// servocompensator, v = −p3 ξ̃3 − p2 ξ̃2 − p1 ξ̃1 − p0 ∫ξ̃1 with s⁴ + p3 s³ + p2 s² + p1 s + p0
+// from four configured (real, negative) poles: the closed loop's eigenvalues are those four and
+// the zero dynamics, Ha's stable zero. With it (ω0 > 0), the internal model of a sinusoid at ω0,
+// xc1' = xc2, xc2' = −ω0² xc1 + ξ̃1, joins the chain and v = −F [ξ̃1, ξ̃2, ξ̃3, ∫ξ̃1, xc1, xc2] with
+// F the LQR gain of that 6-state chain (core/riccati.hpp; weights q on ξ̃1, ∫ξ̃1 and the servo
+// states, 1 on ξ̃2, ξ̃3, r on v): it rejects a disturbance at ω0 (internal model principle).
+// The integrals hold while the plane is clipped (anti-windup). x is the deviation from the
+// linearisation point, so a trim offset is the integral's to remove. Allocation-free.
+
+#include <array>
+
+#include <Eigen/Core>
+
+#include "control/nmp/output_redefinition.hpp"
+#include "core/design_status.hpp"
+#include "model/heave_pitch_model.hpp"
+
+namespace divepilot::control {
+
+struct InverseServoParams {
+  std::array<double, 4> poles{-0.6, -0.7, -0.8, -0.9};  // 1/s, the chain with its integral
+  double servo_omega_rad_s{0.0};   // ω0 of the servocompensator; 0: off
+  double servo_weight{1.0};        // LQR weight q on ξ̃1, ∫ξ̃1 and the servo states
+  double servo_effort{1.0};        // LQR weight r on v
+  double plane_limit_rad{0.26};
+};
+
+class InverseServo {
+ public:
+  [[nodiscard]] core::DesignStatus init(const model::HeavePitchModel& m, const InverseServoParams& p,
+                                        double period_s) noexcept;
+
+  /// The plane, rad, from the state estimate [w, q, θ, z] and the reference with its derivatives.
+  /// A non-finite state or reference: 0 (neutral), nothing integrated.
+  double step(const model::HeavePitchVector& x, double zr, double zr_dot, double zr_ddot, double zr_dddot) noexcept;
+  void reset() noexcept;
+
+  [[nodiscard]] const OutputRedefinition& redefinition() const noexcept { return r_; }
+  [[nodiscard]] const Eigen::Matrix<double, 1, 6>& servo_gain() const noexcept { return f_; }
+  [[nodiscard]] std::array<double, 4> polynomial() const noexcept { return {p0_, p1_, p2_, p3_}; }
+  [[nodiscard]] double b_star() const noexcept { return b_star_; }
+  /// ξ = [ya, ẏa, ÿa] of the last step.
+  [[nodiscard]] const Eigen::Vector3d& xi() const noexcept { return xi_; }
+
+ private:
+  OutputRedefinition r_{};
+  model::HeavePitchRow ca_{model::HeavePitchRow::Zero()};
+  model::HeavePitchRow ca2_{model::HeavePitchRow::Zero()};
+  model::HeavePitchRow ca3_{model::HeavePitchRow::Zero()};
+  double b_star_{1.0};
+  double p0_{0.0}, p1_{0.0}, p2_{0.0}, p3_{0.0};
+  bool servo_{false};
+  double omega_{0.0};
+  Eigen::Matrix<double, 1, 6> f_{Eigen::Matrix<double, 1, 6>::Zero()};
+  double limit_{0.26};
+  double dt_{0.02};
+  double integral_{0.0};
+  double xc1_{0.0}, xc2_{0.0};
+  Eigen::Vector3d xi_{Eigen::Vector3d::Zero()};
+};
+
+}  // namespace divepilot::control

@@ -1,0 +1,153 @@
+// Chockalingam's inverse control with integral action and servocompensator
+// (control/nmp/inverse_servo.hpp) on REMUS 100's 4-state Jacobian at 1.54 m/s (308 N, as
+// `divepilot-design --vehicle sil/vehicles/remus100.toml --speed 1.54` prints it), flown on that
+// linear model itself with the exact state.
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+
+#include "control/nmp/inverse_servo.hpp"
+#include "guidance/command_generator.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace divepilot;
+using namespace divepilot::control;
+
+namespace {
+
+constexpr double kDt = 0.02;
+
+model::HeavePitchModel remus_154() {
+  model::HeavePitchModel m;
+  m.a << -1.13918, 0.60431, 0.01324, 0.0,  //
+      4.76480, -0.50376, -0.70556, 0.0,    //
+      0.0, 1.0, 0.0, 0.0,                  //
+      0.99853, 0.0, -1.54227, 0.0;
+  m.b << -0.29730, -1.68206, 0.0, 0.0;
+  return m;
+}
+
+struct Flight {
+  double final_z{0.0};
+  double wrong_way_m{0.0};      // the largest excursion above the start while diving, m
+  double late_amplitude{0.0};   // max |z − zr| over the last 60 s
+  double mean_plane_late{0.0};  // the plane's mean over the last 60 s
+};
+
+// 10 -> 15 m from rest under the 4th-order command generator (λ 1 rad/s, 0.5 m/s), on the linear
+// model with a plane offset d0 (a trim the law does not know) and a heave disturbance
+// a sin(ω t) (m/s², a wave's heave force per unit mass). 180 s; the plant by Euler at 1 ms.
+Flight fly(InverseServo& law, double d0, double a, double w) {
+  const model::HeavePitchModel m = remus_154();
+  guidance::CommandGenerator gen;
+  CHECK(gen.init({1.0, 0.5, kDt}, 10.0).ok());
+  model::HeavePitchVector x = model::HeavePitchVector::Zero();
+  x(model::kHpDepth) = 10.0;
+  Flight f;
+  int late = 0;
+  for (int k = 0; k * kDt < 180.0; ++k) {
+    const double t = k * kDt;
+    const guidance::DepthReference& r = gen.step(15.0);
+    const double plane = law.step(x, r.z_m, r.rate_m_s, r.accel_m_s2, r.jerk_m_s3);
+    for (int i = 0; i < 20; ++i) {
+      const double tt = t + i * 1e-3;
+      model::HeavePitchVector xdot = m.a * x + m.b * (plane + d0);
+      xdot(model::kHpHeave) += a * std::sin(w * tt);
+      x += xdot * 1e-3;
+    }
+    f.wrong_way_m = std::fmax(f.wrong_way_m, 10.0 - x(model::kHpDepth));
+    if (t >= 120.0) {
+      f.late_amplitude = std::fmax(f.late_amplitude, std::fabs(x(model::kHpDepth) - r.z_m));
+      f.mean_plane_late += plane;
+      ++late;
+    }
+  }
+  f.final_z = x(model::kHpDepth);
+  f.mean_plane_late /= late;
+  return f;
+}
+
+}  // namespace
+
+TEST_GROUP(InverseServo){};
+
+// The closed loop on the linear model, [x; ∫ξ̃1] with the law's δ, has the four designed poles
+// and the zero dynamics: Ha's stable zero (-2.32 1/s), which the inversion leaves in place.
+TEST(InverseServo, ClosedLoopEigenvaluesAreTheDesignedPolesAndTheStableZero) {
+  const model::HeavePitchModel m = remus_154();
+  InverseServo law;
+  InverseServoParams p;
+  p.poles = {-0.5, -0.7, -0.9, -1.1};
+  const core::DesignStatus st = law.init(m, p, kDt);
+  CHECK_TEXT(st.ok(), st.message);
+  const model::HeavePitchRow c = law.redefinition().c;
+  const std::array<double, 4> k = law.polynomial();  // p0 .. p3
+  const model::HeavePitchRow feedback = -(c * m.a * m.a * m.a + k[3] * c * m.a * m.a + k[2] * c * m.a + k[1] * c);
+  Eigen::Matrix<double, 5, 5> cl = Eigen::Matrix<double, 5, 5>::Zero();
+  cl.topLeftCorner<4, 4>() = m.a + m.b * feedback / law.b_star();
+  cl.topRightCorner<4, 1>() = -m.b * k[0] / law.b_star();
+  cl.bottomLeftCorner<1, 4>() = c;
+  const Eigen::EigenSolver<Eigen::Matrix<double, 5, 5>> es(cl);
+  const double expected[5] = {-0.5, -0.7, -0.9, -1.1, law.redefinition().stable_zero};
+  for (const double e : expected) {
+    double best = 1e9;
+    for (int i = 0; i < 5; ++i) best = std::fmin(best, std::abs(es.eigenvalues()(i) - std::complex<double>(e, 0.0)));
+    CHECK_TEXT(best < 1e-6, std::to_string(e).c_str());
+  }
+}
+
+// A shaped 5 m step on a vehicle whose trim needs -0.1 rad of plane the law does not know: the
+// depth reaches 15 m with no steady error, the integral finds the trim (mean plane +0.1 rad:
+// the plant's input plane + d0 is 0 at rest), and the wrong-way start of the non-minimum-phase
+// response is there but small (measured: 0.029 m).
+TEST(InverseServo, TracksAStepWithoutSteadyErrorAndFindsTheTrim) {
+  InverseServo law;
+  CHECK(law.init(remus_154(), InverseServoParams{}, kDt).ok());
+  const Flight f = fly(law, -0.1, 0.0, 0.0);
+  DOUBLES_EQUAL(15.0, f.final_z, 1e-3);
+  DOUBLES_EQUAL(0.1, f.mean_plane_late, 1e-3);
+  CHECK_TEXT(f.wrong_way_m > 0.0 && f.wrong_way_m < 0.1, std::to_string(f.wrong_way_m).c_str());
+}
+
+// A heave disturbance at the servocompensator's frequency (0.657 rad/s, the encounter frequency
+// of a 0.6 rad/s head sea at 1.55 m/s): with the servocompensator the depth oscillation left
+// after the transient is a small fraction of the one without it (measured: 0.045 m without, 0.0008 m
+// with, 1.7 %).
+TEST(InverseServo, TheServocompensatorRejectsADisturbanceAtItsFrequency) {
+  const double w0 = 0.657;
+  InverseServo off;
+  CHECK(off.init(remus_154(), InverseServoParams{}, kDt).ok());
+  InverseServoParams p;
+  p.servo_omega_rad_s = w0;
+  InverseServo on;
+  const core::DesignStatus st = on.init(remus_154(), p, kDt);
+  CHECK_TEXT(st.ok(), st.message);
+  const Flight a = fly(off, 0.0, 0.05, w0);
+  const Flight b = fly(on, 0.0, 0.05, w0);
+  const std::string msg = "off " + std::to_string(a.late_amplitude) + " m, on " + std::to_string(b.late_amplitude) + " m";
+  CHECK_TEXT(a.late_amplitude > 0.01, msg.c_str());
+  CHECK_TEXT(b.late_amplitude < 0.05 * a.late_amplitude, msg.c_str());
+}
+
+TEST(InverseServo, BadInputIsANeutralPlaneAndBadParametersAreRefused) {
+  InverseServo law;
+  CHECK(law.init(remus_154(), InverseServoParams{}, kDt).ok());
+  model::HeavePitchVector x = model::HeavePitchVector::Zero();
+  x(model::kHpPitch) = std::numeric_limits<double>::quiet_NaN();
+  DOUBLES_EQUAL(0.0, law.step(x, 10.0, 0.0, 0.0, 0.0), 0.0);
+  x.setZero();
+  DOUBLES_EQUAL(0.0, law.step(x, std::numeric_limits<double>::infinity(), 0.0, 0.0, 0.0), 0.0);
+  InverseServoParams p;
+  p.poles[2] = 0.1;
+  CHECK(law.init(remus_154(), p, kDt).code == core::DesignError::bad_argument);
+  p = InverseServoParams{};
+  p.servo_omega_rad_s = 0.6;
+  p.servo_effort = 0.0;
+  CHECK(law.init(remus_154(), p, kDt).code == core::DesignError::bad_argument);
+  CHECK(law.init(remus_154(), InverseServoParams{}, 0.0).code == core::DesignError::bad_argument);
+}
