@@ -98,7 +98,8 @@ template <int N, int M>
   for (int i = 0; i < opt.max_iterations && !converged; ++i) {
     const Eigen::PartialPivLU<Ham> lu(z);
     const double det = std::fabs(lu.determinant());
-    // An eigenvalue on the imaginary axis makes Z singular: no stabilising solution.
+    // Z singular (an eigenvalue at 0): no stabilising solution. Eigenvalues elsewhere on the
+    // imaginary axis leave Z regular; the iteration then does not converge, which is reported below.
     if (!(det > 0.0) || !std::isfinite(det)) break;
     const double c = std::pow(det, -1.0 / n2);
     const Ham next = 0.5 * (c * z + lu.inverse() / c);

@@ -68,6 +68,8 @@ class ScenarioInfo(unittest.TestCase):
         derived = write(d, "derived.toml", '# A file with a base and nothing else.\n'
                                            '[scenario]\nbase = "common/base.toml"\nname = "derived"\n')
         info = sil_info(derived, SIM, FW)
+        resolved = info.pop("autopilot_resolved")  # the whole configuration as the flight binary loaded it
+        self.assertEqual(resolved["envelope"]["max_depth_m"], 50.0)
         self.assertEqual(info, {"name": "derived", "plane_limit_rad": 0.3, "max_depth_limit_m": 50.0,
                                 "max_pitch_rad": math.radians(20.0),  # guidance.max_pitch_deg's default
                                 "duration_s": 75.0, "autopilot_config": os.path.join(d, "common", "ap.autopilot.toml"),

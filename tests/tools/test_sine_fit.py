@@ -9,6 +9,7 @@ arithmetic on whole periods. Bad input is one line on stderr and exit 2."""
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -56,8 +57,13 @@ def run_cli(*args):
 
 
 class SineFit(unittest.TestCase):
+    def mkdtemp(self) -> str:
+        d = tempfile.mkdtemp(prefix="divepilot-sine-fit-")
+        self.addCleanup(shutil.rmtree, d, True)
+        return d
+
     def setUp(self):
-        self.dir = tempfile.mkdtemp()
+        self.dir = self.mkdtemp()
         write_run(self.dir)
 
     def test_a_pure_sinusoid_is_fitted_exactly(self):
@@ -90,7 +96,7 @@ class SineFit(unittest.TestCase):
         self.assertAlmostEqual(r["setpoint"]["amplitude"], 2.0 * math.sin(W) / W, delta=0.002)
 
     def test_without_truth_the_autopilots_depth_is_used(self):
-        d = tempfile.mkdtemp()
+        d = self.mkdtemp()
         write_run(d, truth=False)
         r = analyse(load_run(d), 60.0, 100.0, 160.0)
         self.assertAlmostEqual(r["vs_reference"]["mean_offset_m"], 1.05, places=4)
@@ -103,6 +109,31 @@ class SineFit(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertAlmostEqual(json.loads(r.stdout)["to_s"], 210.0, places=6)
 
+    def test_a_flat_reference_has_no_ratio_or_lag_and_the_json_stays_json(self):
+        # --from/--to inside the first 30 s: the set point and the reference are still flat there
+        r = run_cli(self.dir, "--period", "10", "--from", "2", "--to", "28", "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        doc = json.loads(r.stdout)  # strict: NaN would not parse as standard JSON here
+        self.assertIsNone(doc["vs_reference"]["amplitude_ratio"])
+        self.assertIsNone(doc["vs_setpoint"]["lag_s"])
+        self.assertNotIn("NaN", r.stdout)
+        r = run_cli(self.dir, "--period", "10", "--from", "2", "--to", "28")
+        self.assertIn("no sinusoid", r.stdout)
+
+    def test_a_reference_column_of_nan_is_left_out(self):
+        d = self.mkdtemp()
+        write_run(d)
+        path = os.path.join(d, "firmware.csv")
+        with open(path) as f:
+            rows = [line.rstrip("\n").split(",") for line in f]
+        with open(path, "w") as f:
+            f.write(",".join(rows[0]) + "\n")
+            for row in rows[1:]:
+                f.write(",".join(row[:4] + ["nan"]) + "\n")
+        r = analyse(load_run(d), 60.0)
+        self.assertNotIn("reference", r)
+        self.assertIn("vs_setpoint", r)
+
     def assert_bad(self, args, text):
         r = run_cli(*args)
         self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
@@ -111,16 +142,26 @@ class SineFit(unittest.TestCase):
         self.assertIn(text, lines[0])
 
     def test_bad_input_is_one_line_and_exit_2(self):
-        empty = tempfile.mkdtemp()
-        binary = tempfile.mkdtemp()
+        empty = self.mkdtemp()
+        binary = self.mkdtemp()
         with open(os.path.join(binary, "firmware.csv"), "wb") as f:
             f.write(bytes(range(256)) * 4)
         a_file = os.path.join(self.dir, "firmware.csv")
-        flat = tempfile.mkdtemp()
+        flat = self.mkdtemp()
         with open(os.path.join(flat, "firmware.csv"), "w") as f:
             f.write("time_s,mode,depth_m,depth_setpoint_m\n" + "".join(f"{k * DT:.2f},DEPTH,10,10\n" for k in range(100)))
-        empty_csv = tempfile.mkdtemp()
+        empty_csv = self.mkdtemp()
         open(os.path.join(empty_csv, "firmware.csv"), "w").close()
+        header_only = self.mkdtemp()
+        with open(os.path.join(header_only, "firmware.csv"), "w") as f:
+            f.write("time_s,mode,depth_m,depth_setpoint_m\n")
+        bad_json, list_json, dir_json = self.mkdtemp(), self.mkdtemp(), self.mkdtemp()
+        for d, text in ((bad_json, "{not json"), (list_json, "[]")):
+            write_run(d)
+            with open(os.path.join(d, "run.json"), "w") as f:
+                f.write(text)
+        write_run(dir_json)
+        os.mkdir(os.path.join(dir_json, "run.json"))
         cases = [
             ([empty, "--period", "60"], "no firmware.csv"),
             ([a_file, "--period", "60"], "not a run directory"),
@@ -137,6 +178,12 @@ class SineFit(unittest.TestCase):
             ([self.dir, "--period", "60", "--from", "100", "--to", "500"], "outside the run"),
             ([self.dir, "--period", "60", "--from", "100", "--to", "130"], "shorter than one period"),
             ([self.dir, "--period", "150", "--json"], "less than 1.5 periods"),
+            ([self.dir, "--period", "0.02"], "samples of 0.02 s"),
+            ([self.dir, "--period", "1e-9"], "out of range for this run"),
+            ([header_only, "--period", "60", "--from", "0", "--to", "100"], "fewer than 2 rows"),
+            ([bad_json, "--period", "60"], "not JSON"),
+            ([list_json, "--period", "60"], "not a JSON object"),
+            ([dir_json, "--period", "60"], "cannot read"),
         ]
         for args, text in cases:
             with self.subTest(args=args):

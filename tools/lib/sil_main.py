@@ -6,7 +6,8 @@ binary over virtual CAN, then print the metrics and draw the plot.
 
 The run goes to out/sil/<scenario>-<time>/: firmware.csv (the autopilot's log), truth.csv (the
 simulator's), bus.log (candump -l, replayable with canplayer), scenario.toml (as given) and
-scenario.json (as the simulator resolved it, base chain merged), autopilot.toml, run.json,
+scenario.json (as the simulator resolved it, base chain merged), autopilot.toml (as given) and
+autopilot.json (as the flight binary loaded it, base chain merged, --law applied), run.json,
 metrics.json, plot.png.
 Over CAN the two processes run under tools/with-vcan: directly on vcan where the kernel has CAN,
 in User-Mode Linux where it has not (the line saying which is printed). --bus memory runs both in
@@ -178,9 +179,12 @@ def main() -> int:
     os.makedirs(run_dir, exist_ok=True)
     shutil.copyfile(info["autopilot_config"], os.path.join(run_dir, "autopilot.toml"))
     shutil.copyfile(scenario, os.path.join(run_dir, "scenario.toml"))
-    # The file may build on a base the run directory does not hold: keep the resolved whole too.
+    # Either file may build on a base the run directory does not hold: keep the resolved wholes too.
     with open(os.path.join(run_dir, "scenario.json"), "w") as f:
         json.dump(resolved, f, indent=2)
+        f.write("\n")
+    with open(os.path.join(run_dir, "autopilot.json"), "w") as f:
+        json.dump(info["autopilot_resolved"], f, indent=2)
         f.write("\n")
     duration = args.duration or info["duration_s"]
     run_info = {"name": os.path.basename(run_dir), "scenario": os.path.relpath(scenario, ROOT),

@@ -18,25 +18,29 @@ DesignStatus InverseServo::init(const model::HeavePitchModel& m, const InverseSe
       return DesignStatus::failure(DesignError::bad_argument, "inverse_servo: the poles must be real and < 0");
     }
   }
-  OutputRedefinition r;
-  if (const auto st = redefine_depth_output(m, r); !st.ok()) return st;
-  ca_ = r.c * m.a;
-  ca2_ = ca_ * m.a;
-  ca3_ = ca2_ * m.a;
-  const double b_star = (ca2_ * m.b)(0);
-  if (!(std::fabs(b_star) > 1e-9)) return DesignStatus::failure(DesignError::bad_argument, "inverse_servo: CA^2 b = 0");
+  if (!(p.servo_omega_rad_s >= 0.0) || !std::isfinite(p.servo_omega_rad_s)) {
+    return DesignStatus::failure(DesignError::bad_argument, "inverse_servo: the servocompensator's frequency must be >= 0");
+  }
+  // Designed into locals: a failed init leaves the law as it was.
+  InverseServo d;
+  if (const auto st = redefine_depth_output(m, d.r_); !st.ok()) return st;
+  d.ca_ = d.r_.c * m.a;
+  d.ca2_ = d.ca_ * m.a;
+  d.ca3_ = d.ca2_ * m.a;
+  d.b_star_ = (d.ca2_ * m.b)(0);
+  if (!(std::fabs(d.b_star_) > 1e-9)) return DesignStatus::failure(DesignError::bad_argument, "inverse_servo: CA^2 b = 0");
   // (s − s1)(s − s2)(s − s3)(s − s4) = s⁴ + p3 s³ + p2 s² + p1 s + p0.
   std::array<double, 5> c{1.0, 0.0, 0.0, 0.0, 0.0};  // c[i]: coefficient of s^(4-i)
   for (std::size_t k = 0; k < 4; ++k) {
     for (std::size_t i = k + 1; i > 0; --i) c[i] -= p.poles[k] * c[i - 1];
   }
-  p3_ = c[1];
-  p2_ = c[2];
-  p1_ = c[3];
-  p0_ = c[4];
-  servo_ = p.servo_omega_rad_s > 0.0;
-  omega_ = p.servo_omega_rad_s;
-  if (servo_) {
+  d.p3_ = c[1];
+  d.p2_ = c[2];
+  d.p1_ = c[3];
+  d.p0_ = c[4];
+  d.servo_ = p.servo_omega_rad_s > 0.0;
+  d.omega_ = p.servo_omega_rad_s;
+  if (d.servo_) {
     if (!(p.servo_weight > 0.0) || !(p.servo_effort > 0.0)) {
       return DesignStatus::failure(DesignError::bad_argument, "inverse_servo: LQR weights must be > 0");
     }
@@ -46,7 +50,7 @@ DesignStatus InverseServo::init(const model::HeavePitchModel& m, const InverseSe
     a(1, 2) = 1.0;
     a(3, 0) = 1.0;
     a(4, 5) = 1.0;
-    a(5, 4) = -omega_ * omega_;
+    a(5, 4) = -d.omega_ * d.omega_;
     a(5, 0) = 1.0;
     Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
     b(2) = 1.0;
@@ -55,12 +59,11 @@ DesignStatus InverseServo::init(const model::HeavePitchModel& m, const InverseSe
     Eigen::Matrix<double, 6, 6> pm;
     Eigen::Matrix<double, 1, 1> r_v;
     r_v(0) = p.servo_effort;
-    if (const auto st = core::solve_care<6, 1>(a, b, q, r_v, pm, f_); !st.ok()) return st;
+    if (const auto st = core::solve_care<6, 1>(a, b, q, r_v, pm, d.f_); !st.ok()) return st;
   }
-  r_ = r;
-  b_star_ = b_star;
-  limit_ = p.plane_limit_rad;
-  dt_ = period_s;
+  d.limit_ = p.plane_limit_rad;
+  d.dt_ = period_s;
+  *this = d;
   reset();
   return DesignStatus::success();
 }
@@ -95,13 +98,12 @@ double InverseServo::step(const model::HeavePitchVector& x, double zr, double zr
   if (plane == raw) {
     integral_ += e1 * dt_;
     if (servo_) {
-      // Exact rotation of the undamped pair over the cycle, with ξ̃1 held (ZOH).
+      // The undamped pair over the cycle, exact with ξ̃1 held (ZOH): the rotation by ω0 T and its
+      // input terms ∫ e^(Aτ) dτ b = [(1 − cos ω0T)/ω0², sin(ω0T)/ω0].
       const double c = std::cos(omega_ * dt_), s = std::sin(omega_ * dt_);
-      const double w2 = omega_ * omega_;
-      const double x1 = xc1_ - e1 / w2;  // about the equilibrium xc1 = e1 / ω0²
-      const double n1 = c * x1 + s / omega_ * xc2_;
-      const double n2 = -omega_ * s * x1 + c * xc2_;
-      xc1_ = n1 + e1 / w2;
+      const double n1 = c * xc1_ + s / omega_ * xc2_ + (1.0 - c) / (omega_ * omega_) * e1;
+      const double n2 = -omega_ * s * xc1_ + c * xc2_ + s / omega_ * e1;
+      xc1_ = n1;
       xc2_ = n2;
     }
   }

@@ -30,11 +30,12 @@ DesignStatus design_full_order_observer(const model::HeavePitchModel& model, con
   if (!d.c.allFinite() || d.c.isZero(0.0)) {
     return DesignStatus::failure(DesignError::bad_argument, "observer needs a measured channel");
   }
-  // Observability is tested on the continuous pair (A, c): at 50 Hz the discrete observability
-  // matrix of 4 states has rows differing by O(T), a Hadamard ratio of order T^6 (~6e-11 at
-  // 0.02 s), below the rank test's 1e-10, though sampling keeps (Ad, c) as observable as (A, c)
-  // unless two eigenvalues of A differ by a multiple of 2 pi i / T. Ackermann on (Ad, c) then
-  // loses ~5 of its ~16 digits, which the pole test of the unit tests checks.
+  // Observability is tested on the continuous pair (A, c), here with the offset's fifth state:
+  // at 50 Hz the discrete observability matrix has rows differing by O(T), a Hadamard ratio far
+  // below the rank test's 1e-10 (of order T^6, ~6e-11, already for 4 states), though sampling
+  // keeps (Ad, c) as observable as (A, c) unless two eigenvalues of A differ by a multiple of
+  // 2 pi i / T. Ackermann on (Ad, c) then loses ~6 of its ~16 digits on 5 states, which the pole
+  // test of the unit tests checks.
   // The offset enters where the plane does: A_aug = [[A, b], [0, 0]].
   ObserverMatrix a = ObserverMatrix::Zero();
   a.topLeftCorner<4, 4>() = model.a;

@@ -32,7 +32,10 @@ double SosmRhnn::step(const LawInput& in) noexcept {
   const double q = in.error(model::kPitchRate);
   const double theta = in.error(model::kPitch) + in.pitch_target_rad;
   const double dt = in.dt_s;
-  if (!finite(q) || !finite(theta) || !(dt > 0.0)) return 0.0;
+  if (!finite(q) || !finite(theta) || !(dt > 0.0)) {
+    plane_out_ = 0.0;  // the neutral plane is what is flown now: the filter goes on from it
+    return 0.0;
+  }
   const double w = finite(in.heave_velocity_m_s) ? in.heave_velocity_m_s : 0.0;
   const double u = finite(in.speed_m_s) && in.speed_m_s > 0.1 ? in.speed_m_s : m_.u0;
 
@@ -81,7 +84,10 @@ double SosmRhnn::step(const LawInput& in) noexcept {
   bumpless_ = false;
   const double q_dot = -p_.c_rate * e_q + rate_.rate(sigma_q);
   const double raw = (q_dot + m_.a1 * q + m_.a2 * theta - d_hat_) / m_.b;
-  if (!finite(raw)) return 0.0;
+  if (!finite(raw)) {
+    plane_out_ = 0.0;
+    return 0.0;
+  }
   const double plane = std::clamp(raw, -lim_.plane_rad, lim_.plane_rad);
   const bool plane_clipped = plane != raw;
 

@@ -61,7 +61,8 @@ class SosmRhnn {
  public:
   SosmRhnn(const SosmRhnnParams& p, const model::DivePlaneModel& m, const SosmLimits& limits) noexcept;
 
-  /// The plane command, rad. Non-finite pitch or pitch rate: 0 (plane neutral), state unchanged.
+  /// The plane command, rad. Non-finite pitch or pitch rate: 0 (plane neutral), the loops unchanged
+  /// (the plane filter goes on from the neutral plane then flown).
   double step(const LawInput& in) noexcept;
   /// Starts afresh; the first step flies `plane_now_rad` (bumpless transfer).
   void reset(const LawInput& in, double plane_now_rad) noexcept;

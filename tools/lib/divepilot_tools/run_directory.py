@@ -96,6 +96,13 @@ def load_run(path: str) -> Run:
     info = {}
     info_path = os.path.join(path, "run.json")
     if os.path.exists(info_path):
-        with open(info_path) as f:
-            info = json.load(f)
+        try:
+            with open(info_path) as f:
+                info = json.load(f)
+        except OSError as e:
+            raise RunDirectoryError(f"cannot read {info_path}: {e.strerror}") from e
+        except (UnicodeDecodeError, ValueError) as e:
+            raise RunDirectoryError(f"{info_path}: not JSON ({e})") from e
+        if not isinstance(info, dict):
+            raise RunDirectoryError(f"{info_path}: not a JSON object (a {type(info).__name__})")
     return Run(path, firmware, truth, info)

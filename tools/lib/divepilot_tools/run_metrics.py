@@ -20,6 +20,7 @@ Safety keys:
 """
 from __future__ import annotations
 
+import json
 import math
 import os
 import tomllib
@@ -114,7 +115,15 @@ def _max_depth_limit(run: Run) -> float | None:
             return float(np.max(col))
     if run.info.get("max_depth_limit_m") is not None:
         return float(run.info["max_depth_limit_m"])
-    config = os.path.join(run.path, "autopilot.toml")  # tools/sil copies the config it flew with
+    resolved = os.path.join(run.path, "autopilot.json")  # tools/sil: the config as loaded, bases merged
+    try:
+        with open(resolved) as f:
+            value = json.load(f).get("envelope", {}).get("max_depth_m")
+        if value is not None:
+            return float(value)
+    except (OSError, ValueError, TypeError, AttributeError):
+        pass
+    config = os.path.join(run.path, "autopilot.toml")  # older runs: the config as given
     try:
         with open(config, "rb") as f:
             value = tomllib.load(f).get("envelope", {}).get("max_depth_m")

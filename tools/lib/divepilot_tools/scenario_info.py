@@ -110,7 +110,8 @@ def sil_info_of(doc: dict, path: str, fw: str, law: str | None = None) -> dict:
     """What tools/sil needs from a resolved scenario `doc` (of the file `path`): name, duration_s,
     autopilot_config (absolute), law (the scenario's; None: the configuration's own),
     plane_limit_rad, max_depth_limit_m and max_pitch_rad (as the flight binary `fw` loads the configuration,
-    designing `law` if given, else the scenario's) and description."""
+    designing `law` if given, else the scenario's), description and autopilot_resolved (that load's
+    --check --json: every key, its base chain merged)."""
     config = doc["autopilot"]["config"]
     if config is None:
         raise ScenarioError(f"{path}: [autopilot] config: missing (accepted: the autopilot TOML file the "
@@ -121,4 +122,4 @@ def sil_info_of(doc: dict, path: str, fw: str, law: str | None = None) -> dict:
     return {"name": doc["scenario"]["name"], "plane_limit_rad": cfg["smc"]["plane_limit_rad"],
             "max_depth_limit_m": cfg["envelope"]["max_depth_m"], "max_pitch_rad": math.radians(max_pitch_deg),
             "duration_s": float(doc["scenario"]["duration_s"]), "autopilot_config": config,
-            "law": doc["autopilot"]["law"], "description": first_comment(path)}
+            "law": doc["autopilot"]["law"], "description": first_comment(path), "autopilot_resolved": cfg}

@@ -52,9 +52,20 @@ def default_window(t: np.ndarray, setpoint: np.ndarray, flying: np.ndarray,
     return last - periods * period_s, last
 
 
+# Fewer samples a period and the three basis functions are no longer independent on the samples.
+MIN_SAMPLES_PER_PERIOD = 8
+
+
 def analyse(run: Run, period_s: float, start_s: float | None = None, end_s: float | None = None) -> dict:
     fw = run.firmware
     t = fw.column("time_s")
+    if len(t) < 2:
+        raise RunDirectoryError(f"{fw.path}: fewer than 2 rows: no time series to fit")
+    step = float(np.median(np.diff(t)))
+    if not period_s >= MIN_SAMPLES_PER_PERIOD * step:
+        raise RunDirectoryError(f"--period {period_s:g} s: out of range for this run (accepted >= "
+                                f"{MIN_SAMPLES_PER_PERIOD} samples of {step:g} s, i.e. >= "
+                                f"{MIN_SAMPLES_PER_PERIOD * step:g} s)")
     setpoint = fw.column("depth_setpoint_m")
     reference = fw.column("depth_reference_m") if fw.has("depth_reference_m") else None
     # The true depth where the simulator wrote it, else the autopilot's measurement.
@@ -87,13 +98,15 @@ def analyse(run: Run, period_s: float, start_s: float | None = None, end_s: floa
            "depth": fit(*window(depth_t, depth), period_s),
            "setpoint": fit(*window(t, setpoint), period_s)}
     comparisons = [("setpoint", out["setpoint"])]
-    if reference is not None:
+    # The reference is optional (a run without guidance logs none, or only NaN): compared when present.
+    if reference is not None and np.count_nonzero(np.isfinite(reference)) >= 10:
         out["reference"] = fit(*window(t, reference), period_s)
         comparisons.insert(0, ("reference", out["reference"]))
     for name, ref in comparisons:
-        out[f"vs_{name}"] = {"amplitude_ratio": out["depth"]["amplitude"] / ref["amplitude"]
-                             if ref["amplitude"] > 0 else float("nan"),
-                             "lag_s": _lag(ref, out["depth"], period_s),
+        # A reference without a sinusoid at this period (flat, or rounding only) has no ratio or lag.
+        moves = ref["amplitude"] > 1e-6 * max(1.0, abs(ref["mean"]))
+        out[f"vs_{name}"] = {"amplitude_ratio": out["depth"]["amplitude"] / ref["amplitude"] if moves else None,
+                             "lag_s": _lag(ref, out["depth"], period_s) if moves else None,
                              "mean_offset_m": out["depth"]["mean"] - ref["mean"]}
     return out
 
@@ -109,5 +122,7 @@ def format_table(r: dict) -> str:
     for name in ("reference", "setpoint"):
         if f"vs_{name}" in r:
             c = r[f"vs_{name}"]
-            lines.append(f"| {name} | {c['amplitude_ratio']:.3f} | {c['lag_s']:+.2f} | {c['mean_offset_m']:+.3f} |")
+            ratio = "-" if c["amplitude_ratio"] is None else f"{c['amplitude_ratio']:.3f}"
+            lag = "- (no sinusoid)" if c["lag_s"] is None else f"{c['lag_s']:+.2f}"
+            lines.append(f"| {name} | {ratio} | {lag} | {c['mean_offset_m']:+.3f} |")
     return "\n".join(lines)
