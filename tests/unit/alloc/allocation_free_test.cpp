@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "allocation_counter.hpp"
+#include "remus100_jacobian.hpp"
 #include "control/actuator_model/stern_plane_servo.hpp"
 #include "control/actuator_model/thruster_shaft.hpp"
 #include "control/adaptive_smc/adaptive_sliding_mode.hpp"
@@ -122,10 +123,7 @@ TEST(AllocationFree, FullOrderObserverAndItsTwin) {
 
 // Chockalingam's inverse law with its servocompensator (designed at init, stepped here).
 TEST(AllocationFree, InverseServo) {
-  model::HeavePitchModel m;  // REMUS 100 at 1.54 m/s (inverse_servo_test.cpp)
-  m.a << -1.13918, 0.60431, 0.01324, 0.0, 4.76480, -0.50376, -0.70556, 0.0, 0.0, 1.0, 0.0, 0.0, 0.99853, 0.0,
-      -1.54227, 0.0;
-  m.b << -0.29730, -1.68206, 0.0, 0.0;
+  const model::HeavePitchModel m = test::remus100_jacobian_154();
   InverseServoParams p;
   p.servo_omega_rad_s = 0.657;
   InverseServo law;

@@ -12,25 +12,17 @@
 
 #include "control/nmp/inverse_servo.hpp"
 #include "guidance/command_generator.hpp"
+#include "remus100_jacobian.hpp"
 
 #include <CppUTest/TestHarness.h>
 
 using namespace divepilot;
 using namespace divepilot::control;
+using divepilot::test::remus100_jacobian_154;
 
 namespace {
 
 constexpr double kDt = 0.02;
-
-model::HeavePitchModel remus_154() {
-  model::HeavePitchModel m;
-  m.a << -1.13918, 0.60431, 0.01324, 0.0,  //
-      4.76480, -0.50376, -0.70556, 0.0,    //
-      0.0, 1.0, 0.0, 0.0,                  //
-      0.99853, 0.0, -1.54227, 0.0;
-  m.b << -0.29730, -1.68206, 0.0, 0.0;
-  return m;
-}
 
 struct Flight {
   double final_z{0.0};
@@ -43,7 +35,7 @@ struct Flight {
 // model with a plane offset d0 (a trim the law does not know) and a heave disturbance
 // a sin(ω t) (m/s², a wave's heave force per unit mass). 180 s; the plant by Euler at 1 ms.
 Flight fly(InverseServo& law, double d0, double a, double w) {
-  const model::HeavePitchModel m = remus_154();
+  const model::HeavePitchModel m = remus100_jacobian_154();
   guidance::CommandGenerator gen;
   CHECK(gen.init({1.0, 0.5, kDt}, 10.0).ok());
   model::HeavePitchVector x = model::HeavePitchVector::Zero();
@@ -79,7 +71,7 @@ TEST_GROUP(InverseServo){};
 // The closed loop on the linear model, [x; ∫ξ̃1] with the law's δ, has the four designed poles
 // and the zero dynamics: Ha's stable zero (-2.32 1/s), which the inversion leaves in place.
 TEST(InverseServo, ClosedLoopEigenvaluesAreTheDesignedPolesAndTheStableZero) {
-  const model::HeavePitchModel m = remus_154();
+  const model::HeavePitchModel m = remus100_jacobian_154();
   InverseServo law;
   InverseServoParams p;
   p.poles = {-0.5, -0.7, -0.9, -1.1};
@@ -107,7 +99,7 @@ TEST(InverseServo, ClosedLoopEigenvaluesAreTheDesignedPolesAndTheStableZero) {
 // response is there but small (measured: 0.029 m).
 TEST(InverseServo, TracksAStepWithoutSteadyErrorAndFindsTheTrim) {
   InverseServo law;
-  CHECK(law.init(remus_154(), InverseServoParams{}, kDt).ok());
+  CHECK(law.init(remus100_jacobian_154(), InverseServoParams{}, kDt).ok());
   const Flight f = fly(law, -0.1, 0.0, 0.0);
   DOUBLES_EQUAL(15.0, f.final_z, 1e-3);
   DOUBLES_EQUAL(0.1, f.mean_plane_late, 1e-3);
@@ -121,11 +113,11 @@ TEST(InverseServo, TracksAStepWithoutSteadyErrorAndFindsTheTrim) {
 TEST(InverseServo, TheServocompensatorRejectsADisturbanceAtItsFrequency) {
   const double w0 = 0.657;
   InverseServo off;
-  CHECK(off.init(remus_154(), InverseServoParams{}, kDt).ok());
+  CHECK(off.init(remus100_jacobian_154(), InverseServoParams{}, kDt).ok());
   InverseServoParams p;
   p.servo_omega_rad_s = w0;
   InverseServo on;
-  const core::DesignStatus st = on.init(remus_154(), p, kDt);
+  const core::DesignStatus st = on.init(remus100_jacobian_154(), p, kDt);
   CHECK_TEXT(st.ok(), st.message);
   const Flight a = fly(off, 0.0, 0.05, w0);
   const Flight b = fly(on, 0.0, 0.05, w0);
@@ -136,7 +128,7 @@ TEST(InverseServo, TheServocompensatorRejectsADisturbanceAtItsFrequency) {
 
 TEST(InverseServo, BadInputIsANeutralPlaneAndBadParametersAreRefused) {
   InverseServo law;
-  CHECK(law.init(remus_154(), InverseServoParams{}, kDt).ok());
+  CHECK(law.init(remus100_jacobian_154(), InverseServoParams{}, kDt).ok());
   model::HeavePitchVector x = model::HeavePitchVector::Zero();
   x(model::kHpPitch) = std::numeric_limits<double>::quiet_NaN();
   DOUBLES_EQUAL(0.0, law.step(x, 10.0, 0.0, 0.0, 0.0), 0.0);
@@ -144,10 +136,10 @@ TEST(InverseServo, BadInputIsANeutralPlaneAndBadParametersAreRefused) {
   DOUBLES_EQUAL(0.0, law.step(x, std::numeric_limits<double>::infinity(), 0.0, 0.0, 0.0), 0.0);
   InverseServoParams p;
   p.poles[2] = 0.1;
-  CHECK(law.init(remus_154(), p, kDt).code == core::DesignError::bad_argument);
+  CHECK(law.init(remus100_jacobian_154(), p, kDt).code == core::DesignError::bad_argument);
   p = InverseServoParams{};
   p.servo_omega_rad_s = 0.6;
   p.servo_effort = 0.0;
-  CHECK(law.init(remus_154(), p, kDt).code == core::DesignError::bad_argument);
-  CHECK(law.init(remus_154(), InverseServoParams{}, 0.0).code == core::DesignError::bad_argument);
+  CHECK(law.init(remus100_jacobian_154(), p, kDt).code == core::DesignError::bad_argument);
+  CHECK(law.init(remus100_jacobian_154(), InverseServoParams{}, 0.0).code == core::DesignError::bad_argument);
 }

@@ -7,24 +7,15 @@
 #include <limits>
 
 #include "control/nmp/output_redefinition.hpp"
+#include "remus100_jacobian.hpp"
 
 #include <CppUTest/TestHarness.h>
 
 using namespace divepilot;
 using namespace divepilot::control;
+using divepilot::test::remus100_jacobian_154;
 
 namespace {
-
-model::HeavePitchModel remus_154() {
-  model::HeavePitchModel m;
-  m.a << -1.13918, 0.60431, 0.01324, 0.0,  //
-      4.76480, -0.50376, -0.70556, 0.0,    //
-      0.0, 1.0, 0.0, 0.0,                  //
-      0.99853, 0.0, -1.54227, 0.0;
-  m.b << -0.29730, -1.68206, 0.0, 0.0;
-  m.speed_m_s = 1.54;
-  return m;
-}
 
 std::complex<double> poly(const std::array<double, 4>& c, std::complex<double> s) {
   return c[0] + s * (c[1] + s * (c[2] + s * c[3]));
@@ -36,7 +27,7 @@ TEST_GROUP(OutputRedefinition){};
 
 TEST(OutputRedefinition, FindsRemusZerosAndDropsTheUnstableOne) {
   OutputRedefinition r;
-  const core::DesignStatus st = redefine_depth_output(remus_154(), r);
+  const core::DesignStatus st = redefine_depth_output(remus100_jacobian_154(), r);
   CHECK_TEXT(st.ok(), st.message);
   DOUBLES_EQUAL(7.1336, r.unstable_zero, 2e-3);
   DOUBLES_EQUAL(-2.3178, r.stable_zero, 2e-3);
@@ -48,7 +39,7 @@ TEST(OutputRedefinition, FindsRemusZerosAndDropsTheUnstableOne) {
 // C (sI − A)⁻¹ b is Ha(s) = −μ k (s − z1) / det(sI − A) at 20 frequencies from 0.01 to 100 rad/s,
 // and H(s) = Ha(s) (1 − s/μ) there too.
 TEST(OutputRedefinition, TheNewOutputHasTheApproximateTransferFunction) {
-  const model::HeavePitchModel m = remus_154();
+  const model::HeavePitchModel m = remus100_jacobian_154();
   OutputRedefinition r;
   CHECK(redefine_depth_output(m, r).ok());
   model::HeavePitchRow depth = model::HeavePitchRow::Zero();
@@ -70,7 +61,7 @@ TEST(OutputRedefinition, TheNewOutputHasTheApproximateTransferFunction) {
 // (ẏa = C A x). ya has relative degree 3: C b = C A b = 0, C A² b ≠ 0 (the inverse law's b*).
 // A flight from rest under a plane doublet shows the same in time.
 TEST(OutputRedefinition, DepthIsTheNewOutputMinusItsRateOverMu) {
-  const model::HeavePitchModel m = remus_154();
+  const model::HeavePitchModel m = remus100_jacobian_154();
   OutputRedefinition r;
   CHECK(redefine_depth_output(m, r).ok());
   const double mu = r.unstable_zero;
@@ -100,14 +91,14 @@ TEST(OutputRedefinition, DepthIsTheNewOutputMinusItsRateOverMu) {
 }
 
 TEST(OutputRedefinition, ModelsOutsideItsCaseAreRefused) {
-  model::HeavePitchModel m = remus_154();
+  model::HeavePitchModel m = remus100_jacobian_154();
   m.a(3, 2) = 1.54227;  // z' = w + U θ: both zeros now in the left half plane
   OutputRedefinition r;
   CHECK(redefine_depth_output(m, r).code == core::DesignError::bad_argument);
-  m = remus_154();
+  m = remus100_jacobian_154();
   m.b(model::kHpDepth) = 0.1;  // a direct plane term in z': relative degree 1
   CHECK(redefine_depth_output(m, r).code == core::DesignError::bad_argument);
-  m = remus_154();
+  m = remus100_jacobian_154();
   m.a(0, 0) = std::numeric_limits<double>::quiet_NaN();
   CHECK(redefine_depth_output(m, r).code == core::DesignError::not_finite);
 }
