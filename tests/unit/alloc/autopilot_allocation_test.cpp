@@ -27,6 +27,9 @@ void fly_every_mode(autopilot::Law law, int episodes) {
   // Gains for the PID cascade on this linear vehicle (feet): a slow but stable loop.
   c.params<control::PidCascadeLaw>().depth = {0.02, 0.0006, 0.0};
   c.params<control::PidCascadeLaw>().pitch = {1.7, 0.05, 0.0};
+  // Yang2016's law with the two additions the REMUS configurations turn on.
+  c.params<control::SosmRhnnLaw>().plane_filter_s = 0.1;
+  c.params<control::SosmRhnnLaw>().max_pitch_rate_rad_s = 0.12;
   c.measured = control::MeasuredChannels{true, true, true, {1.0, 1.0, 1.0}};  // q, theta, z: a twin is designed
   c.start.mode = Mode::idle;
   guidance::MissionLeg dive;
