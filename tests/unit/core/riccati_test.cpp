@@ -125,7 +125,7 @@ TEST(Riccati, RemusWithIntegralAndServocompensatorResidualsAndStability) {
   const DesignStatus st = solve_care<7, 1>(a, b, q, r, p, k);
   CHECK_TEXT(st.ok(), st.message);
   CHECK((care_residual<7, 1>(a, b, q, r, p) < 1e-9 * p.norm()));
-  const Eigen::EigenSolver<Eigen::Matrix<double, 7, 7>> cl(a - b * k);
+  const Eigen::EigenSolver<Eigen::MatrixXd> cl(Eigen::MatrixXd(a - b * k));
   for (int i = 0; i < 7; ++i) CHECK(cl.eigenvalues()(i).real() < 0.0);
 
   // The same sampled at 50 Hz (forward Euler is enough for a residual and a stability check).
@@ -136,7 +136,7 @@ TEST(Riccati, RemusWithIntegralAndServocompensatorResidualsAndStability) {
   Eigen::Matrix<double, 1, 7> kd;
   CHECK((solve_dare<7, 1>(ad, bd, q * t, M1{r(0) * t}, pd, kd).ok()));
   CHECK((dare_residual<7, 1>(ad, bd, q * t, M1{r(0) * t}, pd) < 1e-9 * pd.norm()));
-  const Eigen::EigenSolver<Eigen::Matrix<double, 7, 7>> cld(ad - bd * kd);
+  const Eigen::EigenSolver<Eigen::MatrixXd> cld(Eigen::MatrixXd(ad - bd * kd));
   for (int i = 0; i < 7; ++i) CHECK(std::abs(cld.eigenvalues()(i)) < 1.0);
 }
 
