@@ -1,8 +1,9 @@
 #pragma once
 // Algebraic Riccati equations for LQR gains, at design time (init only: the solvers work on
 // dynamic-size Eigen matrices, which allocate, so they are never called from a step; bounded
-// iterations, no exceptions). The fixed-size templates below are thin wrappers: the algorithms
-// are compiled once, in riccati.cpp (a fixed-size 14 x 14 sign iteration cost minutes to compile).
+// iterations; they throw nothing of their own, only std::bad_alloc if memory runs out at init).
+// The fixed-size templates below are thin wrappers: the algorithms are compiled once, in
+// riccati.cpp (a fixed-size 14 x 14 sign iteration cost minutes to compile).
 //   CARE  AᵀP + PA − P B R⁻¹ Bᵀ P + Q = 0                      K = R⁻¹ Bᵀ P,  u = −K x
 //   DARE  P = AᵀPA − AᵀPB (R + BᵀPB)⁻¹ BᵀPA + Q                 K = (R + BᵀPB)⁻¹ BᵀPA
 // Both need (A, B) stabilisable and (Q^½, A) detectable; P is then the unique symmetric
