@@ -37,19 +37,29 @@ struct RiccatiOptions {
                                               const Eigen::MatrixXd& r, Eigen::MatrixXd& p, Eigen::MatrixXd& k,
                                               const RiccatiOptions& opt);
 
+namespace detail {
+// Runs a dynamic-size solver on fixed-size operands; p and k are written only on success.
+template <int N, int M, class Solver>
+DesignStatus solve_fixed(Solver solver, const Eigen::Matrix<double, N, N>& a, const Eigen::Matrix<double, N, M>& b,
+                         const Eigen::Matrix<double, N, N>& q, const Eigen::Matrix<double, M, M>& r,
+                         Eigen::Matrix<double, N, N>& p, Eigen::Matrix<double, M, N>& k, const RiccatiOptions& opt) {
+  Eigen::MatrixXd pd, kd;
+  const DesignStatus st = solver(a, b, q, r, pd, kd, opt);
+  if (st.ok()) {
+    p = pd;
+    k = kd;
+  }
+  return st;
+}
+}  // namespace detail
+
 /// The stabilising solution of the DARE, and its gain K. R must be symmetric positive definite.
 template <int N, int M>
 [[nodiscard]] DesignStatus solve_dare(const Eigen::Matrix<double, N, N>& a, const Eigen::Matrix<double, N, M>& b,
                                       const Eigen::Matrix<double, N, N>& q, const Eigen::Matrix<double, M, M>& r,
                                       Eigen::Matrix<double, N, N>& p, Eigen::Matrix<double, M, N>& k,
                                       const RiccatiOptions& opt = {}) {
-  Eigen::MatrixXd pd, kd;
-  const DesignStatus st = solve_dare_dynamic(a, b, q, r, pd, kd, opt);
-  if (st.ok()) {
-    p = pd;
-    k = kd;
-  }
-  return st;
+  return detail::solve_fixed<N, M>(solve_dare_dynamic, a, b, q, r, p, k, opt);
 }
 
 /// The stabilising solution of the CARE, and its gain K. R must be symmetric positive definite.
@@ -58,13 +68,7 @@ template <int N, int M>
                                       const Eigen::Matrix<double, N, N>& q, const Eigen::Matrix<double, M, M>& r,
                                       Eigen::Matrix<double, N, N>& p, Eigen::Matrix<double, M, N>& k,
                                       const RiccatiOptions& opt = {}) {
-  Eigen::MatrixXd pd, kd;
-  const DesignStatus st = solve_care_dynamic(a, b, q, r, pd, kd, opt);
-  if (st.ok()) {
-    p = pd;
-    k = kd;
-  }
-  return st;
+  return detail::solve_fixed<N, M>(solve_care_dynamic, a, b, q, r, p, k, opt);
 }
 
 }  // namespace divepilot::core

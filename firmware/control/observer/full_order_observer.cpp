@@ -86,28 +86,22 @@ DesignStatus FullOrderObserver::init(const model::HeavePitchModel& model, const 
   max_coast_cycles_ = max_coast_cycles;
   coasting_ = 0;
   x_hat_.setZero();
-  x_out_.setZero();
   return DesignStatus::success();
 }
 
-const model::HeavePitchVector& FullOrderObserver::out() noexcept {
-  x_out_ = x_hat_.head<4>();
-  return x_out_;
-}
-
-const model::HeavePitchVector& FullOrderObserver::update(double q, double theta, double z, double previous_delta,
-                                                         bool attitude_valid) noexcept {
+model::HeavePitchVector FullOrderObserver::update(double q, double theta, double z, double previous_delta,
+                                                  bool attitude_valid) noexcept {
   on_twin_ = has_twin_ && !attitude_valid;
   const FullOrderDesign& d = on_twin_ ? twin_ : configured_;
   if (!started_) {
     // The first measurements are the estimate: nothing to converge from.
-    if (!std::isfinite(z)) return out();
+    if (!std::isfinite(z)) return estimate();
     // The offset learnt before a restart is kept: the vehicle's trim did not change with the outage.
     x_hat_.head<4>() << 0.0, (attitude_valid && std::isfinite(q)) ? q : 0.0,
         (attitude_valid && std::isfinite(theta)) ? theta : 0.0, z;
     started_ = true;
     coasting_ = 0;
-    return out();
+    return estimate();
   }
   const double y[3] = {q, theta, z};
   bool measured = true;
@@ -122,16 +116,16 @@ const model::HeavePitchVector& FullOrderObserver::update(double q, double theta,
     if (coasting_ <= max_coast_cycles_) ++coasting_;
     if (coasting_ > max_coast_cycles_) {
       started_ = false;  // hold; the next measurements are the estimate again
-      return out();
+      return estimate();
     }
     if (std::isfinite(previous_delta)) x_hat_ = d.ad * x_hat_ + d.bd * previous_delta;
-    return out();
+    return estimate();
   }
   coasting_ = 0;
   if (std::isfinite(previous_delta)) x_hat_ = d.ad * x_hat_ + d.bd * previous_delta;
   innovation -= d.c.dot(x_hat_);
   x_hat_ += d.m * innovation;
-  return out();
+  return estimate();
 }
 
 }  // namespace divepilot::control

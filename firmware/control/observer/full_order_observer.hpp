@@ -77,10 +77,10 @@ class FullOrderObserver {
   /// y = [q, theta, z] (NaN where invalid this cycle); `attitude_valid` false runs the depth-only
   /// twin. Returns [w, q, theta, z]. A non-finite measured channel skips the correction
   /// (prediction only, for at most max_coast_cycles in a row; then the estimate is held).
-  const model::HeavePitchVector& update(double q, double theta, double z, double previous_delta,
-                                        bool attitude_valid) noexcept;
+  model::HeavePitchVector update(double q, double theta, double z, double previous_delta,
+                                 bool attitude_valid) noexcept;
 
-  [[nodiscard]] const model::HeavePitchVector& estimate() const noexcept { return x_out_; }
+  [[nodiscard]] model::HeavePitchVector estimate() const noexcept { return x_hat_.head<4>(); }
   /// The plane offset d the vehicle's trim asks for, rad (the plane the model needs beyond δ).
   [[nodiscard]] double plane_offset() const noexcept { return x_hat_(kPlaneOffset); }
   [[nodiscard]] bool on_depth_only() const noexcept { return on_twin_; }
@@ -97,8 +97,6 @@ class FullOrderObserver {
   int max_coast_cycles_{0};
   int coasting_{0};  // updates in a row without the measurements
   ObserverVector x_hat_{ObserverVector::Zero()};
-  model::HeavePitchVector x_out_{model::HeavePitchVector::Zero()};  // x_hat_'s model states
-  const model::HeavePitchVector& out() noexcept;
 };
 
 }  // namespace divepilot::control
