@@ -42,7 +42,12 @@ core::DesignStatus Autopilot::init(const AutopilotConfig& config) noexcept {
   config_.health.max_depth_m = config.envelope.max_depth_m;
   config_.health.min_altitude_m = config.envelope.min_altitude_m;
 
-  four_state_ = config.observer_model == ObserverModel::four_state;
+  four_state_ = runs_four_state_observer(config);
+  if (!four_state_ && (law_entry(config.law).needs_heave_pitch_state ||
+                       law_entry(config.fallback_law).needs_heave_pitch_state)) {
+    return core::DesignStatus::failure(core::DesignError::bad_argument,
+                                       "a law flying on the 4-state estimate needs observer.model \"auto\" or \"4state\"");
+  }
   if (!four_state_) {
     if (auto st = observer_.init(config.model, config.measured, config.observer_poles, period); !st.ok()) return st;
   } else {
@@ -245,10 +250,12 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   // One observer runs: the full-order one replaces the 3-state one when configured.
   model::StateVector x_hat;
   double heave_velocity = kNaN;
+  double plane_offset = 0.0;
   if (four_state_) {
-    const model::HeavePitchVector& x4 = full_observer_.update(q, theta, depth, previous_plane_rad_, attitude_ok);
+    const model::HeavePitchVector x4 = full_observer_.update(q, theta, depth, previous_plane_rad_, attitude_ok);
     x_hat = model::StateVector(x4(model::kHpPitchRate), x4(model::kHpPitch), x4(model::kHpDepth));
     heave_velocity = x4(model::kHpHeave);
+    plane_offset = full_observer_.plane_offset();
   } else {
     x_hat = observer_.update(model::StateVector{q, theta, depth}, previous_plane_rad_, attitude_ok);
   }
@@ -308,6 +315,8 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   li.measured = model::StateVector{q, theta, depth};
   li.estimated = x_hat;
   li.heave_velocity_m_s = heave_velocity;
+  li.heave_pitch_state << heave_velocity, x(model::kPitchRate), x(model::kPitch), x(model::kDepth);
+  li.plane_offset_rad = plane_offset;
   li.depth_rate_m_s = h.depth_rate_m_s;
   li.reference.z_m = depth_reference;
   if (config_.guidance.enabled && generator_primed_) {

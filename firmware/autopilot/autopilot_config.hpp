@@ -100,7 +100,7 @@ struct MissionStartConfig {
   double cruise_rpm{0.0};            // thruster command in the active modes
 };
 
-enum class ObserverModel : std::uint8_t { three_state, four_state };
+enum class ObserverModel : std::uint8_t { three_state, four_state, automatic };
 
 struct AutopilotConfig {
   double cycle_period_s{0.02};
@@ -110,10 +110,11 @@ struct AutopilotConfig {
   // Every law's own table (laws.hpp), read and designed by the law's descriptor: params<L>().
   Laws::Params laws{};
   core::Poles<3> observer_poles{-4.5, -4.75, -4.95};
-  // observer.model: the 3-state observer on `model` (Cristi1990, the default) or the full-order
-  // one on the 4-state heave-pitch model (control/observer/full_order_observer.hpp), which also
-  // estimates the heave velocity w and then runs instead of the 3-state one.
-  ObserverModel observer_model{ObserverModel::three_state};
+  // observer.model: the 3-state observer on `model` (Cristi1990) or the full-order one on the
+  // 4-state heave-pitch model (control/observer/full_order_observer.hpp), which also estimates the
+  // heave velocity w and then runs instead of the 3-state one; "auto" (the default): the 4-state
+  // one when the law or the fallback flies on its estimate (runs_four_state_observer, law_table.hpp).
+  ObserverModel observer_model{ObserverModel::automatic};
   model::HeavePitchModel heave_pitch_model{};          // [vehicle.heave_pitch_model]
   core::Poles<4> observer_poles_4{-1.0, -1.2, -1.4, -1.6};  // observer.poles_4state_per_s
   double observer_offset_pole{-0.3};  // observer.plane_offset_pole_per_s (full_order_observer.hpp)

@@ -19,7 +19,7 @@ namespace divepilot::autopilot {
 /// What every law's design is given from the configuration besides its own table.
 [[nodiscard]] inline control::LawContext law_context(const AutopilotConfig& c) noexcept {
   const control::SmcParams& smc = c.params<control::SmcLaw>();
-  return {c.model, c.cycle_period_s, c.depth_loop_max_pitch_rad(), smc};
+  return {c.model, c.heave_pitch_model, c.cycle_period_s, c.depth_loop_max_pitch_rad(), c.guidance.enabled, smc};
 }
 
 /// Designs `L` from the configuration into `law` (at init only: may take its time).
@@ -45,13 +45,14 @@ struct LawEntry {
   std::string_view name;            // autopilot.law, --law
   std::string_view description;     // one line, for --list-laws
   std::string_view config_section;  // the configuration table holding its parameters
+  bool needs_heave_pitch_state;     // flies on the 4-state observer's estimate (control::LawInfo)
   LawFactory make;
   LawReader read;
 };
 
 template <class... L>
 [[nodiscard]] constexpr std::array<LawEntry, sizeof...(L)> make_law_table(LawList<L...> /*laws*/) noexcept {
-  return {{LawEntry{law_id<L>, L::info.name, L::info.description, L::info.section, &design_law<L>, &read_law<L>}...}};
+  return {{LawEntry{law_id<L>, L::info.name, L::info.description, L::info.section, L::info.needs_heave_pitch_state, &design_law<L>, &read_law<L>}...}};
 }
 
 inline constexpr std::array<LawEntry, Laws::size> kLaws = make_law_table(Laws{});
@@ -71,5 +72,16 @@ inline constexpr std::array<LawEntry, Laws::size> kLaws = make_law_table(Laws{})
 }
 
 [[nodiscard]] constexpr const char* to_string(Law l) noexcept { return law_entry(l).name.data(); }
+
+}  // namespace divepilot::autopilot
+
+namespace divepilot::autopilot {
+
+/// Whether the full-order observer runs: observer.model = "4state", or "auto" with a law or the
+/// fallback that flies on its estimate.
+[[nodiscard]] constexpr bool runs_four_state_observer(const AutopilotConfig& c) noexcept {
+  if (c.observer_model != ObserverModel::automatic) return c.observer_model == ObserverModel::four_state;
+  return law_entry(c.law).needs_heave_pitch_state || law_entry(c.fallback_law).needs_heave_pitch_state;
+}
 
 }  // namespace divepilot::autopilot

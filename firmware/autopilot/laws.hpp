@@ -15,6 +15,8 @@
 
 #include "control/adaptive_smc/adaptive_smc_law.hpp"
 #include "control/csmc/csmc_law.hpp"
+#include "control/nmp/integral_smc_law.hpp"
+#include "control/nmp/inverse_servo_law.hpp"
 #include "control/pid_cascade/pid_cascade_law.hpp"
 #include "control/self_tuning/self_tuning_law.hpp"
 #include "control/smc/smc_law.hpp"
@@ -31,7 +33,7 @@ struct LawList {
 };
 
 using Laws = LawList<control::SmcLaw, control::AdaptiveSmcLaw, control::SelfTuningSmcLaw, control::PidCascadeLaw,
-                     control::SosmRhnnLaw, control::CsmcLaw>;
+                     control::SosmRhnnLaw, control::CsmcLaw, control::InverseServoLaw, control::IntegralSmcLaw>;
 
 // A law's identity: its place in Laws (so there is no enumeration to keep in step with the list).
 enum class Law : std::uint8_t {};

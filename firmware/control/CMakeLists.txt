@@ -20,5 +20,11 @@ target_sources(divepilot_firmware PRIVATE
   csmc/csmc.cpp
   csmc/csmc_law.cpp
   nmp/output_redefinition.cpp
+  nmp/depth_normal_form.cpp
+  nmp/integral_smc.cpp
   nmp/inverse_servo.cpp
+  nmp/pitch_hold.cpp
+  nmp/redefined_output_config.cpp
+  nmp/inverse_servo_law.cpp
+  nmp/integral_smc_law.cpp
 )

@@ -15,6 +15,7 @@
 
 #include "control/smc/smc_params.hpp"
 #include "model/dive_plane_model.hpp"
+#include "model/heave_pitch_model.hpp"
 
 namespace divepilot::control {
 
@@ -22,12 +23,17 @@ struct LawInfo {
   std::string_view name;         // autopilot.law, failsafe.fallback_law, --law
   std::string_view description;  // one line, for --list-laws
   std::string_view section;      // the configuration table its read() reads
+  // It flies on the 4-state estimate (LawInput::heave_pitch_state): observer.model = "auto" then
+  // runs the full-order observer, and the configuration needs [vehicle.heave_pitch_model].
+  bool needs_heave_pitch_state{false};
 };
 
 struct LawContext {
   const model::DivePlaneModel& model;  // the 3-state design model, SI
+  const model::HeavePitchModel& heave_pitch;  // the 4-state one ([vehicle.heave_pitch_model]; zero if absent)
   double period_s;                     // the cycle period
   double max_pitch_rad;                // guidance.max_pitch_deg, never beyond envelope.max_pitch_deg
+  bool guidance;                       // guidance.enabled: the reference comes with its derivatives
   // The plain SMC's parameters: every law shares its plane limit, and the self-tuning law starts
   // from its design.
   const SmcParams& smc;

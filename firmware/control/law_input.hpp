@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "model/dive_plane_model.hpp"
+#include "model/heave_pitch_model.hpp"
 
 namespace divepilot::control {
 
@@ -30,7 +31,10 @@ struct LawInput {
   bool depth_style{true};
   double previous_plane_rad{0.0};   // the plane flown over the last cycle (actuator model)
   double dt_s{0.02};
-  double disturbance_estimate{0.0}; // a disturbance observer's output, plane radians (0: none)
+  // The 4-state estimate [w, q, theta, z] (the full-order observer's w with the state above), and
+  // that observer's plane offset d (x' = A x + b (delta + d)); NaN and 0 with the 3-state observer.
+  model::HeavePitchVector heave_pitch_state{model::HeavePitchVector::Constant(std::numeric_limits<double>::quiet_NaN())};
+  double plane_offset_rad{0.0};
   // Speed through the water (autopilot/speed_estimate.hpp: the speed log's, else the rpm
   // estimate); NaN without either.
   double speed_m_s{std::numeric_limits<double>::quiet_NaN()};

@@ -16,6 +16,8 @@ inline model::HeavePitchModel remus100_jacobian_154() {
       0.99853, 0.0, -1.54227, 0.0;
   m.b << -0.29730, -1.68206, 0.0, 0.0;
   m.speed_m_s = 1.54;
+  m.min_speed_m_s = 1.31;  // +-15 %, as divepilot-design --emit-config states it
+  m.max_speed_m_s = 1.77;
   return m;
 }
 

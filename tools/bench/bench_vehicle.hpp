@@ -54,7 +54,9 @@
 #include "divepilot/hal/memory/lockstep_clock.hpp"
 #include "divepilot/hal/memory/memory_bus.hpp"
 #include "divepilot/hal/memory/memory_can_port.hpp"
+#include "autopilot/law_table.hpp"
 #include "model/dive_plane_model.hpp"
+#include "model/heave_pitch_model.hpp"
 
 namespace divepilot::bench {
 
@@ -66,13 +68,32 @@ inline constexpr double kCruiseRpm = 1200.0;
 inline constexpr double kSurfacePa = 101325.0;
 inline constexpr double kRhoG = 1025.0 * 9.80665;
 
+// REMUS 100 at 1.54 m/s, for the laws that fly on the 4-state estimate (the laws of the redefined
+// output, which design on it): its Jacobian on [w, q, theta, z] (divepilot-design --vehicle
+// sil/vehicles/remus100.toml --speed 1.54 --emit-config, 5 decimals) and its reduced pitch model.
+inline model::HeavePitchModel remus100_heave_pitch() {
+  model::HeavePitchModel m;
+  m.a << -1.13918, 0.60431, 0.01324, 0.0, 4.76480, -0.50376, -0.70556, 0.0, 0.0, 1.0, 0.0, 0.0, 0.99853, 0.0,
+      -1.54227, 0.0;
+  m.b << -0.29730, -1.68206, 0.0, 0.0;
+  m.speed_m_s = 1.54;
+  m.min_speed_m_s = 1.31;
+  m.max_speed_m_s = 1.77;
+  return m;
+}
+
 // Cristi1990's nominal model in SI (U0 = 6 ft/s), the example configuration's law gains and
-// actuator models (firmware/app/config/example_autopilot.toml), guidance on, health defaults.
+// actuator models (firmware/app/config/example_autopilot.toml), guidance on, health defaults
+// (REMUS 100's models above for the laws on the 4-state estimate).
 inline autopilot::AutopilotConfig vehicle_config(autopilot::Law law) {
   autopilot::AutopilotConfig c;
+  if (autopilot::law_entry(law).needs_heave_pitch_state) {
+    c.heave_pitch_model = remus100_heave_pitch();
+    c.model = model::DivePlaneModel{0.36975, 0.70353, -1.75094, 1.54};
+  }
   c.cycle_period_s = kCyclePeriod;
   c.law = law;
-  c.model = model::DivePlaneModel{0.7, 0.03, -0.035, 6.0 * kFoot};
+  if (!autopilot::law_entry(law).needs_heave_pitch_state) c.model = model::DivePlaneModel{0.7, 0.03, -0.035, 6.0 * kFoot};
   c.params<control::SmcLaw>() = {{0.0, -0.25, -0.27}, control::SlidingModeGains{4.0, 0.4, 0.4}};
   // PID cascade on this model (metres): inner pitch loop at 0.3 rad/s ((0.3^2 - a2) / |b|), the
   // depth loop 5x slower (2 * 0.06 / U0, 0.06^2 / U0); only for timing, not a tuned design.
@@ -99,13 +120,27 @@ struct Vehicle {
     ad = od.ad;
     bd = od.bd;
     x = model::StateVector(0.0, 0.0, 2.0);  // level at 2 m
+    four_state = c.heave_pitch_model.b.any();
+    hp = c.heave_pitch_model;
+    x4 << 0.0, 0.0, 0.0, 2.0;
   }
 
-  // One cycle: the servo and the shaft move towards the commands, the vehicle flies the new angle.
+  // One cycle: the servo and the shaft move towards the commands, the vehicle flies the new angle
+  // (the 4-state model by RK4 in 4 sub-steps where the configuration has one).
   void advance(double plane_cmd_rad, double rpm_cmd) noexcept {
     plane_rad = servo.step(plane_cmd_rad);
     rpm = shaft.step(rpm_cmd);
-    x = ad * x + bd * plane_rad;
+    if (!four_state) {
+      x = ad * x + bd * plane_rad;
+      return;
+    }
+    const double h = kCyclePeriod / 4.0;
+    const auto f = [&](const model::HeavePitchVector& s) -> model::HeavePitchVector { return hp.a * s + hp.b * plane_rad; };
+    for (int i = 0; i < 4; ++i) {
+      const model::HeavePitchVector k1 = f(x4), k2 = f(x4 + 0.5 * h * k1), k3 = f(x4 + 0.5 * h * k2), k4 = f(x4 + h * k3);
+      x4 += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    x = model::StateVector(x4(model::kHpPitchRate), x4(model::kHpPitch), x4(model::kHpDepth));
   }
 
   // Uniform in [-1, 1), deterministic (an LCG), so two runs fly the same trajectory.
@@ -122,6 +157,9 @@ struct Vehicle {
   model::StateMatrix ad;
   model::StateVector bd;
   model::StateVector x;
+  bool four_state{false};
+  model::HeavePitchModel hp{};
+  model::HeavePitchVector x4{model::HeavePitchVector::Zero()};
   control::SternPlaneServo servo;
   control::ThrusterShaft shaft;
   double plane_rad{0.0};

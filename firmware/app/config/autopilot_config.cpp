@@ -228,8 +228,9 @@ void read_abort_and_surface(Reader& r, AutopilotConfig& c) {
 // Jacobian `divepilot-design --vehicle` prints, x = [w, q, theta, z], with its speed range).
 void read_four_state_observer(Reader& r, AutopilotConfig& c) {
   r.choice("observer.model", c.observer_model,
-           std::array<std::pair<const char*, autopilot::ObserverModel>, 2>{
-               {{"3state", autopilot::ObserverModel::three_state}, {"4state", autopilot::ObserverModel::four_state}}});
+           std::array<std::pair<const char*, autopilot::ObserverModel>, 3>{{{"auto", autopilot::ObserverModel::automatic},
+                                                                            {"3state", autopilot::ObserverModel::three_state},
+                                                                            {"4state", autopilot::ObserverModel::four_state}}});
   r.poles<4>("observer.poles_4state_per_s", c.observer_poles_4);
   r.number("observer.plane_offset_pole_per_s", c.observer_offset_pole, -20.0, -0.01,
            "-20 .. -0.01 1/s (the 4-state observer's plane offset: its learning rate)");
@@ -262,10 +263,27 @@ void read_four_state_observer(Reader& r, AutopilotConfig& c) {
   r.number("vehicle.heave_pitch_model.min_speed_m_s", m.min_speed_m_s, 0.0, 100.0, "0 .. 100 m/s");
   r.number("vehicle.heave_pitch_model.max_speed_m_s", m.max_speed_m_s, 0.0, 100.0,
            "0 .. 100 m/s, >= min_speed_m_s");
-  if (c.observer_model != autopilot::ObserverModel::four_state) return;
+  const autopilot::LawEntry& law = autopilot::law_entry(c.law);
+  const autopilot::LawEntry& fallback = autopilot::law_entry(c.fallback_law);
+  if (c.observer_model == autopilot::ObserverModel::three_state &&
+      (law.needs_heave_pitch_state || fallback.needs_heave_pitch_state)) {
+    r.fail("observer.model",
+           "\"" + std::string(law.needs_heave_pitch_state ? law.name : fallback.name) +
+               "\" flies on the 4-state estimate",
+           "\"auto\" or \"4state\" with that law");
+  }
+  if (!autopilot::runs_four_state_observer(c)) return;
   if (m.b.isZero(0.0)) {
-    r.fail("observer.model", "needs [vehicle.heave_pitch_model] b",
-           "\"4state\" with [vehicle.heave_pitch_model] a, b and its speed range");
+    if (c.observer_model == autopilot::ObserverModel::four_state) {
+      r.fail("observer.model", "needs [vehicle.heave_pitch_model] b",
+             "\"4state\" with [vehicle.heave_pitch_model] a, b and its speed range");
+    } else {
+      const bool main_needs = law.needs_heave_pitch_state;
+      r.fail(main_needs ? "autopilot.law" : "failsafe.fallback_law",
+             "\"" + std::string(main_needs ? law.name : fallback.name) +
+                 "\" flies on the 4-state estimate and needs [vehicle.heave_pitch_model] b",
+             "[vehicle.heave_pitch_model] a, b and its speed range (divepilot-design --vehicle FILE --speed U --emit-config)");
+    }
   } else if (!(m.min_speed_m_s <= m.speed_m_s && m.speed_m_s <= m.max_speed_m_s)) {
     r.fail("vehicle.heave_pitch_model.speed_m_s", "outside [min_speed_m_s, max_speed_m_s]",
            "min_speed_m_s <= speed_m_s <= max_speed_m_s");

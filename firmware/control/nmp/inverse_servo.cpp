@@ -23,12 +23,7 @@ DesignStatus InverseServo::init(const model::HeavePitchModel& m, const InverseSe
   }
   // Designed into locals: a failed init leaves the law as it was.
   InverseServo d;
-  if (const auto st = redefine_depth_output(m, d.r_); !st.ok()) return st;
-  d.ca_ = d.r_.c * m.a;
-  d.ca2_ = d.ca_ * m.a;
-  d.ca3_ = d.ca2_ * m.a;
-  d.b_star_ = (d.ca2_ * m.b)(0);
-  if (!(std::fabs(d.b_star_) > 1e-9)) return DesignStatus::failure(DesignError::bad_argument, "inverse_servo: CA^2 b = 0");
+  if (const auto st = d.nf_.init(m); !st.ok()) return st;
   // (s − s1)(s − s2)(s − s3)(s − s4) = s⁴ + p3 s³ + p2 s² + p1 s + p0.
   std::array<double, 5> c{1.0, 0.0, 0.0, 0.0, 0.0};  // c[i]: coefficient of s^(4-i)
   for (std::size_t k = 0; k < 4; ++k) {
@@ -72,27 +67,44 @@ void InverseServo::reset() noexcept {
   integral_ = 0.0;
   xc1_ = xc2_ = 0.0;
   xi_.setZero();
+  e1_ = 0.0;
+}
+
+double InverseServo::v_of(double e1, double e2, double e3) const noexcept {
+  if (!servo_) return -p3_ * e3 - p2_ * e2 - p1_ * e1 - p0_ * integral_;
+  Eigen::Matrix<double, 6, 1> z;
+  z << e1, e2, e3, integral_, xc1_, xc2_;
+  return -(f_ * z)(0);
+}
+
+void InverseServo::reset_to(const model::HeavePitchVector& x, double zr, double zr_dot, double zr_ddot,
+                            double zr_dddot, double plane_offset, double plane_now) noexcept {
+  reset();
+  const Eigen::Vector3d xi = nf_.xi(x);
+  const double e1 = xi(0) - zr, e2 = xi(1) - zr_dot, e3 = xi(2) - zr_ddot;
+  const double at_zero = nf_.plane_for(zr_dddot + v_of(e1, e2, e3), x) - plane_offset;
+  // The plane depends on the integral through v alone, with the weight p0 (F's 4th entry with the
+  // servocompensator): dδ/dI = −gain / (C A² b).
+  const double gain = servo_ ? f_(3) : p0_;
+  const double slope = -gain / nf_.b_star();
+  const double target = std::clamp(plane_now, -limit_, limit_);
+  if (std::isfinite(at_zero) && std::isfinite(target) && std::fabs(slope) > 1e-12) {
+    integral_ = (target - at_zero) / slope;
+  }
 }
 
 double InverseServo::step(const model::HeavePitchVector& x, double zr, double zr_dot, double zr_ddot,
-                          double zr_dddot) noexcept {
+                          double zr_dddot, double plane_offset) noexcept {
   if (!x.allFinite() || !std::isfinite(zr) || !std::isfinite(zr_dot) || !std::isfinite(zr_ddot) ||
-      !std::isfinite(zr_dddot)) {
+      !std::isfinite(zr_dddot) || !std::isfinite(plane_offset)) {
     return 0.0;
   }
-  xi_ << (r_.c * x)(0), (ca_ * x)(0), (ca2_ * x)(0);
+  xi_ = nf_.xi(x);
   const double e1 = xi_(0) - zr;
   const double e2 = xi_(1) - zr_dot;
   const double e3 = xi_(2) - zr_ddot;
-  double v = 0.0;
-  if (servo_) {
-    Eigen::Matrix<double, 6, 1> z;
-    z << e1, e2, e3, integral_, xc1_, xc2_;
-    v = -(f_ * z)(0);
-  } else {
-    v = -p3_ * e3 - p2_ * e2 - p1_ * e1 - p0_ * integral_;
-  }
-  const double raw = (zr_dddot + v - (ca3_ * x)(0)) / b_star_;
+  e1_ = e1;
+  const double raw = nf_.plane_for(zr_dddot + v_of(e1, e2, e3), x) - plane_offset;
   const double plane = std::clamp(raw, -limit_, limit_);
   // Anti-windup: the integral and the servo states do not move while the plane is clipped.
   if (plane == raw) {

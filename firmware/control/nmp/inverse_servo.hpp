@@ -18,7 +18,7 @@
 
 #include <Eigen/Core>
 
-#include "control/nmp/output_redefinition.hpp"
+#include "control/nmp/depth_normal_form.hpp"
 #include "core/design_status.hpp"
 #include "model/heave_pitch_model.hpp"
 
@@ -37,24 +37,32 @@ class InverseServo {
   [[nodiscard]] core::DesignStatus init(const model::HeavePitchModel& m, const InverseServoParams& p,
                                         double period_s) noexcept;
 
-  /// The plane, rad, from the state estimate [w, q, θ, z] and the reference with its derivatives.
-  /// A non-finite state or reference: 0 (neutral), nothing integrated.
-  double step(const model::HeavePitchVector& x, double zr, double zr_dot, double zr_ddot, double zr_dddot) noexcept;
+  /// The plane, rad, from the state estimate [w, q, θ, z] and the reference with its derivatives;
+  /// `plane_offset` is a known offset on the plane (the 4-state observer's d: x' = A x + b (δ + d)),
+  /// subtracted. A non-finite state or reference: 0 (neutral), nothing integrated.
+  double step(const model::HeavePitchVector& x, double zr, double zr_dot, double zr_ddot, double zr_dddot,
+              double plane_offset = 0.0) noexcept;
   void reset() noexcept;
+  /// Starts afresh with the integral set so that this step's inputs would fly `plane_now`
+  /// (bumpless transfer; the servo states start at 0).
+  void reset_to(const model::HeavePitchVector& x, double zr, double zr_dot, double zr_ddot, double zr_dddot,
+                double plane_offset, double plane_now) noexcept;
+  /// ξ̃1 = ya − zr of the last step: the redefined output's tracking error.
+  [[nodiscard]] double tracking_error() const noexcept { return e1_; }
+  [[nodiscard]] double diagnostic() const noexcept { return tracking_error(); }
 
-  [[nodiscard]] const OutputRedefinition& redefinition() const noexcept { return r_; }
+  [[nodiscard]] const OutputRedefinition& redefinition() const noexcept { return nf_.redefinition(); }
   [[nodiscard]] const Eigen::Matrix<double, 1, 6>& servo_gain() const noexcept { return f_; }
   [[nodiscard]] std::array<double, 4> polynomial() const noexcept { return {p0_, p1_, p2_, p3_}; }
-  [[nodiscard]] double b_star() const noexcept { return b_star_; }
+  [[nodiscard]] double b_star() const noexcept { return nf_.b_star(); }
   /// ξ = [ya, ẏa, ÿa] of the last step.
   [[nodiscard]] const Eigen::Vector3d& xi() const noexcept { return xi_; }
 
  private:
-  OutputRedefinition r_{};
-  model::HeavePitchRow ca_{model::HeavePitchRow::Zero()};
-  model::HeavePitchRow ca2_{model::HeavePitchRow::Zero()};
-  model::HeavePitchRow ca3_{model::HeavePitchRow::Zero()};
-  double b_star_{1.0};
+  // v from the tracking errors and the integral/servo states (ξ̃ = e).
+  [[nodiscard]] double v_of(double e1, double e2, double e3) const noexcept;
+
+  DepthNormalForm nf_{};
   double p0_{0.0}, p1_{0.0}, p2_{0.0}, p3_{0.0};
   bool servo_{false};
   double omega_{0.0};
@@ -64,6 +72,7 @@ class InverseServo {
   double integral_{0.0};
   double xc1_{0.0}, xc2_{0.0};
   Eigen::Vector3d xi_{Eigen::Vector3d::Zero()};
+  double e1_{0.0};
 };
 
 }  // namespace divepilot::control

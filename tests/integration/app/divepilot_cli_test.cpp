@@ -99,7 +99,7 @@ TEST(DivepilotCli, EveryKindOfBadConfigFileIsOneLineAndExitTwo) {
   one_line(config("[smc]\nkn_rad = \"4\"\n"), dir + "/divepilot.toml:2: key 'smc.kn_rad' = \"4\": not a number; accepted 0 .. 100 rad");
   one_line(config("[autopilot]\nlaw = [\"smc\"]\n"),
            dir + "/divepilot.toml:2: key 'autopilot.law' = [\"smc\"]: not a string; accepted \"smc\", \"adaptive_smc\", "
-                 "\"self_tuning_smc\", \"pid_cascade\", \"sosm_rhnn\", \"csmc\"");
+                 "\"self_tuning_smc\", \"pid_cascade\", \"sosm_rhnn\", \"csmc\", \"inverse_servo\", \"ismc\"");
 }
 
 TEST(DivepilotCli, ANonPositiveCycleCountIsBadUsage) {

@@ -1,9 +1,9 @@
 """The 4-state observer keeps its pitch estimate inside +-pi/2 on a shipped scenario.
 
 The scenario is flown as shipped (divepilot-sim --bus memory) except for the observer: its
-autopilot configuration gets observer.model = "4state" and the [vehicle.heave_pitch_model] table
-that divepilot-design --vehicle FILE --speed U --emit-config writes for the scenario's vehicle at
-the configuration's design speed (its linear model's u0). Every submerged cycle's est_pitch_rad in
+autopilot configuration gets observer.model = "4state" and, unless it has one, the
+[vehicle.heave_pitch_model] table that divepilot-design --vehicle FILE --speed U --emit-config writes
+for the scenario's vehicle at the configuration's design speed (its linear model's u0). Every submerged cycle's est_pitch_rad in
 firmware.csv must stay within +-pi/2 (a pitch estimate beyond it is no estimate of a vehicle that
 is still flying); cycles afloat (truth depth under surface.depth_m) are outside the submerged
 model and only reported.
@@ -95,7 +95,12 @@ def main() -> int:
     # scenario's initial speed.
     speed = merged_config(config_path).get("vehicle", {}).get("linear_model", {}).get(
         "u0_length_per_s", info["initial"]["u_m_s"])
-    table = run([design, "--vehicle", vehicle["file"], "--speed", repr(float(speed)), "--emit-config"])
+    # A configuration that carries the table already (remus100-default.autopilot.toml, for the
+    # laws on the 4-state estimate) flies with its own.
+    if "heave_pitch_model" in merged_config(config_path).get("vehicle", {}):
+        table = ""
+    else:
+        table = run([design, "--vehicle", vehicle["file"], "--speed", repr(float(speed)), "--emit-config"])
     config = with_four_state(text, table)
     with tempfile.TemporaryDirectory() as d:
         path = os.path.join(d, "four_state.autopilot.toml")

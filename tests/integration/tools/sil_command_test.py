@@ -231,7 +231,7 @@ class SilCommand(unittest.TestCase):
         # The laws come from the flight binary's table, line for line.
         laws = subprocess.run([os.path.join(BUILD, "firmware", "app", "divepilot"), "--list-laws"],
                               capture_output=True, text=True).stdout.splitlines()
-        self.assertEqual(len(laws), 6)
+        self.assertEqual(len(laws), 8)
         for line in laws:
             self.assertIn(line, r.stdout)
 
@@ -240,7 +240,7 @@ class SilCommand(unittest.TestCase):
             r = sil("--law" if opt == "--law" else "--controller", "bogus", "--bus", BUS)
             self.assertEqual(r.returncode, 2, r.stderr)
             self.assertEqual(r.stderr.strip(), "sil: --law: value 'bogus' (accepted: smc, adaptive_smc, "
-                             "self_tuning_smc, pid_cascade, sosm_rhnn, csmc)")
+                             "self_tuning_smc, pid_cascade, sosm_rhnn, csmc, inverse_servo, ismc)")
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@
 #include "autopilot/law_table.hpp"
 #include "../autopilot/autopilot_bench.hpp"
 #include "allocation_counter.hpp"
+#include "remus100_jacobian.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -20,6 +21,9 @@ namespace counter = divepilot::test::allocation_counter;
 TEST_GROUP(AutopilotAllocation){};
 
 namespace {
+
+template <class Plant>
+void fly(autopilot::Autopilot& ap, const autopilot::AutopilotConfig& c, Plant& p, int episodes);
 
 void fly_every_mode(autopilot::Law law, int episodes) {
   autopilot::AutopilotConfig c = test::cristi1990_config();
@@ -47,9 +51,30 @@ void fly_every_mode(autopilot::Law law, int episodes) {
   c.mission.legs[1] = pitch;
   c.mission.legs[2] = settle;
   c.mission.count = 3;
+  // The laws of the redefined output fly REMUS 100's 4-state model (the one they design on) with
+  // its reduced pitch model as the 3-state one; the others Cristi1990's.
+  const bool four_state = autopilot::law_entry(law).needs_heave_pitch_state;
+  if (four_state) {
+    c.model = model::DivePlaneModel{0.36975, 0.70353, -1.75094, 1.54};
+    c.heave_pitch_model = test::remus100_jacobian_154();
+    c.guidance.enabled = true;  // they need the reference's derivatives
+    c.guidance.lambda_rad_s = 1.0;
+    c.guidance.max_depth_rate_m_s = 0.5;
+  }
   autopilot::Autopilot ap;
-  CHECK(ap.init(c).ok());
-  test::LinearPlant p{c.model};
+  const core::DesignStatus st = ap.init(c);
+  CHECK_TEXT(st.ok(), st.message);
+  if (four_state) {
+    test::HeavePitchPlant p{c.heave_pitch_model};
+    fly(ap, c, p, episodes);
+  } else {
+    test::LinearPlant p{c.model};
+    fly(ap, c, p, episodes);
+  }
+}
+
+template <class Plant>
+void fly(autopilot::Autopilot& ap, const autopilot::AutopilotConfig& c, Plant& p, int episodes) {
 
   // One episode of 12 000 cycles (240 s): arm at 1, start the mission at 5 (dive 120 s, pitch
   // 20 s, then settle at 10 m), gyro silent 2000-2100 (DEGRADED), depth silent 8500-8600 (ABORT),
@@ -78,7 +103,7 @@ void fly_every_mode(autopilot::Law law, int episodes) {
     in.mode_request = {request, 0.0, request_stamp};
     out = ap.step(in);
     p.step(out.plane_cmd_rad, test::kPeriod);
-    if (out.mode == Mode::idle) p.x = model::StateVector{0.0, 0.0, p.x(2)};
+    if (out.mode == Mode::idle) test::set_state(p, model::StateVector{0.0, 0.0, p.x(2)});
     if (out.mode == Mode::abort && out.previous_mode != Mode::abort) ++aborts;
     if (out.mode == Mode::idle && out.previous_mode != Mode::idle) ++idles;
     if (out.degraded) ++degraded_cycles;

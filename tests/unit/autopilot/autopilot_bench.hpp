@@ -7,6 +7,7 @@
 
 #include "../control/closed_loop.hpp"
 #include "autopilot/autopilot.hpp"
+#include "model/heave_pitch_model.hpp"
 
 namespace divepilot::test {
 
@@ -39,7 +40,32 @@ struct LinearPlant {
   }
 };
 
-inline autopilot::Inputs sense(const LinearPlant& p, const autopilot::AutopilotConfig& c, double t, std::uint32_t k,
+// The 4-state plant x4' = A x4 + b delta on [w, q, theta, z] (model/heave_pitch_model.hpp), RK4
+// the same way; `x` is its [q, theta, z], what sense() reads.
+struct HeavePitchPlant {
+  model::HeavePitchModel m;
+  model::HeavePitchVector x4{model::HeavePitchVector::Zero()};
+  model::StateVector x{model::StateVector::Zero()};
+  void step(double delta, double dt) {
+    const double h = dt / 4.0;
+    for (int i = 0; i < 4; ++i) {
+      auto f = [&](const model::HeavePitchVector& s) -> model::HeavePitchVector { return m.a * s + m.b * delta; };
+      const model::HeavePitchVector k1 = f(x4), k2 = f(x4 + 0.5 * h * k1), k3 = f(x4 + 0.5 * h * k2), k4 = f(x4 + h * k3);
+      x4 += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    x = model::StateVector{x4(model::kHpPitchRate), x4(model::kHpPitch), x4(model::kHpDepth)};
+  }
+  void set(const model::StateVector& s) {
+    x = s;
+    x4 << 0.0, s(0), s(1), s(2);
+  }
+};
+
+inline void set_state(LinearPlant& p, const model::StateVector& s) { p.x = s; }
+inline void set_state(HeavePitchPlant& p, const model::StateVector& s) { p.set(s); }
+
+template <class Plant>
+inline autopilot::Inputs sense(const Plant& p, const autopilot::AutopilotConfig& c, double t, std::uint32_t k,
                                bool gyro = true, const autopilot::Outputs* last = nullptr) {
   autopilot::Inputs in;
   in.time_s = t;

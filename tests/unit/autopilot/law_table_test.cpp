@@ -7,6 +7,7 @@
 #include "autopilot/control_law.hpp"
 #include "autopilot/law_table.hpp"
 #include "autopilot_bench.hpp"
+#include "remus100_jacobian.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -26,6 +27,8 @@ autopilot::AutopilotConfig remus_config(Law law) {
   c.observer_poles = {-2.0, -2.2, -2.4};
   c.params<control::PidCascadeLaw>().depth = {0.2587, 0.0259, 0.0};
   c.params<control::PidCascadeLaw>().pitch = {0.8832, 0.13, 1.1595};
+  c.heave_pitch_model = test::remus100_jacobian_154();  // for the laws of the redefined output,
+  c.guidance.enabled = true;                            // which need the reference shaped
   c.law = law;
   return c;
 }
@@ -48,7 +51,7 @@ TEST(LawTable, EveryLawHasOneNameADescriptionASectionAndAFactory) {
   }
   CHECK(autopilot::find_law("pid") == nullptr);
   CHECK(autopilot::find_law("") == nullptr);
-  LONGS_EQUAL(6, static_cast<long>(kLaws.size()));
+  LONGS_EQUAL(8, static_cast<long>(kLaws.size()));
 }
 
 TEST(LawTable, AnEmptyLawCommandsNothing) {
@@ -69,6 +72,8 @@ TEST(LawTable, EveryFactoryDesignsALawThatAsksNoseDownWhenTooShallow) {
     control::LawInput in;
     in.error = model::StateVector{0.0, 0.0, -2.0};
     in.measured = model::StateVector{0.0, 0.0, 8.0};
+    in.heave_pitch_state << 0.0, 0.0, 0.0, 8.0;  // level at 8 m, at rest
+    in.reference.z_m = 10.0;
     const double delta = l.step(in);
     CHECK_TEXT(std::isfinite(delta), std::string(e.name).c_str());
     // b < 0: nose down (q' < 0) needs b delta < 0, so delta > 0.

@@ -139,13 +139,99 @@ TEST(AutopilotConfig, UnknownLawNamesTheAcceptedOnes) {
   STRCMP_CONTAINS("inline:2: key 'failsafe.fallback_law' = 3: not a string; accepted \"smc\", \"adaptive_smc\"", f.message.c_str());
 }
 
+// REMUS 100's 4-state model at 1.54 m/s (divepilot-design --vehicle sil/vehicles/remus100.toml
+// --speed 1.54 --emit-config, 5 decimals).
+const std::string kHeavePitchTable =
+    "[vehicle.heave_pitch_model]\n"
+    "a = [[-1.13918, 0.60431, 0.01324, 0.0], [4.76480, -0.50376, -0.70556, 0.0], [0.0, 1.0, 0.0, 0.0],"
+    " [0.99853, 0.0, -1.54227, 0.0]]\n"
+    "b = [-0.29730, -1.68206, 0.0, 0.0]\nspeed_m_s = 1.54\nmin_speed_m_s = 1.31\nmax_speed_m_s = 1.77\n";
+
+// A law flying on the 4-state estimate without [vehicle.heave_pitch_model] is refused at load,
+// naming the key that asks for it (the law or the fallback) and where the table comes from; with
+// the table, observer.model = "auto" runs the 4-state observer, and "3state" is refused.
+TEST(AutopilotConfig, ALawOnTheFourStateEstimateNeedsItsModel) {
+  for (const char* key : {"[autopilot]\nlaw", "[failsafe]\nfallback_law"}) {
+    AutopilotConfig c;
+    const auto r = parse_autopilot_config(std::string(key) + " = \"inverse_servo\"\n", "inline", c);
+    CHECK_FALSE(r.ok);
+    const std::string k = std::string(key).substr(std::string(key).find('\n') + 1);
+    STRCMP_CONTAINS((std::string(k == "law" ? "autopilot.law" : "failsafe.fallback_law") +
+                     "' = \"inverse_servo\": \"inverse_servo\" flies on the 4-state estimate")
+                        .c_str(),
+                    r.message.c_str());
+    STRCMP_CONTAINS("--emit-config", r.message.c_str());
+    CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
+  }
+  AutopilotConfig c;
+  auto r = parse_autopilot_config("[autopilot]\nlaw = \"ismc\"\n" + kHeavePitchTable, "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  CHECK(divepilot::autopilot::runs_four_state_observer(c));
+  c = AutopilotConfig{};
+  r = parse_autopilot_config("[autopilot]\nlaw = \"smc\"\n" + kHeavePitchTable, "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  CHECK_FALSE(divepilot::autopilot::runs_four_state_observer(c));  // auto: the SMC needs no w
+  c = AutopilotConfig{};
+  r = parse_autopilot_config("[autopilot]\nlaw = \"ismc\"\n[observer]\nmodel = \"3state\"\n" + kHeavePitchTable,
+                             "inline", c);
+  CHECK_FALSE(r.ok);
+  STRCMP_CONTAINS("observer.model", r.message.c_str());
+}
+
+// The two tables of the redefined-output laws: their keys reach the parameters, and each kind of
+// bad value is one line naming the key and what it accepts.
+TEST(AutopilotConfig, TheRedefinedOutputLawsTablesAreReadWithTheirRanges) {
+  AutopilotConfig c;
+  auto r = parse_autopilot_config(
+      "[inverse_servo]\npoles_per_s = [-1, -2, -3, -4]\nservo_omega_rad_s = 0.657\nservo_weight = 0.003\n"
+      "servo_effort = 2\npitch_poles_per_s = [-0.5, -0.6, -0.7]\noffset_feedforward = 0.5\n"
+      "[ismc]\npoles_per_s = [-1, -2, -3]\nk1_per_s = 0.8\nk2_m_s3 = 0.05\nepsilon_m_s2 = 0.1\n",
+      "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  const auto& inv = c.params<control::InverseServoLaw>();
+  DOUBLES_EQUAL(-4.0, inv.depth.poles[3], 0.0);
+  DOUBLES_EQUAL(0.657, inv.depth.servo_omega_rad_s, 0.0);
+  DOUBLES_EQUAL(0.003, inv.depth.servo_weight, 0.0);
+  DOUBLES_EQUAL(2.0, inv.depth.servo_effort, 0.0);
+  DOUBLES_EQUAL(-0.7, inv.pitch.poles[2], 0.0);
+  DOUBLES_EQUAL(0.5, inv.offset_feedforward, 0.0);
+  const auto& sm = c.params<control::IntegralSmcLaw>();
+  DOUBLES_EQUAL(-3.0, sm.depth.poles[2], 0.0);
+  DOUBLES_EQUAL(0.8, sm.depth.k1_per_s, 0.0);
+  DOUBLES_EQUAL(0.05, sm.depth.k2_m_s3, 0.0);
+  DOUBLES_EQUAL(0.1, sm.depth.epsilon_m_s2, 0.0);
+  const char* bad[][2] = {
+      {"[inverse_servo]\npoles_per_s = [-1, -2, -3]\n", "inverse_servo.poles_per_s"},
+      {"[inverse_servo]\npoles_per_s = [-1, -2, -3, 0.5]\n", "inverse_servo.poles_per_s"},
+      {"[inverse_servo]\npoles_per_s = \"fast\"\n", "inverse_servo.poles_per_s"},
+      {"[inverse_servo]\nservo_omega_rad_s = -1.0\n", "inverse_servo.servo_omega_rad_s"},
+      {"[inverse_servo]\nservo_omega_rad_s = nan\n", "inverse_servo.servo_omega_rad_s"},
+      {"[inverse_servo]\nservo_weight = inf\n", "inverse_servo.servo_weight"},
+      {"[inverse_servo]\noffset_feedforward = 2\n", "inverse_servo.offset_feedforward"},
+      {"[inverse_servo]\npitch_poles_per_s = [-1, -2]\n", "inverse_servo.pitch_poles_per_s"},
+      {"[ismc]\nk1_per_s = 0\n", "ismc.k1_per_s"},
+      {"[ismc]\nepsilon_m_s2 = true\n", "ismc.epsilon_m_s2"},
+      {"[ismc]\nk2_m_s3 = -0.1\n", "ismc.k2_m_s3"},
+  };
+  for (const auto& b : bad) {
+    AutopilotConfig d;
+    r = parse_autopilot_config(b[0], "inline", d);
+    CHECK_FALSE_TEXT(r.ok, b[0]);
+    STRCMP_CONTAINS((std::string("key '") + b[1] + "'").c_str(), r.message.c_str());
+    STRCMP_CONTAINS("accepted", r.message.c_str());
+    CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
+  }
+}
+
 // Every law of the table is accepted by name, for the law flown and for the fallback role.
 TEST(AutopilotConfig, EveryLawOfTheTableIsAcceptedByName) {
   for (const auto& e : divepilot::autopilot::kLaws) {
     AutopilotConfig c;
     const std::string name(e.name);
+    // The laws flying on the 4-state estimate need its model (kHeavePitchTable, above).
+    const std::string model = e.needs_heave_pitch_state ? kHeavePitchTable : "";
     const auto r = parse_autopilot_config("[autopilot]\nlaw = \"" + name + "\"\n[failsafe]\nfallback_law = \"" +
-                                              name + "\"\n",
+                                              name + "\"\n" + model,
                                           "inline", c);
     CHECK_TRUE_TEXT(r.ok, r.message.c_str());
     CHECK(c.law == e.id);

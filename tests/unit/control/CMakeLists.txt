@@ -11,5 +11,8 @@ divepilot_add_cpputest(test_control
     sosm_test.cpp
     output_redefinition_test.cpp
     inverse_servo_test.cpp
+    integral_smc_test.cpp
+    pitch_hold_test.cpp
+    redefined_output_law_test.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)

@@ -11,7 +11,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "control/nmp/inverse_servo.hpp"
-#include "guidance/command_generator.hpp"
+#include "nmp_flight.hpp"
 #include "remus100_jacobian.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -20,51 +20,9 @@ using namespace divepilot;
 using namespace divepilot::control;
 using divepilot::test::remus100_jacobian_154;
 
-namespace {
-
-constexpr double kDt = 0.02;
-
-struct Flight {
-  double final_z{0.0};
-  double wrong_way_m{0.0};      // the largest excursion above the start while diving, m
-  double late_amplitude{0.0};   // max |z − zr| over the last 60 s
-  double mean_plane_late{0.0};  // the plane's mean over the last 60 s
-};
-
-// 10 -> 15 m from rest under the 4th-order command generator (λ 1 rad/s, 0.5 m/s), on the linear
-// model with a plane offset d0 (a trim the law does not know) and a heave disturbance
-// a sin(ω t) (m/s², a wave's heave force per unit mass). 180 s; the plant by Euler at 1 ms.
-Flight fly(InverseServo& law, double d0, double a, double w) {
-  const model::HeavePitchModel m = remus100_jacobian_154();
-  guidance::CommandGenerator gen;
-  CHECK(gen.init({1.0, 0.5, kDt}, 10.0).ok());
-  model::HeavePitchVector x = model::HeavePitchVector::Zero();
-  x(model::kHpDepth) = 10.0;
-  Flight f;
-  int late = 0;
-  for (int k = 0; k * kDt < 180.0; ++k) {
-    const double t = k * kDt;
-    const guidance::DepthReference& r = gen.step(15.0);
-    const double plane = law.step(x, r.z_m, r.rate_m_s, r.accel_m_s2, r.jerk_m_s3);
-    for (int i = 0; i < 20; ++i) {
-      const double tt = t + i * 1e-3;
-      model::HeavePitchVector xdot = m.a * x + m.b * (plane + d0);
-      xdot(model::kHpHeave) += a * std::sin(w * tt);
-      x += xdot * 1e-3;
-    }
-    f.wrong_way_m = std::fmax(f.wrong_way_m, 10.0 - x(model::kHpDepth));
-    if (t >= 120.0) {
-      f.late_amplitude = std::fmax(f.late_amplitude, std::fabs(x(model::kHpDepth) - r.z_m));
-      f.mean_plane_late += plane;
-      ++late;
-    }
-  }
-  f.final_z = x(model::kHpDepth);
-  f.mean_plane_late /= late;
-  return f;
-}
-
-}  // namespace
+using divepilot::test::Flight;
+using divepilot::test::fly_step;
+using divepilot::test::kDt;
 
 TEST_GROUP(InverseServo){};
 
@@ -100,7 +58,7 @@ TEST(InverseServo, ClosedLoopEigenvaluesAreTheDesignedPolesAndTheStableZero) {
 TEST(InverseServo, TracksAStepWithoutSteadyErrorAndFindsTheTrim) {
   InverseServo law;
   CHECK(law.init(remus100_jacobian_154(), InverseServoParams{}, kDt).ok());
-  const Flight f = fly(law, -0.1, 0.0, 0.0);
+  const Flight f = fly_step(law, -0.1, 0.0, 0.0);
   DOUBLES_EQUAL(15.0, f.final_z, 1e-3);
   DOUBLES_EQUAL(0.1, f.mean_plane_late, 1e-3);
   CHECK_TEXT(f.wrong_way_m > 0.0 && f.wrong_way_m < 0.1, std::to_string(f.wrong_way_m).c_str());
@@ -119,8 +77,8 @@ TEST(InverseServo, TheServocompensatorRejectsADisturbanceAtItsFrequency) {
   InverseServo on;
   const core::DesignStatus st = on.init(remus100_jacobian_154(), p, kDt);
   CHECK_TEXT(st.ok(), st.message);
-  const Flight a = fly(off, 0.0, 0.05, w0);
-  const Flight b = fly(on, 0.0, 0.05, w0);
+  const Flight a = fly_step(off, 0.0, 0.05, w0);
+  const Flight b = fly_step(on, 0.0, 0.05, w0);
   const std::string msg = "off " + std::to_string(a.late_amplitude) + " m, on " + std::to_string(b.late_amplitude) + " m";
   CHECK_TEXT(a.late_amplitude > 0.01, msg.c_str());
   CHECK_TEXT(b.late_amplitude < 0.05 * a.late_amplitude, msg.c_str());
@@ -142,4 +100,19 @@ TEST(InverseServo, BadInputIsANeutralPlaneAndBadParametersAreRefused) {
   p.servo_effort = 0.0;
   CHECK(law.init(remus100_jacobian_154(), p, kDt).code == core::DesignError::bad_argument);
   CHECK(law.init(remus100_jacobian_154(), InverseServoParams{}, 0.0).code == core::DesignError::bad_argument);
+}
+
+// reset_to sets the integral so that the same inputs fly the plane given (bumpless transfer), with
+// and without the servocompensator and with a plane offset; the step after it carries on from there.
+TEST(InverseServo, ResetToFliesThePlaneGivenWithTheSameInputs) {
+  for (const double w0 : {0.0, 0.657}) {
+    InverseServoParams p;
+    p.servo_omega_rad_s = w0;
+    InverseServo law;
+    CHECK(law.init(remus100_jacobian_154(), p, kDt).ok());
+    model::HeavePitchVector x;
+    x << 0.05, -0.01, 0.03, 12.0;
+    law.reset_to(x, 12.4, 0.2, 0.01, 0.0, -0.05, 0.07);
+    DOUBLES_EQUAL(0.07, law.step(x, 12.4, 0.2, 0.01, 0.0, -0.05), 1e-12);
+  }
 }

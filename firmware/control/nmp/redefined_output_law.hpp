@@ -1,0 +1,57 @@
+#pragma once
+// The controller a law of the redefined depth output flies (inverse_servo_law.hpp,
+// integral_smc_law.hpp): its depth core (InverseServo or IntegralSmc) in DEPTH style, the pitch
+// hold (pitch_hold.hpp) in PITCH style, both on the 4-state estimate [w, q, θ, z] the full-order
+// observer gives (LawInput::heave_pitch_state). A change of style (the min-altitude climb inside a
+// PITCH leg comes without a mode change) starts the incoming part from the plane flown, as a reset
+// does. `offset_feedforward` (0 .. 1) is how much of the observer's plane offset d is subtracted
+// from the command: 1 cancels the trim the observer has learnt, leaving the integral the residual.
+
+#include "control/law_input.hpp"
+#include "control/nmp/pitch_hold.hpp"
+#include "core/design_status.hpp"
+#include "model/heave_pitch_model.hpp"
+
+namespace divepilot::control {
+
+template <class Core>
+class RedefinedOutputLaw {
+ public:
+  RedefinedOutputLaw(const Core& depth, const PitchHold& pitch, double offset_feedforward) noexcept
+      : depth_(depth), pitch_(pitch), feedforward_(offset_feedforward) {}
+
+  double step(const LawInput& in) noexcept {
+    const model::HeavePitchVector& x = in.heave_pitch_state;
+    const double d = feedforward_ * in.plane_offset_rad;
+    const DepthReferenceInput& r = in.reference;
+    if (in.depth_style != depth_style_) start(in, in.previous_plane_rad);
+    if (!in.depth_style) return pitch_.step(x, in.pitch_target_rad, d);
+    return depth_.step(x, r.z_m, r.rate_m_s, r.accel_m_s2, r.jerk_m_s3, d);
+  }
+
+  void reset(const LawInput& in, double plane_now_rad) noexcept { start(in, plane_now_rad); }
+
+  /// The depth core's (ξ̃1 or S); 0 in PITCH style.
+  [[nodiscard]] double diagnostic() const noexcept { return depth_style_ ? depth_.diagnostic() : 0.0; }
+  [[nodiscard]] const Core& depth() const noexcept { return depth_; }
+
+ private:
+  void start(const LawInput& in, double plane_now_rad) noexcept {
+    const model::HeavePitchVector& x = in.heave_pitch_state;
+    const double d = feedforward_ * in.plane_offset_rad;
+    const DepthReferenceInput& r = in.reference;
+    depth_style_ = in.depth_style;
+    if (depth_style_) {
+      depth_.reset_to(x, r.z_m, r.rate_m_s, r.accel_m_s2, r.jerk_m_s3, d, plane_now_rad);
+    } else {
+      pitch_.reset_to(x, in.pitch_target_rad, d, plane_now_rad);
+    }
+  }
+
+  Core depth_;
+  PitchHold pitch_;
+  double feedforward_{1.0};
+  bool depth_style_{true};
+};
+
+}  // namespace divepilot::control
