@@ -9,7 +9,7 @@ void IntegralSmcLaw::read(LawSection& s, Params& p) noexcept {
   s.number("k1_per_s", p.depth.k1_per_s, 1e-3, 100.0, "0.001 .. 100 1/s");
   s.number("k2_m_s3", p.depth.k2_m_s3, 0.0, 100.0, "0 .. 100 m/s^3");
   s.number("epsilon_m_s2", p.depth.epsilon_m_s2, 1e-6, 100.0, "1e-6 .. 100 m/s^2");
-  read_redefined_output_common(s, p.pitch, p.offset_feedforward);
+  read_redefined_output_common(s, p.pitch, p.offset_feedforward, p.plane_filter_s);
 }
 
 core::DesignStatus IntegralSmcLaw::make(const LawContext& ctx, const Params& p, std::optional<Controller>& out) noexcept {
@@ -29,7 +29,7 @@ core::DesignStatus IntegralSmcLaw::make(const LawContext& ctx, const Params& p, 
   if (const auto st = depth.init(ctx.heave_pitch, dp, ctx.period_s); !st.ok()) return st;
   PitchHold pitch;
   if (const auto st = make_pitch_hold(ctx, p.pitch, pitch); !st.ok()) return st;
-  out.emplace(depth, pitch, p.offset_feedforward);
+  out.emplace(depth, pitch, p.offset_feedforward, p.plane_filter_s, ctx.period_s);
   return core::DesignStatus::success();
 }
 

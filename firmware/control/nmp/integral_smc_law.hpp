@@ -17,6 +17,7 @@ struct IntegralSmcLawParams {
   IntegralSmcParams depth{};  // its plane_limit_rad is the autopilot's (LawContext)
   PitchHoldParams pitch{};
   double offset_feedforward{1.0};
+  double plane_filter_s{0.0};  // redefined_output_law.hpp
 };
 
 struct IntegralSmcLaw {

@@ -9,7 +9,7 @@ void InverseServoLaw::read(LawSection& s, Params& p) noexcept {
            "0 (servocompensator off) .. 10 rad/s, the encounter frequency");
   s.number("servo_weight", p.depth.servo_weight, 1e-6, 1e6, "1e-6 .. 1e6 (LQR weight on the error, its integral, the servo states)");
   s.number("servo_effort", p.depth.servo_effort, 1e-6, 1e6, "1e-6 .. 1e6 (LQR weight on v)");
-  read_redefined_output_common(s, p.pitch, p.offset_feedforward);
+  read_redefined_output_common(s, p.pitch, p.offset_feedforward, p.plane_filter_s);
 }
 
 core::DesignStatus InverseServoLaw::make(const LawContext& ctx, const Params& p, std::optional<Controller>& out) noexcept {
@@ -29,7 +29,7 @@ core::DesignStatus InverseServoLaw::make(const LawContext& ctx, const Params& p,
   if (const auto st = depth.init(ctx.heave_pitch, dp, ctx.period_s); !st.ok()) return st;
   PitchHold pitch;
   if (const auto st = make_pitch_hold(ctx, p.pitch, pitch); !st.ok()) return st;
-  out.emplace(depth, pitch, p.offset_feedforward);
+  out.emplace(depth, pitch, p.offset_feedforward, p.plane_filter_s, ctx.period_s);
   return core::DesignStatus::success();
 }
 

@@ -16,8 +16,9 @@ inline constexpr double kRealPoleMin = -20.0;
 inline constexpr double kRealPoleMax = -0.01;
 inline constexpr std::string_view kRealPoles = "each -20 .. -0.01 1/s (real)";
 
-/// pitch_poles_per_s and offset_feedforward.
-void read_redefined_output_common(LawSection& s, PitchHoldParams& pitch, double& offset_feedforward) noexcept;
+/// pitch_poles_per_s, offset_feedforward and plane_filter_s.
+void read_redefined_output_common(LawSection& s, PitchHoldParams& pitch, double& offset_feedforward,
+                                  double& plane_filter_s) noexcept;
 /// The pitch hold on the context's 4-state model, with the autopilot's plane limit.
 [[nodiscard]] core::DesignStatus make_pitch_hold(const LawContext& ctx, PitchHoldParams p, PitchHold& out) noexcept;
 

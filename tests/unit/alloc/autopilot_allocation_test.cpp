@@ -60,6 +60,9 @@ void fly_every_mode(autopilot::Law law, int episodes) {
     c.guidance.enabled = true;  // they need the reference's derivatives
     c.guidance.lambda_rad_s = 1.0;
     c.guidance.max_depth_rate_m_s = 0.5;
+    c.params<control::InverseServoLaw>().plane_filter_s = 0.1;  // as the REMUS configuration flies them
+    c.params<control::IntegralSmcLaw>().plane_filter_s = 0.1;
+    c.params<control::InverseServoLaw>().depth.servo_omega_rad_s = 0.657;  // the servocompensator too
   }
   autopilot::Autopilot ap;
   const core::DesignStatus st = ap.init(c);

@@ -184,7 +184,7 @@ TEST(AutopilotConfig, TheRedefinedOutputLawsTablesAreReadWithTheirRanges) {
   AutopilotConfig c;
   auto r = parse_autopilot_config(
       "[inverse_servo]\npoles_per_s = [-1, -2, -3, -4]\nservo_omega_rad_s = 0.657\nservo_weight = 0.003\n"
-      "servo_effort = 2\npitch_poles_per_s = [-0.5, -0.6, -0.7]\noffset_feedforward = 0.5\n"
+      "servo_effort = 2\npitch_poles_per_s = [-0.5, -0.6, -0.7]\noffset_feedforward = 0.5\nplane_filter_s = 0.1\n"
       "[ismc]\npoles_per_s = [-1, -2, -3]\nk1_per_s = 0.8\nk2_m_s3 = 0.05\nepsilon_m_s2 = 0.1\n",
       "inline", c);
   CHECK_TRUE_TEXT(r.ok, r.message.c_str());
@@ -195,6 +195,7 @@ TEST(AutopilotConfig, TheRedefinedOutputLawsTablesAreReadWithTheirRanges) {
   DOUBLES_EQUAL(2.0, inv.depth.servo_effort, 0.0);
   DOUBLES_EQUAL(-0.7, inv.pitch.poles[2], 0.0);
   DOUBLES_EQUAL(0.5, inv.offset_feedforward, 0.0);
+  DOUBLES_EQUAL(0.1, inv.plane_filter_s, 0.0);
   const auto& sm = c.params<control::IntegralSmcLaw>();
   DOUBLES_EQUAL(-3.0, sm.depth.poles[2], 0.0);
   DOUBLES_EQUAL(0.8, sm.depth.k1_per_s, 0.0);
@@ -212,6 +213,8 @@ TEST(AutopilotConfig, TheRedefinedOutputLawsTablesAreReadWithTheirRanges) {
       {"[ismc]\nk1_per_s = 0\n", "ismc.k1_per_s"},
       {"[ismc]\nepsilon_m_s2 = true\n", "ismc.epsilon_m_s2"},
       {"[ismc]\nk2_m_s3 = -0.1\n", "ismc.k2_m_s3"},
+      {"[ismc]\nplane_filter_s = -0.1\n", "ismc.plane_filter_s"},
+      {"[inverse_servo]\nplane_filter_s = \"0.1\"\n", "inverse_servo.plane_filter_s"},
   };
   for (const auto& b : bad) {
     AutopilotConfig d;

@@ -1,5 +1,7 @@
 // The controller of the redefined-output laws (control/nmp/redefined_output_law.hpp): a reset and a
 // change of style fly the plane flown, and the observer's plane offset is fed forward.
+#include <cmath>
+
 #include "control/nmp/inverse_servo.hpp"
 #include "control/nmp/redefined_output_law.hpp"
 #include "remus100_jacobian.hpp"
@@ -61,4 +63,27 @@ TEST(RedefinedOutputLaw, TheObserversPlaneOffsetIsFedForward) {
   DOUBLES_EQUAL(with.step(in), without.step(in), 1e-12);
   in.plane_offset_rad += 0.01;
   DOUBLES_EQUAL(-0.01, with.step(in) - without.step(in), 1e-12);
+}
+
+// plane_filter_s: fed the same inputs, the filtered law follows y <- y + (1 - e^(-T/tau)) (u - y) of
+// the unfiltered one's command u (the cores do not see the filter), starting at the plane flown.
+TEST(RedefinedOutputLaw, ThePlaneFilterIsAFirstOrderLagOnTheCommand) {
+  InverseServo depth;
+  CHECK(depth.init(remus100_jacobian_154(), InverseServoParams{}, kDt).ok());
+  PitchHold pitch;
+  CHECK(pitch.init(remus100_jacobian_154(), PitchHoldParams{}, kDt).ok());
+  RedefinedOutputLaw<InverseServo> plain{depth, pitch, 1.0};
+  RedefinedOutputLaw<InverseServo> filtered{depth, pitch, 1.0, 0.1, kDt};
+  LawInput in = input();
+  plain.reset(in, 0.05);
+  filtered.reset(in, 0.05);
+  const double a = 1.0 - std::exp(-kDt / 0.1);
+  double y = 0.05;
+  for (int k = 0; k < 50; ++k) {
+    in.heave_pitch_state(model::kHpDepth) = 11.0 + 0.01 * k;
+    in.heave_pitch_state(model::kHpPitchRate) = 0.01 * ((k % 3) - 1);  // a noisy gyro
+    const double u = plain.step(in);
+    y += a * (u - y);
+    DOUBLES_EQUAL(y, filtered.step(in), 1e-12);
+  }
 }
