@@ -90,6 +90,12 @@ inline autopilot::AutopilotConfig vehicle_config(autopilot::Law law) {
   if (autopilot::law_entry(law).needs_heave_pitch_state) {
     c.heave_pitch_model = remus100_heave_pitch();
     c.model = model::DivePlaneModel{0.36975, 0.70353, -1.75094, 1.54};
+    // As sil/scenarios/chockalingam-servo.autopilot.toml flies them: the plane filter, and
+    // inverse_servo's servocompensator on (its 6-state gain in every step).
+    c.params<control::InverseServoLaw>().plane_filter_s = 0.1;
+    c.params<control::InverseServoLaw>().depth.servo_omega_rad_s = 0.657;
+    c.params<control::InverseServoLaw>().depth.servo_weight = 0.003;
+    c.params<control::IntegralSmcLaw>().plane_filter_s = 0.1;
   }
   c.cycle_period_s = kCyclePeriod;
   c.law = law;

@@ -1,7 +1,5 @@
 #include "control/nmp/integral_smc_law.hpp"
 
-#include "control/nmp/redefined_output_config.hpp"
-
 namespace divepilot::control {
 
 void IntegralSmcLaw::read(LawSection& s, Params& p) noexcept {
@@ -13,24 +11,7 @@ void IntegralSmcLaw::read(LawSection& s, Params& p) noexcept {
 }
 
 core::DesignStatus IntegralSmcLaw::make(const LawContext& ctx, const Params& p, std::optional<Controller>& out) noexcept {
-  if (!ctx.heave_pitch.finite() || ctx.heave_pitch.b.isZero(0.0)) {
-    return core::DesignStatus::failure(core::DesignError::bad_argument,
-                                       "ismc needs [vehicle.heave_pitch_model] (the 4-state model)");
-  }
-  // It inverts the chain from the plane to ⃛ya: a step in the reference would ask for an
-  // impulse (and, clipped, leave an open-loop unstable pitch to itself).
-  if (!ctx.guidance) {
-    return core::DesignStatus::failure(core::DesignError::bad_argument,
-                                       "ismc needs guidance.enabled (the reference and its three derivatives)");
-  }
-  IntegralSmcParams dp = p.depth;
-  dp.plane_limit_rad = ctx.plane_limit_rad();
-  IntegralSmc depth;
-  if (const auto st = depth.init(ctx.heave_pitch, dp, ctx.period_s); !st.ok()) return st;
-  PitchHold pitch;
-  if (const auto st = make_pitch_hold(ctx, p.pitch, pitch); !st.ok()) return st;
-  out.emplace(depth, pitch, p.offset_feedforward, p.plane_filter_s, ctx.period_s);
-  return core::DesignStatus::success();
+  return make_redefined_output_law(ctx, p, out);
 }
 
 }  // namespace divepilot::control

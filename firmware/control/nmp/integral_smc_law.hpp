@@ -8,21 +8,14 @@
 #include "control/law_context.hpp"
 #include "control/law_section.hpp"
 #include "control/nmp/integral_smc.hpp"
-#include "control/nmp/pitch_hold.hpp"
+#include "control/nmp/redefined_output_config.hpp"
 #include "control/nmp/redefined_output_law.hpp"
 
 namespace divepilot::control {
 
-struct IntegralSmcLawParams {
-  IntegralSmcParams depth{};  // its plane_limit_rad is the autopilot's (LawContext)
-  PitchHoldParams pitch{};
-  double offset_feedforward{1.0};
-  double plane_filter_s{0.0};  // redefined_output_law.hpp
-};
-
 struct IntegralSmcLaw {
   using Controller = RedefinedOutputLaw<IntegralSmc>;
-  using Params = IntegralSmcLawParams;
+  using Params = RedefinedOutputLawParams<IntegralSmcParams>;
   static constexpr LawInfo info{
       "ismc", "Chockalingam: integral sliding mode on the redefined (minimum-phase) depth output, sat(S/eps)",
       "ismc", true};

@@ -8,21 +8,14 @@
 #include "control/law_context.hpp"
 #include "control/law_section.hpp"
 #include "control/nmp/inverse_servo.hpp"
-#include "control/nmp/pitch_hold.hpp"
+#include "control/nmp/redefined_output_config.hpp"
 #include "control/nmp/redefined_output_law.hpp"
 
 namespace divepilot::control {
 
-struct InverseServoLawParams {
-  InverseServoParams depth{};  // its plane_limit_rad is the autopilot's (LawContext)
-  PitchHoldParams pitch{};
-  double offset_feedforward{1.0};
-  double plane_filter_s{0.0};  // redefined_output_law.hpp
-};
-
 struct InverseServoLaw {
   using Controller = RedefinedOutputLaw<InverseServo>;
-  using Params = InverseServoLawParams;
+  using Params = RedefinedOutputLawParams<InverseServoParams>;
   static constexpr LawInfo info{
       "inverse_servo",
       "Chockalingam: inverse control of the redefined (minimum-phase) depth output, integral action, "

@@ -15,4 +15,18 @@ core::DesignStatus make_pitch_hold(const LawContext& ctx, PitchHoldParams p, Pit
   return out.init(ctx.heave_pitch, p, ctx.period_s);
 }
 
+core::DesignStatus check_redefined_output_context(const LawContext& ctx) noexcept {
+  if (!ctx.heave_pitch.finite() || ctx.heave_pitch.b.isZero(0.0)) {
+    return core::DesignStatus::failure(core::DesignError::bad_argument,
+                                       "inverse_servo and ismc need [vehicle.heave_pitch_model] (the 4-state model)");
+  }
+  // They invert the chain from the plane to ⃛ya: a step in the reference would ask for an impulse
+  // (and, clipped, leave an open-loop unstable pitch to itself: the allocation test's REMUS ran away).
+  if (!ctx.guidance) {
+    return core::DesignStatus::failure(core::DesignError::bad_argument,
+                                       "inverse_servo and ismc need guidance.enabled (the reference and its three derivatives)");
+  }
+  return core::DesignStatus::success();
+}
+
 }  // namespace divepilot::control
