@@ -73,10 +73,6 @@ inline constexpr std::array<LawEntry, Laws::size> kLaws = make_law_table(Laws{})
 
 [[nodiscard]] constexpr const char* to_string(Law l) noexcept { return law_entry(l).name.data(); }
 
-}  // namespace divepilot::autopilot
-
-namespace divepilot::autopilot {
-
 /// Whether the full-order observer runs: observer.model = "4state", or "auto" with a law or the
 /// fallback that flies on its estimate.
 [[nodiscard]] constexpr bool runs_four_state_observer(const AutopilotConfig& c) noexcept {

@@ -175,7 +175,7 @@ class SineFit(unittest.TestCase):
             ([self.dir, "--period", "0"], "out of range"),
             ([self.dir, "--period", "sixty"], "not a number"),
             ([self.dir, "--period", "60", "--from", "100", "--to", "50"], "empty"),
-            ([self.dir, "--period", "60", "--from", "100", "--to", "500"], "outside the run"),
+            ([self.dir, "--period", "60", "--from", "100", "--to", "500"], "beyond the run"),
             ([self.dir, "--period", "60", "--from", "100", "--to", "130"], "shorter than one period"),
             ([self.dir, "--period", "150", "--json"], "less than 1.5 periods"),
             ([self.dir, "--period", "0.02"], "samples of 0.02 s"),

@@ -14,7 +14,6 @@
 
 #include "control/law_input.hpp"
 #include "control/nmp/pitch_hold.hpp"
-#include "core/design_status.hpp"
 #include "model/heave_pitch_model.hpp"
 
 namespace divepilot::control {

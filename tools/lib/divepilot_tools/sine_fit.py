@@ -83,8 +83,8 @@ def analyse(run: Run, period_s: float, start_s: float | None = None, end_s: floa
     if not end_s > start_s:
         raise RunDirectoryError(f"the window {start_s:g} .. {end_s:g} s is empty (--to must be after --from)")
     if start_s < t[0] - 1e-9 or end_s > t[-1] + 1e-9:
-        raise RunDirectoryError(f"the window {start_s:g} .. {end_s:g} s is outside the run "
-                                f"({t[0]:g} .. {t[-1]:g} s)")
+        raise RunDirectoryError(f"the window {start_s:g} .. {end_s:g} s reaches beyond the run "
+                                f"({t[0]:g} .. {t[-1]:g} s): --from and --to must lie within it")
     if end_s - start_s < period_s - 1e-9:
         raise RunDirectoryError(f"the window {start_s:g} .. {end_s:g} s is shorter than one period ({period_s:g} s)")
 
