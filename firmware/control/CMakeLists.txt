@@ -24,6 +24,7 @@ target_sources(divepilot_firmware PRIVATE
   nmp/integral_smc.cpp
   nmp/inverse_servo.cpp
   nmp/pitch_hold.cpp
+  nmp/wave_frequency.cpp
   nmp/redefined_output_config.cpp
   nmp/inverse_servo_law.cpp
   nmp/integral_smc_law.cpp

@@ -20,6 +20,10 @@ class LawSection {
   /// A number in [lo, hi]; an absent key keeps `value`. `accepted` is the range as messages say it.
   virtual void number(std::string_view key, double& value, double lo, double hi,
                       std::string_view accepted) noexcept = 0;
+  /// A number in [lo, hi], or the string `word` (then `is_word` is set, `value` kept); absent keeps
+  /// both.
+  virtual void number_or_word(std::string_view key, double& value, bool& is_word, std::string_view word, double lo,
+                              double hi, std::string_view accepted) noexcept = 0;
   virtual void integer(std::string_view key, int& value, int lo, int hi, std::string_view accepted) noexcept = 0;
   /// An array of exactly `n` numbers, each in [lo, hi]; absent keeps `values[0..n)`.
   virtual void numbers(std::string_view key, double* values, int n, double lo, double hi,

@@ -23,6 +23,24 @@ void LawSectionReader::number(std::string_view key, double& value, double lo, do
   guarded([&] { value = top_.number_or(full_key(key), value, lo, hi, accepted); });
 }
 
+void LawSectionReader::number_or_word(std::string_view key, double& value, bool& is_word, std::string_view word,
+                                      double lo, double hi, std::string_view accepted) noexcept {
+  guarded([&] {
+    const std::string k = full_key(key);
+    const toml::node* n = top_.has(k) ? top_.node(k) : nullptr;
+    if (n != nullptr && n->is_string()) {
+      if (n->value<std::string>().value_or("") != word) {
+        top_.fail(k, "not a number or \"" + std::string(word) + "\"", accepted);
+      }
+      is_word = true;
+      top_.record(k, std::string(word));
+      return;
+    }
+    value = top_.number_or(k, value, lo, hi, accepted);
+    if (n != nullptr) is_word = false;
+  });
+}
+
 void LawSectionReader::integer(std::string_view key, int& value, int lo, int hi, std::string_view accepted) noexcept {
   guarded([&] { value = static_cast<int>(top_.integer_or(full_key(key), value, lo, hi, accepted)); });
 }

@@ -20,6 +20,8 @@ class LawSectionReader final : public control::LawSection {
   LawSectionReader(TomlReader& top, std::string_view section) : top_(top), section_(section) {}
 
   void number(std::string_view key, double& value, double lo, double hi, std::string_view accepted) noexcept override;
+  void number_or_word(std::string_view key, double& value, bool& is_word, std::string_view word, double lo, double hi,
+                      std::string_view accepted) noexcept override;
   void integer(std::string_view key, int& value, int lo, int hi, std::string_view accepted) noexcept override;
   void numbers(std::string_view key, double* values, int n, double lo, double hi,
                std::string_view accepted) noexcept override;

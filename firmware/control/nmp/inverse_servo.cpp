@@ -10,6 +10,31 @@ namespace divepilot::control {
 using core::DesignError;
 using core::DesignStatus;
 
+namespace {
+
+// The LQR gain of the 6-state chain z = [ξ̃1, ξ̃2, ξ̃3, ∫ξ̃1, xc1, xc2], z' = A z + B v, with the
+// internal model of a sinusoid at ω0 (weights q on ξ̃1, ∫ξ̃1 and the servo states, 1 on ξ̃2, ξ̃3,
+// r on v).
+DesignStatus design_servo_gain(double omega, const InverseServoParams& p, Eigen::Matrix<double, 1, 6>& f) noexcept {
+  Eigen::Matrix<double, 6, 6> a = Eigen::Matrix<double, 6, 6>::Zero();
+  a(0, 1) = 1.0;
+  a(1, 2) = 1.0;
+  a(3, 0) = 1.0;
+  a(4, 5) = 1.0;
+  a(5, 4) = -omega * omega;
+  a(5, 0) = 1.0;
+  Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+  b(2) = 1.0;
+  Eigen::Matrix<double, 6, 6> q = Eigen::Matrix<double, 6, 6>::Identity();
+  for (const int i : {0, 3, 4, 5}) q(i, i) = p.servo_weight;
+  Eigen::Matrix<double, 6, 6> pm;
+  Eigen::Matrix<double, 1, 1> r_v;
+  r_v(0) = p.servo_effort;
+  return core::solve_care<6, 1>(a, b, q, r_v, pm, f);
+}
+
+}  // namespace
+
 DesignStatus InverseServo::init(const model::HeavePitchModel& m, const InverseServoParams& p, double period_s) noexcept {
   if (!(period_s > 0.0)) return DesignStatus::failure(DesignError::bad_argument, "inverse_servo: period must be > 0");
   if (!(p.plane_limit_rad > 0.0)) return DesignStatus::failure(DesignError::bad_argument, "inverse_servo: plane limit must be > 0");
@@ -33,28 +58,22 @@ DesignStatus InverseServo::init(const model::HeavePitchModel& m, const InverseSe
   d.p2_ = c[2];
   d.p1_ = c[3];
   d.p0_ = c[4];
-  d.servo_ = p.servo_omega_rad_s > 0.0;
-  d.omega_ = p.servo_omega_rad_s;
-  if (d.servo_) {
-    if (!(p.servo_weight > 0.0) || !(p.servo_effort > 0.0)) {
-      return DesignStatus::failure(DesignError::bad_argument, "inverse_servo: LQR weights must be > 0");
+  if (!(p.servo_weight > 0.0) || !(p.servo_effort > 0.0)) {
+    return DesignStatus::failure(DesignError::bad_argument, "inverse_servo: LQR weights must be > 0");
+  }
+  d.auto_ = p.servo_auto;
+  if (d.auto_) {
+    if (const auto st = d.wave_.init(p.wave, period_s); !st.ok()) return st;
+    const double lo = std::log(p.wave.min_rad_s), hi = std::log(p.wave.max_rad_s);
+    for (int i = 0; i < kBank; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      d.bank_omega_[k] = std::exp(lo + (hi - lo) * i / (kBank - 1));
+      if (const auto st = design_servo_gain(d.bank_omega_[k], p, d.bank_f_[k]); !st.ok()) return st;
     }
-    // z = [ξ̃1, ξ̃2, ξ̃3, ∫ξ̃1, xc1, xc2], z' = A z + B v.
-    Eigen::Matrix<double, 6, 6> a = Eigen::Matrix<double, 6, 6>::Zero();
-    a(0, 1) = 1.0;
-    a(1, 2) = 1.0;
-    a(3, 0) = 1.0;
-    a(4, 5) = 1.0;
-    a(5, 4) = -d.omega_ * d.omega_;
-    a(5, 0) = 1.0;
-    Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
-    b(2) = 1.0;
-    Eigen::Matrix<double, 6, 6> q = Eigen::Matrix<double, 6, 6>::Identity();
-    for (const int i : {0, 3, 4, 5}) q(i, i) = p.servo_weight;
-    Eigen::Matrix<double, 6, 6> pm;
-    Eigen::Matrix<double, 1, 1> r_v;
-    r_v(0) = p.servo_effort;
-    if (const auto st = core::solve_care<6, 1>(a, b, q, r_v, pm, d.f_); !st.ok()) return st;
+  } else if (p.servo_omega_rad_s > 0.0) {
+    d.servo_ = true;
+    d.omega_ = p.servo_omega_rad_s;
+    if (const auto st = design_servo_gain(d.omega_, p, d.f_); !st.ok()) return st;
   }
   d.limit_ = p.plane_limit_rad;
   d.dt_ = period_s;
@@ -68,6 +87,41 @@ void InverseServo::reset() noexcept {
   xc1_ = xc2_ = 0.0;
   xi_.setZero();
   e1_ = 0.0;
+  // servo_auto keeps what it has measured of the sea (and the servocompensator it chose): a mode
+  // change does not change the waves.
+}
+
+void InverseServo::observe_plane(double plane_rad) noexcept {
+  if (auto_) wave_.update(plane_rad);
+}
+
+double InverseServo::wanted_omega() const noexcept {
+  if (!wave_.valid()) return 0.0;
+  const double w = std::clamp(wave_.omega(), bank_omega_.front(), bank_omega_.back());
+  // Follow the estimate once it has moved by more than 0.5 %: each change re-balances the integral.
+  if (servo_ && std::fabs(std::log(w / omega_)) < 0.005) return omega_;
+  return w;
+}
+
+void InverseServo::switch_to(double omega, double e1, double e2, double e3) noexcept {
+  const double before = v_of(e1, e2, e3);
+  if (!(omega > 0.0)) {
+    servo_ = false;
+    xc1_ = xc2_ = 0.0;
+  } else {
+    if (!servo_) xc1_ = xc2_ = 0.0;
+    servo_ = true;
+    // The internal model at the measured frequency itself (what rejects the sinusoid); F between
+    // the bank's two neighbours, linear in log ω (F only has to stabilise the chain).
+    omega_ = omega;
+    const double pos = std::log(omega / bank_omega_[0]) / std::log(bank_omega_[1] / bank_omega_[0]);
+    const int i = std::clamp(static_cast<int>(pos), 0, kBank - 2);
+    const double f = std::clamp(pos - i, 0.0, 1.0);
+    f_ = (1.0 - f) * bank_f_[static_cast<std::size_t>(i)] + f * bank_f_[static_cast<std::size_t>(i + 1)];
+  }
+  // v depends on the integral with the weight −p0 (−F's 4th entry with the servocompensator).
+  const double gain = servo_ ? f_(3) : p0_;
+  if (std::fabs(gain) > 1e-12) integral_ += (v_of(e1, e2, e3) - before) / gain;
 }
 
 double InverseServo::v_of(double e1, double e2, double e3) const noexcept {
@@ -104,6 +158,10 @@ double InverseServo::step(const model::HeavePitchVector& x, double zr, double zr
   const double e2 = xi_(1) - zr_dot;
   const double e3 = xi_(2) - zr_ddot;
   e1_ = e1;
+  if (auto_) {
+    const double want = wanted_omega();
+    if (want != (servo_ ? omega_ : 0.0)) switch_to(want, e1, e2, e3);
+  }
   const double raw = nf_.plane_for(zr_dddot + v_of(e1, e2, e3), x) - plane_offset;
   const double plane = std::clamp(raw, -limit_, limit_);
   // Anti-windup: the integral and the servo states do not move while the plane is clipped.

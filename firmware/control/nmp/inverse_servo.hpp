@@ -13,12 +13,21 @@
 // states, 1 on ξ̃2, ξ̃3, r on v): it rejects a disturbance at ω0 (internal model principle).
 // The integrals hold while the plane is clipped (anti-windup). x is the deviation from the
 // linearisation point, so a trim offset is the integral's to remove. Allocation-free.
+//
+// servo_auto (beyond the thesis): ω0 is measured on line from the plane flown (wave_frequency.hpp)
+// and F taken from a bank designed at init for kBank frequencies spaced evenly in log ω over the
+// estimator's band; the internal model runs at the measured ω itself, F interpolated in log ω
+// between the bank's neighbours. The servocompensator is on while the estimate is valid (a sea is
+// felt) and off otherwise (calm water). Every change (on, off, a new estimate) is bumpless: the
+// integral is moved so that v, hence the plane, is the same as before it; the servo states start
+// at 0 when it comes on and are kept across a change of frequency.
 
 #include <array>
 
 #include <Eigen/Core>
 
 #include "control/nmp/depth_normal_form.hpp"
+#include "control/nmp/wave_frequency.hpp"
 #include "core/design_status.hpp"
 #include "model/heave_pitch_model.hpp"
 
@@ -30,6 +39,8 @@ struct InverseServoParams {
   double servo_weight{1.0};        // LQR weight q on ξ̃1, ∫ξ̃1 and the servo states
   double servo_effort{1.0};        // LQR weight r on v
   double plane_limit_rad{0.26};
+  bool servo_auto{false};          // ω0 measured on line (servo_omega_rad_s = "auto")
+  WaveFrequencyParams wave{};      // the measurement's band and thresholds
 };
 
 class InverseServo {
@@ -51,6 +62,14 @@ class InverseServo {
   [[nodiscard]] double tracking_error() const noexcept { return e1_; }
   [[nodiscard]] double diagnostic() const noexcept { return tracking_error(); }
 
+  /// The plane flown over the last cycle, for servo_auto's measurement (no effect otherwise).
+  void observe_plane(double plane_rad) noexcept;
+  /// ω0 in force, rad/s; 0 while the servocompensator is off.
+  [[nodiscard]] double servo_omega() const noexcept { return servo_ ? omega_ : 0.0; }
+  [[nodiscard]] const WaveFrequencyEstimator& wave() const noexcept { return wave_; }
+
+  static constexpr int kBank = 12;
+
   [[nodiscard]] const OutputRedefinition& redefinition() const noexcept { return nf_.redefinition(); }
   [[nodiscard]] const Eigen::Matrix<double, 1, 6>& servo_gain() const noexcept { return f_; }
   [[nodiscard]] std::array<double, 4> polynomial() const noexcept { return {p0_, p1_, p2_, p3_}; }
@@ -61,6 +80,9 @@ class InverseServo {
  private:
   // v from the tracking errors and the integral/servo states (ξ̃ = e).
   [[nodiscard]] double v_of(double e1, double e2, double e3) const noexcept;
+  // servo_auto: the ω0 the estimate asks for (0: off), and the bumpless change to it.
+  [[nodiscard]] double wanted_omega() const noexcept;
+  void switch_to(double omega, double e1, double e2, double e3) noexcept;
 
   DepthNormalForm nf_{};
   double p0_{0.0}, p1_{0.0}, p2_{0.0}, p3_{0.0};
@@ -73,6 +95,10 @@ class InverseServo {
   double xc1_{0.0}, xc2_{0.0};
   Eigen::Vector3d xi_{Eigen::Vector3d::Zero()};
   double e1_{0.0};
+  bool auto_{false};
+  std::array<double, kBank> bank_omega_{};
+  std::array<Eigen::Matrix<double, 1, 6>, kBank> bank_f_{};
+  WaveFrequencyEstimator wave_{};
 };
 
 }  // namespace divepilot::control

@@ -32,6 +32,7 @@ class RedefinedOutputLaw {
     const model::HeavePitchVector& x = in.heave_pitch_state;
     const double d = feedforward_ * in.plane_offset_rad;
     const DepthReferenceInput& r = in.reference;
+    if constexpr (requires(Core& c) { c.observe_plane(0.0); }) depth_.observe_plane(in.previous_plane_rad);
     if (in.depth_style != depth_style_) start(in, in.previous_plane_rad);
     const double u = in.depth_style ? depth_.step(x, r.z_m, r.rate_m_s, r.accel_m_s2, r.jerk_m_s3, d)
                                     : pitch_.step(x, in.pitch_target_rad, d);

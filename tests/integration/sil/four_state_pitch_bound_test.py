@@ -68,6 +68,8 @@ def absolute_base(config_text: str, config_path: str) -> str:
 
 
 def with_four_state(config_text: str, heave_pitch_table: str) -> str:
+    if tomllib.loads(config_text).get("observer", {}).get("model") == "4state":
+        return config_text + "\n" + heave_pitch_table  # flies on it already
     lines = config_text.splitlines()
     if "[observer]" in (l.strip() for l in lines):
         i = [l.strip() for l in lines].index("[observer]")

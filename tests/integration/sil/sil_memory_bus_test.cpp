@@ -170,7 +170,7 @@ TEST(SimFaults, EveryCampaignScenarioPassesTheCheck) {
     CHECK(r.out.find("scenario valid") != std::string::npos);
     ++n;
   }
-  LONGS_EQUAL(21, n);
+  LONGS_EQUAL(22, n);
 }
 
 TEST(SimFaults, AFaultOnADeviceLeftToAnotherNodeIsRefused) {

@@ -196,6 +196,17 @@ TEST(AutopilotConfig, TheRedefinedOutputLawsTablesAreReadWithTheirRanges) {
   DOUBLES_EQUAL(-0.7, inv.pitch.poles[2], 0.0);
   DOUBLES_EQUAL(0.5, inv.offset_feedforward, 0.0);
   DOUBLES_EQUAL(0.1, inv.plane_filter_s, 0.0);
+  CHECK_FALSE(inv.depth.servo_auto);
+  AutopilotConfig a;
+  r = parse_autopilot_config("[inverse_servo]\nservo_omega_rad_s = \"auto\"\nservo_auto_min_rad_s = 0.4\n"
+                             "servo_auto_max_rad_s = 1.2\nservo_auto_min_amplitude_rad = 0.02\n",
+                             "inline", a);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  const auto& au = a.params<control::InverseServoLaw>().depth;
+  CHECK(au.servo_auto);
+  DOUBLES_EQUAL(0.4, au.wave.min_rad_s, 0.0);
+  DOUBLES_EQUAL(1.2, au.wave.max_rad_s, 0.0);
+  DOUBLES_EQUAL(0.02, au.wave.min_amplitude, 0.0);
   const auto& sm = c.params<control::IntegralSmcLaw>();
   DOUBLES_EQUAL(-3.0, sm.depth.poles[2], 0.0);
   DOUBLES_EQUAL(0.8, sm.depth.k1_per_s, 0.0);
@@ -214,6 +225,11 @@ TEST(AutopilotConfig, TheRedefinedOutputLawsTablesAreReadWithTheirRanges) {
       {"[ismc]\nepsilon_m_s2 = true\n", "ismc.epsilon_m_s2"},
       {"[ismc]\nk2_m_s3 = -0.1\n", "ismc.k2_m_s3"},
       {"[ismc]\nplane_filter_s = -0.1\n", "ismc.plane_filter_s"},
+      {"[inverse_servo]\nservo_omega_rad_s = \"automatic\"\n", "inverse_servo.servo_omega_rad_s"},
+      {"[inverse_servo]\nservo_omega_rad_s = \"\"\n", "inverse_servo.servo_omega_rad_s"},
+      {"[inverse_servo]\nservo_omega_rad_s = [0.6]\n", "inverse_servo.servo_omega_rad_s"},
+      {"[inverse_servo]\nservo_auto_min_rad_s = 1.0\nservo_auto_max_rad_s = 0.5\n", "inverse_servo.servo_auto_max_rad_s"},
+      {"[inverse_servo]\nservo_auto_min_amplitude_rad = 0\n", "inverse_servo.servo_auto_min_amplitude_rad"},
       {"[inverse_servo]\nplane_filter_s = \"0.1\"\n", "inverse_servo.plane_filter_s"},
   };
   for (const auto& b : bad) {

@@ -12,6 +12,7 @@ divepilot_add_cpputest(test_control
     output_redefinition_test.cpp
     inverse_servo_test.cpp
     integral_smc_test.cpp
+    wave_frequency_test.cpp
     pitch_hold_test.cpp
     redefined_output_law_test.cpp
   LIBRARIES divepilot_firmware

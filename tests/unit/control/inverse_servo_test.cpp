@@ -116,3 +116,48 @@ TEST(InverseServo, ResetToFliesThePlaneGivenWithTheSameInputs) {
     DOUBLES_EQUAL(0.07, law.step(x, 12.4, 0.2, 0.01, 0.0, -0.05), 1e-12);
   }
 }
+
+// servo_auto on the linear model with a heave disturbance at 0.657 rad/s from t = 0: the
+// servocompensator comes on by itself at the measured frequency (within 2 % of 0.657), the plane
+// does not jump when it does, and the oscillation left is a small fraction of the one without it.
+// In calm water it never comes on.
+TEST(InverseServo, AutoFindsTheSeaAndSwitchesOnWithoutABump) {
+  const model::HeavePitchModel m = remus100_jacobian_154();
+  InverseServoParams p;
+  p.servo_auto = true;
+  p.servo_weight = 0.003;
+  for (const double a : {0.05, 0.0}) {
+    InverseServo law;
+    CHECK(law.init(m, p, kDt).ok());
+    model::HeavePitchVector x = model::HeavePitchVector::Zero();
+    x(model::kHpDepth) = 10.0;
+    double plane = 0.0, prev = 0.0, late = 0.0, on_at = -1.0, jump = 0.0;
+    for (int k = 0; k * kDt < 400.0; ++k) {
+      const double t = k * kDt;
+      law.observe_plane(plane);
+      const bool was_on = law.servo_omega() > 0.0;
+      prev = plane;
+      plane = law.step(x, 10.0, 0.0, 0.0, 0.0);
+      if (!was_on && law.servo_omega() > 0.0 && on_at < 0.0) {
+        on_at = t;
+        jump = std::fabs(plane - prev);
+      }
+      for (int i = 0; i < 20; ++i) {
+        model::HeavePitchVector xdot = m.a * x + m.b * plane;
+        xdot(model::kHpHeave) += a * std::sin(0.657 * (t + i * 1e-3));
+        x += xdot * 1e-3;
+      }
+      if (t >= 300.0) late = std::fmax(late, std::fabs(x(model::kHpDepth) - 10.0));
+    }
+    if (a == 0.0) {
+      DOUBLES_EQUAL(-1.0, on_at, 0.0);
+      continue;
+    }
+    const std::string msg = "on at " + std::to_string(on_at) + " s, omega " + std::to_string(law.servo_omega()) +
+                            ", jump " + std::to_string(jump) + ", late " + std::to_string(late);
+    CHECK_TEXT(on_at > 0.0 && on_at < 150.0, msg.c_str());
+    DOUBLES_EQUAL_TEXT(0.657, law.servo_omega(), 0.02 * 0.657, msg.c_str());
+    CHECK_TEXT(jump < 0.005, msg.c_str());
+    CHECK_TEXT(late < 0.2 * 0.045, msg.c_str());  // 0.045 m: the servocompensator off (test above)
+  }
+}
