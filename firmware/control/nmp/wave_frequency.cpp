@@ -19,7 +19,8 @@ DesignStatus WaveFrequencyEstimator::init(const WaveFrequencyParams& p, double p
   WaveFrequencyEstimator d;
   d.p_ = p;
   d.dt_ = period_s;
-  // y(k) = a (y(k-1) + x(k) - x(k-1)): the high-pass 1 - 1/(1 + τ s) with the pole at e^(-T/τ).
+  // y(k) = a (y(k-1) + x(k) - x(k-1)): a first-order high-pass with its pole at e^(-T/τ) (its step
+  // response a^(k+1) is e^(-t/τ) at t = (k+1) T, not at kT: close enough for a band edge).
   d.hp_a_ = std::exp(-period_s / p.highpass_s);
   d.lp_c_ = 1.0 - std::exp(-period_s / p.lowpass_s);
   d.ms_b_ = 1.0 - std::exp(-period_s / p.rms_s);

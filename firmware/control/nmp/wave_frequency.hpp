@@ -4,7 +4,7 @@
 // encounter frequency whether or not the servocompensator is on, where the depth stops moving once
 // it is) is band-passed: a first-order high-pass (`highpass_s`, removing the trim and slow
 // manoeuvres) and a first-order low-pass (`lowpass_s`, removing the sensors' noise the plane
-// carries), both exact ZOH. Its upward zero crossings, with a hysteresis of a third of its
+// carries; exact ZOH). Its upward zero crossings, with a hysteresis of a third of its
 // amplitude so noise cannot add crossings, give periods, and the mean of the last `periods` gives
 // ω = 2π / mean. Whole periods, not half ones: a residual offset makes the half periods alternate
 // long and short (measured on the SIL's plane in chockalingam-waves-10m.toml: 4.2 / 5.6 s, 3.1 /
