@@ -152,6 +152,9 @@ def main() -> int:
     if args.bus == "memory" and args.realtime:
         raise SilError("--realtime: not with --bus memory (one process has no wall-clock devices)")
 
+    if args.out is not None and os.path.exists(args.out) and not os.path.isdir(args.out):
+        raise SilError(f"--out: {args.out!r} is a file (accepted: a directory, created if missing)")
+
     build = os.path.abspath(args.build_dir) if args.build_dir else BUILD
     sim = os.path.join(build, "sil", "app", "divepilot-sim")
     fw = os.path.join(build, "firmware", "app", "divepilot")
@@ -176,7 +179,10 @@ def main() -> int:
 
     stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
     run_dir = os.path.abspath(args.out or os.path.join(ROOT, "out", "sil", f"{info['name']}-{stamp}"))
-    os.makedirs(run_dir, exist_ok=True)
+    try:
+        os.makedirs(run_dir, exist_ok=True)
+    except OSError as e:
+        raise SilError(f"--out: {run_dir!r}: {e.strerror} (accepted: a directory that can be created)") from None
     shutil.copyfile(info["autopilot_config"], os.path.join(run_dir, "autopilot.toml"))
     shutil.copyfile(scenario, os.path.join(run_dir, "scenario.toml"))
     # Either file may build on a base the run directory does not hold: keep the resolved wholes too.

@@ -189,6 +189,20 @@ class SilCommand(unittest.TestCase):
             self.assertEqual(r.stderr.strip().count("\n"), 0, r.stderr)
             self.assertIn("--ready-timeout", r.stderr)
 
+    def test_an_out_that_is_a_file_or_cannot_be_made_is_one_line_and_exit_2(self):
+        d = tempfile.mkdtemp()
+        a_file = os.path.join(d, "a-file")
+        with open(a_file, "w") as f:
+            f.write("keep me\n")
+        for out in (a_file, os.path.join(a_file, "run")):
+            r = sil("--out", out, "--bus", BUS, "--no-plot")
+            self.assertEqual(r.returncode, 2, (out, r.stderr))
+            self.assertEqual(r.stderr.strip().count("\n"), 0, r.stderr)
+            self.assertIn("--out", r.stderr)
+            self.assertNotIn("Traceback", r.stderr)
+        with open(a_file) as f:
+            self.assertEqual(f.read(), "keep me\n")  # nothing lost
+
     def test_a_silenced_sensor_aborts_without_stalling_the_lockstep(self):
         # The pressure sensor stops at 90 s: ten simulated seconds (500 cycles) with a device that
         # never answers. Over CAN, without the simulator's lockstep marker, divepilot would wait
