@@ -85,7 +85,6 @@ DesignStatus InverseServo::init(const model::HeavePitchModel& m, const InverseSe
 void InverseServo::reset() noexcept {
   integral_ = 0.0;
   xc1_ = xc2_ = 0.0;
-  xi_.setZero();
   e1_ = 0.0;
   // servo_auto keeps what it has measured of the sea (and the servocompensator it chose): a mode
   // change does not change the waves.
@@ -153,10 +152,10 @@ double InverseServo::step(const model::HeavePitchVector& x, double zr, double zr
       !std::isfinite(zr_dddot) || !std::isfinite(plane_offset)) {
     return 0.0;
   }
-  xi_ = nf_.xi(x);
-  const double e1 = xi_(0) - zr;
-  const double e2 = xi_(1) - zr_dot;
-  const double e3 = xi_(2) - zr_ddot;
+  const Eigen::Vector3d xi = nf_.xi(x);
+  const double e1 = xi(0) - zr;
+  const double e2 = xi(1) - zr_dot;
+  const double e3 = xi(2) - zr_ddot;
   e1_ = e1;
   if (auto_) {
     const double want = wanted_omega();

@@ -66,16 +66,12 @@ class InverseServo {
   void observe_plane(double plane_rad) noexcept;
   /// ω0 in force, rad/s; 0 while the servocompensator is off.
   [[nodiscard]] double servo_omega() const noexcept { return servo_ ? omega_ : 0.0; }
-  [[nodiscard]] const WaveFrequencyEstimator& wave() const noexcept { return wave_; }
 
   static constexpr int kBank = 12;
 
   [[nodiscard]] const OutputRedefinition& redefinition() const noexcept { return nf_.redefinition(); }
-  [[nodiscard]] const Eigen::Matrix<double, 1, 6>& servo_gain() const noexcept { return f_; }
   [[nodiscard]] std::array<double, 4> polynomial() const noexcept { return {p0_, p1_, p2_, p3_}; }
   [[nodiscard]] double b_star() const noexcept { return nf_.b_star(); }
-  /// ξ = [ya, ẏa, ÿa] of the last step.
-  [[nodiscard]] const Eigen::Vector3d& xi() const noexcept { return xi_; }
 
  private:
   // v from the tracking errors and the integral/servo states (ξ̃ = e).
@@ -93,7 +89,6 @@ class InverseServo {
   double dt_{0.02};
   double integral_{0.0};
   double xc1_{0.0}, xc2_{0.0};
-  Eigen::Vector3d xi_{Eigen::Vector3d::Zero()};
   double e1_{0.0};
   bool auto_{false};
   std::array<double, kBank> bank_omega_{};

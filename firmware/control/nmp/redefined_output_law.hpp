@@ -44,7 +44,6 @@ class RedefinedOutputLaw {
 
   /// The depth core's (ξ̃1 or S); 0 in PITCH style.
   [[nodiscard]] double diagnostic() const noexcept { return depth_style_ ? depth_.diagnostic() : 0.0; }
-  [[nodiscard]] const Core& depth() const noexcept { return depth_; }
 
  private:
   void start(const LawInput& in, double plane_now_rad) noexcept {
