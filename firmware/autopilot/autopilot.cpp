@@ -62,7 +62,7 @@ core::DesignStatus Autopilot::init(const AutopilotConfig& config) noexcept {
     ch.weights = {config.measured.weights(0), config.measured.weights(1), config.measured.weights(2)};
     const int coast = static_cast<int>(std::lround(config.observer_max_coast_s / period));
     if (auto st = full_observer_.init(config.heave_pitch_model, ch, config.observer_poles_4, config.observer_offset_pole,
-                                       period, coast); !st.ok()) {
+                                       period, coast, config.observer_kalman); !st.ok()) {
       return st;
     }
   }

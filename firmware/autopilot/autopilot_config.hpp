@@ -12,6 +12,7 @@
 #include "cycle/mode.hpp"
 #include "control/actuator_model/stern_plane_servo.hpp"
 #include "control/actuator_model/thruster_shaft.hpp"
+#include "control/observer/full_order_observer.hpp"
 #include "control/observer/luenberger_observer.hpp"
 #include "control/observer/state_source.hpp"
 #include "core/poles.hpp"
@@ -118,6 +119,9 @@ struct AutopilotConfig {
   model::HeavePitchModel heave_pitch_model{};          // [vehicle.heave_pitch_model]
   core::Poles<4> observer_poles_4{-1.0, -1.2, -1.4, -1.6};  // observer.poles_4state_per_s
   double observer_offset_pole{-0.3};  // observer.plane_offset_pole_per_s (full_order_observer.hpp)
+  // observer.depth_only_gain = "kalman" and [observer.kalman]: the 4-state observer that runs on
+  // depth alone takes a steady-state Kalman gain from these noises instead of the poles.
+  control::DepthOnlyKalman observer_kalman{};
   // observer.max_coast_s: how long the 4-state observer predicts without its measurements before
   // it holds (control/observer/full_order_observer.hpp); about half a doubling time of REMUS 100's
   // unstable pitch pair at cruise.

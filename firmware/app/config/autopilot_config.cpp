@@ -234,6 +234,15 @@ void read_four_state_observer(Reader& r, AutopilotConfig& c) {
   r.poles<4>("observer.poles_4state_per_s", c.observer_poles_4);
   r.number("observer.plane_offset_pole_per_s", c.observer_offset_pole, -20.0, -0.01,
            "-20 .. -0.01 1/s (the 4-state observer's plane offset: its learning rate)");
+  r.choice("observer.depth_only_gain", c.observer_kalman.enabled,
+           std::array<std::pair<const char*, bool>, 2>{{{"poles", false}, {"kalman", true}}});
+  control::DepthOnlyKalman& k = c.observer_kalman;
+  r.number("observer.kalman.depth_sd_m", k.depth_sd_m, 1e-6, 10.0,
+           "1e-6 .. 10 m (the depth's noise per observer cycle; a sample held k cycles: sd sqrt(k))");
+  r.number("observer.kalman.heave_accel_m_s2", k.heave_accel_m_s2, 0.0, 100.0, "0 .. 100 m/s^2 per sqrt(Hz)");
+  r.number("observer.kalman.pitch_accel_rad_s2", k.pitch_accel_rad_s2, 0.0, 100.0, "0 .. 100 rad/s^2 per sqrt(Hz)");
+  r.number("observer.kalman.offset_drift_rad", k.offset_drift_rad, 1e-6, 10.0,
+           "1e-6 .. 10 rad per sqrt(s) (the plane offset's random walk)");
   r.number("observer.max_coast_s", c.observer_max_coast_s, 0.0, 60.0,
            "0 .. 60 s of prediction without measurements, then the 4-state estimate is held");
   model::HeavePitchModel& m = c.heave_pitch_model;

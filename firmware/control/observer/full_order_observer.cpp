@@ -6,11 +6,29 @@
 
 #include "core/discretise.hpp"
 #include "core/observer_gain.hpp"
+#include "core/riccati.hpp"
 
 namespace divepilot::control {
 
 using core::DesignError;
 using core::DesignStatus;
+
+namespace {
+
+// Ad = [[Ad4, bd], [0, 1]], bd = [bd4; 0]: the model discretised (ZOH) with the offset held.
+DesignStatus discretise_with_offset(const model::HeavePitchModel& model, double period_s, FullOrderDesign& d) noexcept {
+  core::DiscreteModel<4> disc;
+  if (const auto st = core::discretise_zoh<4>(model.a, model.b, period_s, disc); !st.ok()) return st;
+  d.ad = ObserverMatrix::Identity();
+  d.ad.topLeftCorner<4, 4>() = disc.ad;
+  d.ad.topRightCorner<4, 1>() = disc.bd;  // a constant offset is held over the cycle like δ
+  d.bd = ObserverVector::Zero();
+  d.bd.head<4>() = disc.bd;
+  d.period_s = period_s;
+  return DesignStatus::success();
+}
+
+}  // namespace
 
 DesignStatus design_full_order_observer(const model::HeavePitchModel& model, const FullOrderChannels& channels,
                                         const core::Poles<4>& continuous_poles, double offset_pole, double period_s,
@@ -44,13 +62,7 @@ DesignStatus design_full_order_observer(const model::HeavePitchModel& model, con
       core::kRankRatioTolerance) {
     return DesignStatus::failure(DesignError::not_observable, "(A, c) with the plane offset is not observable");
   }
-  core::DiscreteModel<4> disc;
-  if (const auto st = core::discretise_zoh<4>(model.a, model.b, period_s, disc); !st.ok()) return st;
-  d.ad = ObserverMatrix::Identity();
-  d.ad.topLeftCorner<4, 4>() = disc.ad;
-  d.ad.topRightCorner<4, 1>() = disc.bd;  // a constant offset is held over the cycle like δ
-  d.bd = ObserverVector::Zero();
-  d.bd.head<4>() = disc.bd;
+  if (const auto st = discretise_with_offset(model, period_s, d); !st.ok()) return st;
   core::Poles<n> z_poles;
   for (std::size_t i = 0; i < 4; ++i) z_poles[i] = std::exp(continuous_poles[i] * period_s);
   z_poles[4] = std::exp(offset_pole * period_s);
@@ -61,22 +73,66 @@ DesignStatus design_full_order_observer(const model::HeavePitchModel& model, con
   return DesignStatus::success();
 }
 
+bool DepthOnlyKalman::valid() const noexcept {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  const auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  return positive(depth_sd_m) && non_negative(heave_accel_m_s2) && non_negative(pitch_accel_rad_s2) &&
+         positive(offset_drift_rad);
+}
+
+DesignStatus design_depth_only_kalman(const model::HeavePitchModel& model, const DepthOnlyKalman& k, double period_s,
+                                      FullOrderDesign& out, ObserverMatrix* p) {
+  if (!model.finite()) return DesignStatus::failure(DesignError::not_finite, "4-state model not finite");
+  if (!(period_s > 0.0)) return DesignStatus::failure(DesignError::bad_argument, "period must be > 0");
+  if (!k.valid()) {
+    return DesignStatus::failure(DesignError::bad_argument,
+                                 "Kalman noise: depth sd and offset drift must be > 0, accelerations >= 0");
+  }
+  FullOrderDesign d;
+  if (const auto st = discretise_with_offset(model, period_s, d); !st.ok()) return st;
+  d.c = ObserverRow::Zero();
+  d.c(model::kHpDepth) = 1.0;
+  ObserverMatrix q = ObserverMatrix::Zero();
+  q(model::kHpHeave, model::kHpHeave) = k.heave_accel_m_s2 * k.heave_accel_m_s2 * period_s;
+  q(model::kHpPitchRate, model::kHpPitchRate) = k.pitch_accel_rad_s2 * k.pitch_accel_rad_s2 * period_s;
+  q(kPlaneOffset, kPlaneOffset) = k.offset_drift_rad * k.offset_drift_rad * period_s;
+  const Eigen::Matrix<double, 1, 1> r{k.depth_sd_m * k.depth_sd_m};
+  // The filter is the dual of the regulator: the DARE on (Ad^T, c^T) is the prior covariance's.
+  ObserverMatrix prior;
+  ObserverRow gain_t;  // (R + c P c^T)^-1 c P Ad^T = lp^T
+  if (const auto st = core::solve_dare<kObserverStates, 1>(d.ad.transpose(), d.c.transpose(), q, r, prior, gain_t);
+      !st.ok()) {
+    return st;
+  }
+  d.lp = gain_t.transpose();
+  d.m = prior * d.c.transpose() / (d.c.dot(prior * d.c.transpose()) + r(0, 0));
+  if (!d.lp.allFinite() || !d.m.allFinite()) return DesignStatus::failure(DesignError::not_finite, "Kalman gain overflowed");
+  out = d;
+  if (p != nullptr) *p = prior;
+  return DesignStatus::success();
+}
+
 DesignStatus FullOrderObserver::init(const model::HeavePitchModel& model, const FullOrderChannels& channels,
                                      const core::Poles<4>& continuous_poles, double offset_pole, double period_s,
-                                     int max_coast_cycles) noexcept {
+                                     int max_coast_cycles, const DepthOnlyKalman& kalman) {
   if (max_coast_cycles < 0) return DesignStatus::failure(DesignError::bad_argument, "max_coast_cycles < 0");
+  const bool has_twin = channels.pitch_rate || channels.pitch;
   FullOrderDesign configured;
-  if (const auto st = design_full_order_observer(model, channels, continuous_poles, offset_pole, period_s, configured); !st.ok()) {
+  if (kalman.enabled && !has_twin) {
+    if (!channels.depth) return DesignStatus::failure(DesignError::bad_argument, "observer needs a measured channel");
+    if (const auto st = design_depth_only_kalman(model, kalman, period_s, configured); !st.ok()) return st;
+  } else if (const auto st = design_full_order_observer(model, channels, continuous_poles, offset_pole, period_s, configured);
+             !st.ok()) {
     return st;
   }
   FullOrderDesign twin;
-  const bool has_twin = channels.pitch_rate || channels.pitch;
   if (has_twin) {
     FullOrderChannels depth_only;
     depth_only.weights = channels.weights;
-    if (const auto st = design_full_order_observer(model, depth_only, continuous_poles, offset_pole, period_s, twin); !st.ok()) {
-      return st;
-    }
+    const DesignStatus st = kalman.enabled
+                                ? design_depth_only_kalman(model, kalman, period_s, twin)
+                                : design_full_order_observer(model, depth_only, continuous_poles, offset_pole, period_s, twin);
+    if (!st.ok()) return st;
   }
   configured_ = configured;
   twin_ = twin;

@@ -60,6 +60,24 @@ struct FullOrderDesign {
   double period_s{0.0};
 };
 
+// The depth-only observer's gain from a steady-state Kalman filter instead of placed poles: with
+// depth alone, the pitch is a second derivative of a noisy, quantised signal, and poles fast
+// enough for the lag are too fast for the noise (faults/gyro-loss-120s.toml: no one pole set kept
+// every random seed within the band; remus100-gyro-degrade.autopilot.toml has the sweep). The
+// filter weighs the two from the noise the vehicle has: continuous white accelerations on w and q
+// (the forces and moments the linear model misses) and a random walk of the plane offset, against
+// the depth's noise per observer cycle. A depth sensor slower than the cycle, its sample held k
+// cycles, counts as sd sqrt(k): the same noise power per unit time (REMUS: 0.02 m at 10 Hz in a
+// 50 Hz cycle, with its 1 cm quantum, sqrt((0.02^2 + 0.01^2/12) * 5) = 0.045 m).
+struct DepthOnlyKalman {
+  bool enabled{false};
+  double depth_sd_m{0.045};             // the depth's noise, sd per observer cycle
+  double heave_accel_m_s2{0.05};        // w' white noise, m/s^2 per sqrt(Hz)
+  double pitch_accel_rad_s2{0.3};       // q' white noise, rad/s^2 per sqrt(Hz)
+  double offset_drift_rad{0.003};       // d' white noise, rad per sqrt(s) (> 0: d must stay observable)
+  [[nodiscard]] bool valid() const noexcept;
+};
+
 // `continuous_poles`: the four of the vehicle's states; `offset_pole`: the plane offset's (< 0).
 [[nodiscard]] core::DesignStatus design_full_order_observer(const model::HeavePitchModel& model,
                                                             const FullOrderChannels& channels,
@@ -67,12 +85,24 @@ struct FullOrderDesign {
                                                             double offset_pole, double period_s,
                                                             FullOrderDesign& out) noexcept;
 
+// The depth-only design (c = e_z) with the steady-state Kalman gain: P from the DARE of the dual
+// (Ad^T, c^T) with Q = diag(heave^2, pitch^2, 0, 0, drift^2) T (the continuous intensities over a
+// cycle, first order in T: at |p| T < 0.1 the higher terms are under 10 % of these guesses'
+// own precision), R = depth_sd^2; lp = Ad P c^T / (c P c^T + R), m = Ad^-1 lp = P c^T / (...).
+// Design time only: the Riccati solver allocates (core/riccati.hpp). `p` gets the prior
+// covariance when given.
+[[nodiscard]] core::DesignStatus design_depth_only_kalman(const model::HeavePitchModel& model, const DepthOnlyKalman& k,
+                                                          double period_s, FullOrderDesign& out,
+                                                          ObserverMatrix* p = nullptr);
+
 class FullOrderObserver {
  public:
-  /// Designs the configured observer and, when it measures q or theta, its depth-only twin.
+  /// Designs the configured observer and, when it measures q or theta, its depth-only twin. With
+  /// `kalman.enabled` the observer that runs on depth alone (the configured one when it measures
+  /// only z, else the twin) takes the Kalman gain; the poles design the others.
   [[nodiscard]] core::DesignStatus init(const model::HeavePitchModel& model, const FullOrderChannels& channels,
                                         const core::Poles<4>& continuous_poles, double offset_pole,
-                                        double period_s, int max_coast_cycles) noexcept;
+                                        double period_s, int max_coast_cycles, const DepthOnlyKalman& kalman = {});
 
   /// y = [q, theta, z] (NaN where invalid this cycle); `attitude_valid` false runs the depth-only
   /// twin. Returns [w, q, theta, z]. A non-finite measured channel skips the correction

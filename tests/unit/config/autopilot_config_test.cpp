@@ -573,6 +573,53 @@ TEST(AutopilotConfig, FourStateObserverModelIsReadWithItsChecks) {
   }
 }
 
+// observer.depth_only_gain picks the depth-only observer's gain ("poles", the default, or
+// "kalman"), and [observer.kalman] its noise figures, each range-checked with its key named.
+TEST(AutopilotConfig, TheDepthOnlyKalmanGainIsChosenAndItsNoiseRangeChecked) {
+  AutopilotConfig c;
+  CHECK_FALSE(c.observer_kalman.enabled);
+  auto r = parse_autopilot_config(
+      "[observer]\ndepth_only_gain = \"kalman\"\n[observer.kalman]\ndepth_sd_m = 0.03\nheave_accel_m_s2 = 0.0\n"
+      "pitch_accel_rad_s2 = 0.5\noffset_drift_rad = 0.002\n",
+      "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  CHECK_TRUE(c.observer_kalman.enabled);
+  DOUBLES_EQUAL(0.03, c.observer_kalman.depth_sd_m, 0.0);
+  DOUBLES_EQUAL(0.0, c.observer_kalman.heave_accel_m_s2, 0.0);
+  DOUBLES_EQUAL(0.5, c.observer_kalman.pitch_accel_rad_s2, 0.0);
+  DOUBLES_EQUAL(0.002, c.observer_kalman.offset_drift_rad, 0.0);
+  CHECK_TEXT(r.resolved_json.find("\"depth_only_gain\" : \"kalman\"") != std::string::npos, r.resolved_json.c_str());
+  r = parse_autopilot_config("[observer]\ndepth_only_gain = \"poles\"\n", "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  CHECK_FALSE(c.observer_kalman.enabled);
+
+  for (const char* bad : {"\"lqe\"", "\"\"", "1", "true"}) {
+    AutopilotConfig e;
+    r = parse_autopilot_config(std::string("[observer]\ndepth_only_gain = ") + bad + "\n", "inline", e);
+    CHECK_FALSE_TEXT(r.ok, bad);
+    STRCMP_CONTAINS("key 'observer.depth_only_gain'", r.message.c_str());
+    STRCMP_CONTAINS("\"poles\", \"kalman\"", r.message.c_str());
+    CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
+  }
+  const struct {
+    const char* key;
+    const char* value;
+  } bad_noise[] = {
+      {"depth_sd_m", "0.0"},         {"depth_sd_m", "nan"},          {"depth_sd_m", "11"},
+      {"depth_sd_m", "\"2 cm\""},    {"heave_accel_m_s2", "-0.1"},   {"heave_accel_m_s2", "inf"},
+      {"pitch_accel_rad_s2", "-inf"}, {"pitch_accel_rad_s2", "101"}, {"offset_drift_rad", "0"},
+      {"offset_drift_rad", "[0.01]"},
+  };
+  for (const auto& b : bad_noise) {
+    AutopilotConfig e;
+    const std::string text = std::string("[observer.kalman]\n") + b.key + " = " + b.value + "\n";
+    r = parse_autopilot_config(text, "inline", e);
+    CHECK_FALSE_TEXT(r.ok, text.c_str());
+    STRCMP_CONTAINS((std::string("key 'observer.kalman.") + b.key + "'").c_str(), r.message.c_str());
+    CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
+  }
+}
+
 // guidance.speed_per_rpm_m_s: m/s per rpm, 0 (off) .. 1; a negative, too large or non-number value
 // is the one-line message with the key and the range.
 TEST(AutopilotConfig, SpeedPerRpmDrivesTheDepthRateLimitAndIsRangeChecked) {

@@ -15,5 +15,6 @@ divepilot_add_cpputest(test_control
     wave_frequency_test.cpp
     pitch_hold_test.cpp
     redefined_output_law_test.cpp
+    depth_only_kalman_test.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)
