@@ -13,6 +13,10 @@ struct SlidingModeGains {
   double kn{4.0};                // switching gain, rad (Cristi1990 eq. 41)
   double phi{0.4};               // boundary-layer width, units of sigma
   double plane_limit_rad{0.4};   // |delta| limit
+  // The fraction of the command generator's reference state and plane the law tracks
+  // (control/smc/reference_state.hpp): 0, Cristi1990's law as published (regulating to the
+  // reference's depth alone), 1 tracking it.
+  double reference_feedforward{0.0};
 };
 
 class SlidingModeController {
@@ -25,10 +29,12 @@ class SlidingModeController {
   [[nodiscard]] const SlidingModeGains& gains() const noexcept { return gains_; }
 
   /// x = state error [q, theta - theta_d, z - z_d]. Non-finite x gives delta = 0 (plane neutral).
-  double step(const model::StateVector& x) noexcept;
+  double step(const model::StateVector& x) noexcept { return step(x, 0.0); }
 
   // The common law interface (control/law_input.hpp). The law has no memory: reset does nothing.
-  double step(const LawInput& in) noexcept { return step(in.error); }
+  // With reference_feedforward > 0, in DEPTH style, the error is taken from the reference's state and
+  // its plane is added before the limit.
+  double step(const LawInput& in) noexcept;
   void reset(const LawInput&, double) noexcept {}
   [[nodiscard]] double diagnostic() const noexcept { return sigma_; }  // the surface sigma
 
@@ -38,6 +44,8 @@ class SlidingModeController {
 
  private:
   SlidingModeDesign design_;
+  double step(const model::StateVector& x, double feedforward_rad) noexcept;
+
   SlidingModeGains gains_;
   double sigma_{0.0};
   double raw_{0.0};

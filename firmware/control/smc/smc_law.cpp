@@ -9,6 +9,8 @@ void SmcLaw::read(LawSection& s, Params& p) noexcept {
   s.number("kn_rad", p.gains.kn, 0.0, 100.0, "0 .. 100 rad");
   s.number("phi", p.gains.phi, 0.0, 1e6, ">= 0 (0: pure sign)");
   s.number("plane_limit_rad", p.gains.plane_limit_rad, 0.0, 1.6, "0 .. 1.6 rad");
+  s.number("reference_feedforward", p.gains.reference_feedforward, 0.0, 1.0,
+           "0 .. 1 (0: regulate to the reference's depth, Cristi1990; 1: track the reference's state)");
 }
 
 core::DesignStatus SmcLaw::make(const LawContext& ctx, const Params& p, std::optional<Controller>& out) noexcept {

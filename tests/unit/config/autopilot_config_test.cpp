@@ -92,7 +92,7 @@ TEST(AutopilotConfig, UnknownKeyIsAnErrorNamingItsLine) {
   AutopilotConfig c;
   const auto r = parse_autopilot_config("[smc]\nkn_rad = 4\nphi_typo = 0.3\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("inline:3: key 'smc.phi_typo' = 0.3: unknown key; accepted the keys of [smc]: kn_rad, phi, plane_limit_rad, poles_per_s, state_source", r.message.c_str());
+  STRCMP_CONTAINS("inline:3: key 'smc.phi_typo' = 0.3: unknown key; accepted the keys of [smc]: kn_rad, phi, plane_limit_rad, poles_per_s, reference_feedforward, state_source", r.message.c_str());
 }
 
 TEST(AutopilotConfig, ValueErrorsCarryTheLineOfTheKey) {
@@ -616,6 +616,24 @@ TEST(AutopilotConfig, TheDepthOnlyKalmanGainIsChosenAndItsNoiseRangeChecked) {
     r = parse_autopilot_config(text, "inline", e);
     CHECK_FALSE_TEXT(r.ok, text.c_str());
     STRCMP_CONTAINS((std::string("key 'observer.kalman.") + b.key + "'").c_str(), r.message.c_str());
+    CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
+  }
+}
+
+// smc.reference_feedforward: 0 (Cristi1990's law, the default) .. 1; outside it, or not a
+// number, the one line with the key and the range.
+TEST(AutopilotConfig, TheSmcReferenceFeedforwardIsAFractionOfOne) {
+  AutopilotConfig c;
+  DOUBLES_EQUAL(0.0, c.params<control::SmcLaw>().gains.reference_feedforward, 0.0);
+  auto r = parse_autopilot_config("[smc]\nreference_feedforward = 0.5\n", "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  DOUBLES_EQUAL(0.5, c.params<control::SmcLaw>().gains.reference_feedforward, 0.0);
+  for (const char* bad : {"-0.1", "1.5", "nan", "inf", "\"full\""}) {
+    AutopilotConfig e;
+    r = parse_autopilot_config(std::string("[smc]\nreference_feedforward = ") + bad + "\n", "inline", e);
+    CHECK_FALSE_TEXT(r.ok, bad);
+    STRCMP_CONTAINS("key 'smc.reference_feedforward'", r.message.c_str());
+    STRCMP_CONTAINS("0 .. 1", r.message.c_str());
     CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
   }
 }

@@ -16,5 +16,6 @@ divepilot_add_cpputest(test_control
     pitch_hold_test.cpp
     redefined_output_law_test.cpp
     depth_only_kalman_test.cpp
+    smc_reference_feedforward_test.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)
