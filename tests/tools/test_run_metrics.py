@@ -31,7 +31,12 @@ def _mode(x: float) -> str:
     return "IDLE" if x < 1.0 else "ARMED" if x < T_DEPTH else "DEPTH" if x < T_ABORT else "ABORT"
 
 
-def write_run(d: str, safety_columns: bool = True) -> None:
+def reference_gap(x: float) -> float:
+    """z - zr of the run with a reference column: 0.25 m at most in DEPTH, 5 m outside it."""
+    return 0.25 * math.sin(0.1 * x) if _mode(x) == "DEPTH" else 5.0
+
+
+def write_run(d: str, safety_columns: bool = True, reference: bool = False) -> None:
     t = np.arange(0.0, 300.0, DT)
     sp = np.where(t < 150.0, 10.0, 25.0)
     sp = np.where(t >= T_ABORT, 0.0, sp)
@@ -61,10 +66,12 @@ def write_run(d: str, safety_columns: bool = True) -> None:
             cause_fault[i] = "depth_stale" if mode[i] == "ABORT" else ""
     with open(os.path.join(d, "firmware.csv"), "w") as f:
         extra = ",previous_mode,cause,cause_fault,max_depth_limit_m" if safety_columns else ""
+        extra += ",depth_reference_m" if reference else ""
         f.write("time_s,cycle,mode,faults,depth_m,pitch_rad,depth_setpoint_m,plane_cmd_rad,overrun,missed_frames"
                 f"{extra}\n")
         for i in range(len(t)):
             extra = f",{previous[i]},{cause[i]},{cause_fault[i]},30" if safety_columns else ""
+            extra += f",{depth[i] - reference_gap(t[i]):.9f}" if reference else ""
             f.write(f"{t[i]:.3f},{i},{mode[i]},{faults[i]},{depth[i] + 0.01:.6f},0.0,{sp[i]:.3f},"
                     f"{plane[i]:.9f},{1 if i == 100 else 0},{2 if i == 7 else 0}{extra}\n")
     with open(os.path.join(d, "truth.csv"), "w") as f:
@@ -112,6 +119,16 @@ class RunMetrics(unittest.TestCase):
         self.assertEqual(o["plane_saturated_fraction"], 0.0)
         self.assertAlmostEqual(o["max_abs_plane_rad"], 0.2, delta=1e-6)
         self.assertAlmostEqual(o["max_abs_pitch_rad"], 0.1, delta=1e-4)
+
+    def test_reference_error_is_null_without_the_reference_column(self):
+        self.assertIsNone(self.m["overall"]["max_reference_error_m"])
+
+    def test_reference_error_is_the_largest_gap_in_depth_mode(self):
+        d = tempfile.mkdtemp()
+        write_run(d, reference=True)
+        m = compute(load_run(d))
+        # max of 0.25 |sin(0.1 t)| over 2 .. 250 s: 0.25 at t = 5 pi k; outside DEPTH the 5 m is not counted
+        self.assertAlmostEqual(m["overall"]["max_reference_error_m"], 0.25, delta=1e-6)
 
     def test_counts_and_speed(self):
         self.assertEqual(self.m["cycles"], 15000)

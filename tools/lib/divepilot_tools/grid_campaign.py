@@ -24,6 +24,7 @@ MEASURES = (
     ("settling_to_limit_ratio", "settle/limit", 1.0, "{:.2f}", True),
     ("overshoot_pct", "overshoot %", 1.0, "{:.1f}", True),
     ("rms_depth_error_m", "rms err m", 1.0, "{:.3f}", True),
+    ("max_reference_error_m", "max abs z-zr m", 1.0, "{:.3f}", True),
     ("max_abs_pitch_rad", "max abs pitch deg", 180.0 / math.pi, "{:.1f}", True),
     ("plane_travel_rad", "plane travel rad", 1.0, "{:.1f}", True),
     ("plane_energy_rad2_s", "plane energy rad^2 s", 1.0, "{:.3f}", True),

@@ -43,6 +43,9 @@ LEG_KEYS = ("settling_time_s", "settling_time_0p1m_s", "overshoot_pct", "rise_ti
 #                               + T_PITCH_S (U: mean speed over the leg, truth; theta_max: run.json's
 #                               max_pitch_rad), null where either is unknown or the leg is no step
 #   time_near_surface_s         (overall) time shallower than NEAR_SURFACE_M (truth)
+#   max_reference_error_m       (overall) max |z - zr| in DEPTH mode, truth against the command
+#                               generator's reference (depth_reference_m): how closely a law flies
+#                               the trajectory it is given; null without that column
 STEADY_WINDOW_S = 30.0
 # The time to pitch over to theta_max and back level, added to the transit at full pitch (the
 # allowance of the project's 30 m step target: |dz| / (U sin theta_max) + 10 s).
@@ -193,6 +196,7 @@ def compute(run: Run, plane_limit_rad: float | None = None) -> dict:
         "plane_energy_rad2_s": plane_energy(t, plane_cmd),
         "settling_to_limit_ratio": _worst([leg["settling_to_limit_ratio"] for leg in leg_list if _is_step(leg)]),
         "time_near_surface_s": float(np.sum(np.diff(t)[depth[:-1] < NEAR_SURFACE_M])) if len(t) > 1 else 0.0,
+        "max_reference_error_m": _max_reference_error(fw, depth, modes),
         "step_legs": sum(1 for leg in leg_list if _is_step(leg)),  # 0: holds only (no settling ratio)
     }
     wall = run.info.get("wall_time_s")
@@ -211,6 +215,15 @@ def compute(run: Run, plane_limit_rad: float | None = None) -> dict:
         if modes is not None else [],
     }
     return {"run": run.name, "legs": leg_list, "overall": overall, **counts}
+
+
+def _max_reference_error(fw, depth: np.ndarray, modes: list[str] | None) -> float | None:
+    if not fw.has("depth_reference_m") or modes is None:
+        return None
+    in_depth = np.array([m == "DEPTH" for m in modes])
+    err = np.abs(depth - fw.column("depth_reference_m"))[in_depth]
+    err = err[np.isfinite(err)]
+    return float(np.max(err)) if err.size else None
 
 
 def _is_step(leg: dict) -> bool:
