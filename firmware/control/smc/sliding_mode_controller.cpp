@@ -1,17 +1,20 @@
 #include "control/smc/sliding_mode_controller.hpp"
 
-#include "control/smc/reference_state.hpp"
 #include "core/saturation.hpp"
 
 namespace divepilot::control {
 
 SlidingModeController::SlidingModeController(const SlidingModeDesign& design,
                                              const SlidingModeGains& gains) noexcept
-    : design_(design), gains_(gains) {}
+    : design_(design), gains_(gains), trim_(dive_trim(design)) {}
+
+SlidingModeController::SlidingModeController(const SlidingModeDesign& design, const SlidingModeGains& gains,
+                                             const DiveTrim& trim) noexcept
+    : design_(design), gains_(gains), trim_(trim) {}
 
 double SlidingModeController::step(const LawInput& in) noexcept {
   if (!(gains_.reference_feedforward > 0.0) || !in.depth_style) return step(in.error, 0.0);
-  const ReferenceState r = reference_state(design_, in.reference);
+  const ReferenceState r = reference_state(design_, trim_, in.reference);
   const double f = gains_.reference_feedforward;
   return step(in.error - f * r.offset, f * r.plane_rad);
 }

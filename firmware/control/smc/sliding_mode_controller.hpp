@@ -5,6 +5,7 @@
 // which for s^T b < 0 is Cristi1990's eq. 40 (+kn satsgn). The plane angle is then limited.
 
 #include "control/law_input.hpp"
+#include "control/smc/reference_state.hpp"
 #include "control/smc/sliding_mode_design.hpp"
 
 namespace divepilot::control {
@@ -21,7 +22,9 @@ struct SlidingModeGains {
 
 class SlidingModeController {
  public:
+  /// The reference feedforward on the design model's trim, or on `trim` (the 4-state model's).
   SlidingModeController(const SlidingModeDesign& design, const SlidingModeGains& gains) noexcept;
+  SlidingModeController(const SlidingModeDesign& design, const SlidingModeGains& gains, const DiveTrim& trim) noexcept;
 
   /// Swap in a re-designed surface and gain (on-line re-design); takes effect at the next step.
   void set_design(const SlidingModeDesign& design) noexcept { design_ = design; }
@@ -43,10 +46,11 @@ class SlidingModeController {
   [[nodiscard]] bool limited() const noexcept { return limited_; }
 
  private:
-  SlidingModeDesign design_;
   double step(const model::StateVector& x, double feedforward_rad) noexcept;
 
+  SlidingModeDesign design_;
   SlidingModeGains gains_;
+  DiveTrim trim_;  // fixed at construction: set_design (the self-tuning law's) leaves it
   double sigma_{0.0};
   double raw_{0.0};
   bool limited_{false};

@@ -63,7 +63,7 @@ TEST_GROUP(SmcReferenceFeedforward){};
 // (q' = -a1 q - a2 theta + b delta = 0); the model held there moves exactly as the reference does.
 TEST(SmcReferenceFeedforward, TheReferenceStateOfASteadyDescentIsTheModelsTrim) {
   const SlidingModeDesign d = cristi_design();
-  const ReferenceState r = reference_state(d, {10.0, 1.2, 0.0, 0.0});
+  const ReferenceState r = reference_state(d, dive_trim(d), {10.0, 1.2, 0.0, 0.0});
   DOUBLES_EQUAL(0.0, r.offset(model::kPitchRate), 1e-15);
   DOUBLES_EQUAL(-0.2, r.offset(model::kPitch), 1e-15);
   DOUBLES_EQUAL(0.0, r.offset(model::kDepth), 0.0);
@@ -71,11 +71,11 @@ TEST(SmcReferenceFeedforward, TheReferenceStateOfASteadyDescentIsTheModelsTrim) 
   const model::StateVector x_dot = kModel.derivative(r.offset, r.plane_rad);
   CHECK((x_dot - model::StateVector(0.0, 0.0, 1.2)).cwiseAbs().maxCoeff() < 1e-12);
   // With acceleration and jerk: x_r' = [q_r', q_r, zr'] exactly.
-  const ReferenceState m = reference_state(d, {10.0, 0.6, 0.03, -0.004});
+  const ReferenceState m = reference_state(d, dive_trim(d), {10.0, 0.6, 0.03, -0.004});
   const model::StateVector m_dot = kModel.derivative(m.offset, m.plane_rad);
   CHECK((m_dot - model::StateVector(-0.004 / -6.0, 0.03 / -6.0, 0.6)).cwiseAbs().maxCoeff() < 1e-12);
   // A non-finite reference derivative: no feedforward at all, rather than a NaN plane.
-  const ReferenceState bad = reference_state(d, {10.0, NAN, 0.0, 0.0});
+  const ReferenceState bad = reference_state(d, dive_trim(d), {10.0, NAN, 0.0, 0.0});
   CHECK(bad.offset.isZero() && bad.plane_rad == 0.0);
 }
 
@@ -91,6 +91,32 @@ TEST(SmcReferenceFeedforward, WithItTheLawTracksAMovingReferenceWithoutItItLags)
   CHECK_TEXT(none > 5.0, msg);
   CHECK_TEXT(full < 0.01, msg);
   CHECK_TEXT(std::abs(half - 0.5 * none) < 0.05 * none, msg);
+}
+
+// REMUS 100's 4-state model at 1.5463 m/s (remus100-default.autopilot.toml's): the trim it gives
+// holds w, q and theta still while the depth changes at exactly the rate asked; the 3-state
+// model's is k_theta = -1/U0, k_delta = -a2/(b U0).
+TEST(SmcReferenceFeedforward, TheFourStateTrimIsAnEquilibriumOfThatModel) {
+  model::HeavePitchModel m;
+  m.a << -1.1412230314064005, 0.60678798553019786, 0.013295953584097246, 0,  //
+      4.78319023777079, -0.50587220744376749, -0.7055897343684201, 0,          //
+      0, 1, 0, 0,                                                             //
+      0.99854980804836568, 0, -1.5485456886232818, 0;
+  m.b << -0.29973737214468593, -1.695849407632712, 0, 0;
+  DiveTrim trim;
+  CHECK(dive_trim(m, trim));
+  DOUBLES_EQUAL(-0.676, trim.theta_per_rate, 5e-4);
+  DOUBLES_EQUAL(0.149, trim.plane_per_rate, 5e-4);
+  // Solve for w as well and check the whole derivative: [w', q', theta', z'] = [0, 0, 0, 1].
+  const double w = -(m.a(0, 2) * trim.theta_per_rate + m.b(0) * trim.plane_per_rate) / m.a(0, 0);
+  const model::HeavePitchVector x{w, 0.0, trim.theta_per_rate, 0.0};
+  const model::HeavePitchVector x_dot = m.a * x + m.b * trim.plane_per_rate;
+  CHECK((x_dot - model::HeavePitchVector(0.0, 0.0, 0.0, 1.0)).cwiseAbs().maxCoeff() < 1e-12);
+  const DiveTrim three = dive_trim(cristi_design());
+  DOUBLES_EQUAL(-1.0 / 6.0, three.theta_per_rate, 1e-15);
+  DOUBLES_EQUAL(-0.03 / (-0.035 * 6.0), three.plane_per_rate, 1e-15);
+  model::HeavePitchModel singular;  // no plane effectiveness, no heave: nothing to solve
+  CHECK_FALSE(dive_trim(singular, trim));
 }
 
 // In PITCH style (no depth loop) the feedforward is not applied: the law is Cristi1990's.
