@@ -106,6 +106,44 @@ TEST(AllocationFree, ObserverBasedSmc) {
 }
 
 // The 4-state observer with its depth-only twin, switching between them (gyro lost and back).
+// With the reference feedforward: the law input's path, a moving reference every cycle.
+TEST(AllocationFree, SlidingModeControllerTrackingTheReference) {
+  SlidingModeDesign d;
+  CHECK(design_sliding_mode(kNominal, {0.0, -0.25, -0.27}, d).ok());
+  SlidingModeGains g{4.0, 0.4, 0.4};
+  g.reference_feedforward = 1.0;
+  SlidingModeController smc(d, g);
+  Plant p = make_plant();
+  LawInput in;
+  arm();
+  for (int k = 0; k < kSteps; ++k) {
+    const double t = k * kPeriod;
+    in.reference = {20.0 * std::sin(0.05 * t), std::cos(0.05 * t), -0.05 * std::sin(0.05 * t), -0.0025 * std::cos(0.05 * t)};
+    in.error = p.x - model::StateVector(0.0, 0.0, in.reference.z_m);
+    p.step(smc.step(in));
+  }
+  LONGS_EQUAL(0, disarm());
+  CHECK(p.x.allFinite());
+}
+
+// The Kalman gain on the twin (designed at init: the Riccati solver allocates there, not here).
+TEST(AllocationFree, FullOrderObserverWithTheKalmanTwin) {
+  model::HeavePitchModel m;  // as below
+  m.a << -1.0, 0.5, 0.0, 0.0, 0.3, -0.7, -0.03, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, -1.5, 0.0;
+  m.b << 0.1, -0.035, 0.0, 0.0;
+  FullOrderChannels ch;
+  ch.pitch = true;
+  DepthOnlyKalman k;
+  k.enabled = true;
+  FullOrderObserver obs;
+  CHECK(obs.init(m, ch, {-1.0, -1.2, -1.4, -1.6}, -0.3, kPeriod, 50, k).ok());
+  double sum = 0.0;
+  arm();
+  for (int i = 0; i < kSteps; ++i) sum += obs.update(0.0, 0.01, 10.0, 0.01, (i / 100) % 2 == 0)(3);
+  LONGS_EQUAL(0, disarm());
+  CHECK(std::isfinite(sum));
+}
+
 TEST(AllocationFree, FullOrderObserverAndItsTwin) {
   model::HeavePitchModel m;  // a stable 4-state model: heave and pitch damped, z' = w - U theta
   m.a << -1.0, 0.5, 0.0, 0.0, 0.3, -0.7, -0.03, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, -1.5, 0.0;
