@@ -70,8 +70,8 @@ constexpr std::array kColumns{
     // Raw inputs and bus.
     Column{"pressure_pa", [](std::FILE* f, const CycleRecord& r) { real(f, r.pressure_pa); }},
     Column{"pitch_in_rad", [](std::FILE* f, const CycleRecord& r) { real(f, r.pitch_in_rad); }},
-    Column{"echo_forward_m", [](std::FILE* f, const CycleRecord& r) { real(f, r.echo_forward_m); }},
-    Column{"echo_aft_m", [](std::FILE* f, const CycleRecord& r) { real(f, r.echo_aft_m); }},
+    Column{"echo_down_m", [](std::FILE* f, const CycleRecord& r) { real(f, r.echo_down_m); }},
+    Column{"echo_ahead_m", [](std::FILE* f, const CycleRecord& r) { real(f, r.echo_ahead_m); }},
     Column{"altitude_m", [](std::FILE* f, const CycleRecord& r) { real(f, r.altitude_m); }},
     Column{"missing_mask", [](std::FILE* f, const CycleRecord& r) { integer(f, r.missing_mask); }},
     Column{"bus_state", [](std::FILE* f, const CycleRecord& r) {

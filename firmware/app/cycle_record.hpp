@@ -41,8 +41,8 @@ struct CycleRecord {
   double pitch_rate_rad_s{0.0};
   double plane_feedback_rad{0.0};
   double rpm_feedback{0.0};
-  double echo_forward_m{0.0};
-  double echo_aft_m{0.0};
+  double echo_down_m{0.0};
+  double echo_ahead_m{0.0};
   double speed_log_m_s{0.0};
   // Outputs of the core.
   double depth_m{0.0};

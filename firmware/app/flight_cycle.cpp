@@ -205,8 +205,8 @@ void FlightCycle::fill_record(bool overrun) noexcept {
   r.pitch_rate_rad_s = in.attitude.pitch_rate_rad_s;
   r.plane_feedback_rad = in.servo.angle_rad;
   r.rpm_feedback = in.thruster.speed_rpm;
-  r.echo_forward_m = in.echo_forward.range_m;
-  r.echo_aft_m = in.echo_aft.range_m;
+  r.echo_down_m = in.echo_down.range_m;
+  r.echo_ahead_m = in.echo_ahead.range_m;
   r.speed_log_m_s = in.speed_log.speed_m_s;
   r.depth_m = out.depth_m;
   r.pitch_rad = out.pitch_rad;

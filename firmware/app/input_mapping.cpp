@@ -18,10 +18,10 @@ constexpr bool node_order_matches() noexcept {
   using hal::can::Node;
   using autopilot::NodeSlot;
   constexpr std::array<std::pair<NodeSlot, Node>, autopilot::kNodeSlots> expected{{
-      {NodeSlot::pressure, Node::kPressureSensor}, {NodeSlot::attitude, Node::kAttitudeSensor},
-      {NodeSlot::servo, Node::kSternServo},        {NodeSlot::thruster, Node::kThruster},
-      {NodeSlot::echo_forward, Node::kEchoSounderForward}, {NodeSlot::echo_aft, Node::kEchoSounderAft},
-      {NodeSlot::speed_log, Node::kSpeedLog},      {NodeSlot::mission, Node::kMissionComputer},
+      {NodeSlot::pressure, Node::kPressureSensor},  {NodeSlot::attitude, Node::kAttitudeSensor},
+      {NodeSlot::servo, Node::kSternServo},         {NodeSlot::thruster, Node::kThruster},
+      {NodeSlot::echo_down, Node::kEchoSounderDown}, {NodeSlot::echo_ahead, Node::kEchoSounderAhead},
+      {NodeSlot::speed_log, Node::kSpeedLog},       {NodeSlot::mission, Node::kMissionComputer},
   }};
   if (hal::drivers::NodeMonitor::kNodeCount != autopilot::kNodeSlots) return false;
   for (const auto& [slot, node] : expected) {
@@ -60,10 +60,10 @@ autopilot::Inputs map_inputs(const hal::drivers::AutopilotDevices& dev, const Cy
   const hal::ThrusterFeedback& t = dev.thruster.feedback();
   in.thruster = {t.speed_rpm, stamp_s(dev.thruster.has_feedback(), t.stamp, e)};
 
-  const hal::EchoSounderReading& ef = dev.echo_forward.latest();
-  in.echo_forward = {ef.range_m, ef.quality_percent, stamp_s(dev.echo_forward.has_value(), ef.stamp, e)};
-  const hal::EchoSounderReading& ea = dev.echo_aft.latest();
-  in.echo_aft = {ea.range_m, ea.quality_percent, stamp_s(dev.echo_aft.has_value(), ea.stamp, e)};
+  const hal::EchoSounderReading& down = dev.echo_down.latest();
+  in.echo_down = {down.range_m, down.quality_percent, stamp_s(dev.echo_down.has_value(), down.stamp, e)};
+  const hal::EchoSounderReading& ahead = dev.echo_ahead.latest();
+  in.echo_ahead = {ahead.range_m, ahead.quality_percent, stamp_s(dev.echo_ahead.has_value(), ahead.stamp, e)};
 
   const hal::SpeedLogReading& sl = dev.speed_log.latest();
   in.speed_log = {sl.speed_m_s, stamp_s(dev.speed_log.has_value(), sl.stamp, e)};

@@ -69,7 +69,7 @@ struct BusHealth {
 
 // The CANopen nodes the autopilot watches, in this order (Inputs::nodes).
 enum class NodeSlot : std::uint8_t {
-  pressure, attitude, servo, thruster, echo_forward, echo_aft, speed_log, mission, count
+  pressure, attitude, servo, thruster, echo_down, echo_ahead, speed_log, mission, count
 };
 inline constexpr std::size_t kNodeSlots = static_cast<std::size_t>(NodeSlot::count);
 
@@ -100,8 +100,8 @@ struct Inputs {
   AttitudeInput attitude;
   ServoFeedbackInput servo;
   ThrusterFeedbackInput thruster;
-  EchoSounderInput echo_forward;
-  EchoSounderInput echo_aft;
+  EchoSounderInput echo_down;   // ECHO_SOUNDER_DOWN (0x1B0): the straight-down beam
+  EchoSounderInput echo_ahead;  // ECHO_SOUNDER_AHEAD (0x1B1): the beam tilted ahead of body-down
   SpeedLogInput speed_log;
   MissionSetpointInput setpoint;
   ModeRequestInput mode_request;
@@ -137,7 +137,7 @@ struct Outputs {
   std::uint8_t mission_leg{0};    // 1-based leg of the configured mission; 0: none
   double depth_m{0.0};            // measured depth from pressure
   double pitch_rad{0.0};
-  double altitude_m{0.0};         // forward echo sounder's range while it has lock, else 0
+  double altitude_m{0.0};         // the health monitor's altitude (down beam first) while valid, else 0
   double speed_m_s{0.0};          // speed through the water guidance used (0 with source none)
   SpeedSource speed_source{SpeedSource::none};
   // Estimates and internals, for the log.

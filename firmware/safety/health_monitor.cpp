@@ -252,10 +252,10 @@ void HealthMonitor::update_altitude(const autopilot::Inputs& in, const CoreObser
   const double now = in.time_s;
   const double stale_s = config_.echo_stale_s;
   bool valid = true;
-  if (echo_usable(in.echo_forward, now, stale_s)) {
-    report_.altitude_m = in.echo_forward.range_m;
-  } else if (echo_usable(in.echo_aft, now, stale_s)) {
-    report_.altitude_m = in.echo_aft.range_m;
+  if (echo_usable(in.echo_down, now, stale_s)) {
+    report_.altitude_m = in.echo_down.range_m;
+  } else if (echo_usable(in.echo_ahead, now, stale_s)) {
+    report_.altitude_m = in.echo_ahead.range_m;
   } else {
     valid = false;  // altitude_m holds
   }

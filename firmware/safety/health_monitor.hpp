@@ -169,7 +169,7 @@ struct HealthReport {
   bool attitude_valid{false};          // likewise: fresh, finite pitch and q, the pitch passed
                                        // its gate, attitude_stale/jump/stuck not active
   bool altitude_valid{false};
-  double altitude_m{0.0};              // from the echo sounder with lock (forward first)
+  double altitude_m{0.0};              // from the echo sounder with lock (the down beam first)
   bool speed_valid{false};             // a fitted speed log, fresh, plausible, speed_invalid not active
   double speed_m_s{0.0};               // held while invalid, 0 before the first
 };

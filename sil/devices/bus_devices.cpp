@@ -45,8 +45,8 @@ void BusDevices::sample(const Simulation& sim) noexcept {
   values_.attitude = readings_.attitude();
   values_.servo = readings_.servo();
   values_.thruster = readings_.thruster();
-  values_.echo[0] = readings_.echo(0);
-  values_.echo[1] = readings_.echo(1);
+  values_.echo[kEchoDown] = readings_.echo(kEchoDown);
+  values_.echo[kEchoAhead] = readings_.echo(kEchoAhead);
   values_.speed_log = readings_.speed_log();
   faults_.apply(values_);
   // A bus-off actuator does not hear its commands over this step: it holds the last one.
@@ -128,8 +128,10 @@ void BusDevices::send_sensor_frames(hal::CanPort& port) noexcept {
   // The actuators always answer: they are the simulation's inputs (see emulated_devices.hpp).
   device_frame(Device::kSternServo, servo_, values_.servo, port);
   device_frame(Device::kThruster, thruster_, values_.thruster, port);
-  if (devices_.has(Device::kEchoForward)) device_frame(Device::kEchoForward, echo_forward_, values_.echo[0], port);
-  if (devices_.has(Device::kEchoAft)) device_frame(Device::kEchoAft, echo_aft_, values_.echo[1], port);
+  if (devices_.has(Device::kEchoDown)) device_frame(Device::kEchoDown, echo_down_, values_.echo[kEchoDown], port);
+  if (devices_.has(Device::kEchoAhead)) {
+    device_frame(Device::kEchoAhead, echo_ahead_, values_.echo[kEchoAhead], port);
+  }
 }
 
 Incoming BusDevices::handle(const hal::CanFrame& frame) noexcept {

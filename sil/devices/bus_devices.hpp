@@ -104,8 +104,8 @@ class BusDevices {
   hal::drivers::AttitudeSensorDevice attitude_{};
   hal::drivers::SternPlaneServoDevice servo_{};
   hal::drivers::ThrusterDevice thruster_{};
-  hal::drivers::ForwardEchoSounderDevice echo_forward_{};
-  hal::drivers::AftEchoSounderDevice echo_aft_{};
+  hal::drivers::DownEchoSounderDevice echo_down_{};
+  hal::drivers::AheadEchoSounderDevice echo_ahead_{};
   hal::drivers::SpeedLogDevice speed_log_{};
   hal::drivers::MissionSetpointSender setpoint_{};
   hal::drivers::MissionModeSender mode_{};

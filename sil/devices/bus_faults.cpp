@@ -15,8 +15,8 @@ static_assert(static_cast<int>(FaultNode::pressure) == static_cast<int>(Device::
                   static_cast<int>(FaultNode::attitude) == static_cast<int>(Device::kAttitude) &&
                   static_cast<int>(FaultNode::stern_servo) == static_cast<int>(Device::kSternServo) &&
                   static_cast<int>(FaultNode::thruster) == static_cast<int>(Device::kThruster) &&
-                  static_cast<int>(FaultNode::echo_forward) == static_cast<int>(Device::kEchoForward) &&
-                  static_cast<int>(FaultNode::echo_aft) == static_cast<int>(Device::kEchoAft) &&
+                  static_cast<int>(FaultNode::echo_down) == static_cast<int>(Device::kEchoDown) &&
+                  static_cast<int>(FaultNode::echo_ahead) == static_cast<int>(Device::kEchoAhead) &&
                   static_cast<int>(FaultNode::speed_log) == static_cast<int>(Device::kSpeedLog) &&
                   static_cast<int>(FaultNode::mission) == static_cast<int>(Device::kMission),
               "FaultNode names the devices in devices::Device order");
@@ -36,7 +36,7 @@ double* channel_value(DeviceValues& v, const FaultSpec& f) noexcept {
     case FaultChannel::depth: return &v.pressure.pressure_pa;
     case FaultChannel::pitch_rate: return &v.attitude.pitch_rate_rad_s;
     case FaultChannel::pitch: return &v.attitude.pitch_rad;
-    case FaultChannel::range: return &v.echo[f.node == FaultNode::echo_aft ? 1 : 0].range_m;
+    case FaultChannel::range: return &v.echo[f.node == FaultNode::echo_ahead ? kEchoAhead : kEchoDown].range_m;
     case FaultChannel::angle: return &v.servo.angle_rad;
     case FaultChannel::speed: return &v.thruster.speed_rpm;
     case FaultChannel::water_speed: return &v.speed_log.speed_m_s;
@@ -56,8 +56,8 @@ void hold(DeviceValues& v, const DeviceValues& held, FaultNode n) noexcept {
     case FaultNode::attitude: v.attitude = held.attitude; break;
     case FaultNode::stern_servo: v.servo = held.servo; break;
     case FaultNode::thruster: v.thruster = held.thruster; break;
-    case FaultNode::echo_forward: v.echo[0] = held.echo[0]; break;
-    case FaultNode::echo_aft: v.echo[1] = held.echo[1]; break;
+    case FaultNode::echo_down: v.echo[kEchoDown] = held.echo[kEchoDown]; break;
+    case FaultNode::echo_ahead: v.echo[kEchoAhead] = held.echo[kEchoAhead]; break;
     case FaultNode::speed_log: v.speed_log = held.speed_log; break;
     case FaultNode::mission:
     case FaultNode::none: break;
@@ -124,7 +124,7 @@ void BusFaults::apply(DeviceValues& v) noexcept {
   clip<can::kAttitude>("pitch", v.attitude.pitch_rad);
   clip<can::kSternServoStatus>("angle", v.servo.angle_rad);
   clip<can::kThrusterStatus>("speed", v.thruster.speed_rpm);
-  for (auto& e : v.echo) clip<can::kEchoSounderForward>("range", e.range_m);
+  for (auto& e : v.echo) clip<can::kEchoSounderDown>("range", e.range_m);
   clip<can::kSpeedLog>("speed", v.speed_log.speed_m_s);
 }
 

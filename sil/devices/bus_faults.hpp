@@ -32,7 +32,7 @@ struct DeviceValues {
   hal::AttitudeReading attitude{};
   hal::SternServoFeedback servo{};
   hal::ThrusterFeedback thruster{};
-  std::array<hal::EchoSounderReading, 2> echo{};
+  std::array<hal::EchoSounderReading, 2> echo{};  // [kEchoDown], [kEchoAhead]
   hal::SpeedLogReading speed_log{};
 };
 

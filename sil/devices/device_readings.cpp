@@ -32,7 +32,7 @@ DeviceReadings::DeviceReadings(const Scenario& scenario)
     : depth_(scenario.sensors.depth),
       servo_rate_limit_rad_s_(scenario.servo.rate_limit_rad_per_s),
       rpm_max_(scenario.thruster.rpm_max),
-      echo_max_range_m_{scenario.sensors.echo[0].max_range_m, scenario.sensors.echo[1].max_range_m},
+      echo_max_range_m_{scenario.sensors.echo[kEchoDown].max_range_m, scenario.sensors.echo[kEchoAhead].max_range_m},
       previous_plane_rad_(scenario.initial_plane_rad) {}
 
 double DeviceReadings::servo_current_a(double angle_rate_rad_s, double rate_limit_rad_s) noexcept {
@@ -93,7 +93,7 @@ void DeviceReadings::sample(const Simulation& sim) noexcept {
     const SensorReading& r = e.reading();
     hal::EchoSounderReading& out = echo_[i];
     if (r.valid) {
-      out.range_m = saturate<can::kEchoSounderForward>("range", r.value, saturated_.echo);
+      out.range_m = saturate<can::kEchoSounderDown>("range", r.value, saturated_.echo);
       // Return strength falls with range; the model has no acoustics, so a linear taper to 50 %.
       const double max_range = echo_max_range_m_[i] > 0.0 ? echo_max_range_m_[i] : 1.0;
       out.quality_percent = std::round(100.0 - 50.0 * std::fmin(out.range_m / max_range, 1.0));

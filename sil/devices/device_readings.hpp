@@ -40,7 +40,10 @@ class DeviceReadings {
   [[nodiscard]] const hal::AttitudeReading& attitude() const noexcept { return attitude_; }
   [[nodiscard]] const hal::SternServoFeedback& servo() const noexcept { return servo_; }
   [[nodiscard]] const hal::ThrusterFeedback& thruster() const noexcept { return thruster_; }
-  [[nodiscard]] const hal::EchoSounderReading& echo(int i) const noexcept { return echo_[i == 0 ? 0 : 1]; }
+  // kEchoDown (ECHO_SOUNDER_DOWN's values) or kEchoAhead (ECHO_SOUNDER_AHEAD's).
+  [[nodiscard]] const hal::EchoSounderReading& echo(int i) const noexcept {
+    return echo_[i == kEchoDown ? kEchoDown : kEchoAhead];
+  }
   [[nodiscard]] const hal::SpeedLogReading& speed_log() const noexcept { return speed_log_; }
   [[nodiscard]] const SaturationCounters& saturations() const noexcept { return saturated_; }
 

@@ -16,8 +16,8 @@ constexpr std::array<Entry, static_cast<std::size_t>(Device::kCount)> kEntries{{
     {Device::kAttitude, "attitude", hal::can::Node::kAttitudeSensor},
     {Device::kSternServo, "stern-servo", hal::can::Node::kSternServo},
     {Device::kThruster, "thruster", hal::can::Node::kThruster},
-    {Device::kEchoForward, "echo-forward", hal::can::Node::kEchoSounderForward},
-    {Device::kEchoAft, "echo-aft", hal::can::Node::kEchoSounderAft},
+    {Device::kEchoDown, "echo-down", hal::can::Node::kEchoSounderDown},
+    {Device::kEchoAhead, "echo-ahead", hal::can::Node::kEchoSounderAhead},
     {Device::kSpeedLog, "speed-log", hal::can::Node::kSpeedLog},
     {Device::kMission, "mission", hal::can::Node::kMissionComputer},
 }};
@@ -34,7 +34,7 @@ std::optional<Device> device_from_name(std::string_view name) noexcept {
 const char* device_name(Device d) noexcept { return kEntries[static_cast<std::size_t>(d)].name; }
 
 const char* device_names_list() noexcept {
-  return "pressure, attitude, stern-servo, thruster, echo-forward, echo-aft, speed-log, mission";
+  return "pressure, attitude, stern-servo, thruster, echo-down, echo-ahead, speed-log, mission";
 }
 
 hal::can::Node device_node(Device d) noexcept { return kEntries[static_cast<std::size_t>(d)].node; }

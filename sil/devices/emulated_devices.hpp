@@ -11,7 +11,7 @@
 namespace divepilot::sil::devices {
 
 enum class Device : std::uint8_t {
-  kPressure, kAttitude, kSternServo, kThruster, kEchoForward, kEchoAft, kSpeedLog, kMission, kCount
+  kPressure, kAttitude, kSternServo, kThruster, kEchoDown, kEchoAhead, kSpeedLog, kMission, kCount
 };
 
 class DeviceSet {
@@ -29,7 +29,7 @@ class DeviceSet {
   std::uint32_t mask_;
 };
 
-// The command-line names: pressure, attitude, stern-servo, thruster, echo-forward, echo-aft,
+// The command-line names: pressure, attitude, stern-servo, thruster, echo-down, echo-ahead,
 // speed-log, mission.
 [[nodiscard]] std::optional<Device> device_from_name(std::string_view name) noexcept;
 [[nodiscard]] const char* device_name(Device d) noexcept;

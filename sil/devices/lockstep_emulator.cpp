@@ -45,8 +45,8 @@ SyncWait LockstepEmulator::answer_sync(hal::Nanoseconds wait) noexcept {
   // autopilot need not wait for it (hal/drivers/lockstep_marker.hpp). Only when this process
   // plays every device that answers SYNC: a peer's frame (--no-device) may still be on its way.
   const DeviceSet d = devices_.devices();
-  const bool every_sensor = d.has(Device::kPressure) && d.has(Device::kAttitude) && d.has(Device::kEchoForward) &&
-                            d.has(Device::kEchoAft) && d.has(Device::kSpeedLog);
+  const bool every_sensor = d.has(Device::kPressure) && d.has(Device::kAttitude) && d.has(Device::kEchoDown) &&
+                            d.has(Device::kEchoAhead) && d.has(Device::kSpeedLog);
   if (const auto sync = devices_.last_sync(); sync && every_sensor) {
     (void)port_.send(hal::drivers::lockstep_marker(*sync));
   }

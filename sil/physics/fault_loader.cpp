@@ -17,7 +17,7 @@ constexpr std::array<const char*, 7> kChannelNames{"depth", "pitch_rate", "pitch
 
 // The --no-device names, in FaultNode order.
 constexpr std::array<std::string_view, 8> kNodeNames{"pressure", "attitude", "stern-servo", "thruster",
-                                                      "echo-forward", "echo-aft", "speed-log", "mission"};
+                                                      "echo-down", "echo-ahead", "speed-log", "mission"};
 
 // Stream ids of the faults' random draws: far from the sensors' (100...) and the environment's.
 constexpr std::uint64_t kFaultStreamBase = 1000;
@@ -53,10 +53,10 @@ FaultNode node_of(std::string_view name) {
 
 // Device keys: the seven frame-sending devices, plus the mission computer where the kind allows it.
 FaultNode read_node(TomlReader& t, std::string_view key, bool with_mission) {
-  const std::string v = with_mission ? t.choice(key, {"pressure", "attitude", "stern-servo", "thruster", "echo-forward",
-                                                      "echo-aft", "speed-log", "mission"})
-                                     : t.choice(key, {"pressure", "attitude", "stern-servo", "thruster", "echo-forward",
-                                                      "echo-aft", "speed-log"});
+  const std::string v = with_mission ? t.choice(key, {"pressure", "attitude", "stern-servo", "thruster", "echo-down",
+                                                      "echo-ahead", "speed-log", "mission"})
+                                     : t.choice(key, {"pressure", "attitude", "stern-servo", "thruster", "echo-down",
+                                                      "echo-ahead", "speed-log"});
   return node_of(v);
 }
 
@@ -66,8 +66,8 @@ FaultChannel read_channel(TomlReader& t, FaultNode device) {
     case FaultNode::attitude:
       return t.choice_or("channel", "pitch_rate", {"pitch_rate", "pitch"}) == "pitch" ? FaultChannel::pitch
                                                                                      : FaultChannel::pitch_rate;
-    case FaultNode::echo_forward:
-    case FaultNode::echo_aft: (void)t.choice_or("channel", "range", {"range"}); return FaultChannel::range;
+    case FaultNode::echo_down:
+    case FaultNode::echo_ahead: (void)t.choice_or("channel", "range", {"range"}); return FaultChannel::range;
     case FaultNode::stern_servo: (void)t.choice_or("channel", "angle", {"angle"}); return FaultChannel::angle;
     case FaultNode::thruster: (void)t.choice_or("channel", "speed", {"speed"}); return FaultChannel::speed;
     case FaultNode::speed_log: (void)t.choice_or("channel", "speed", {"speed"}); return FaultChannel::water_speed;

@@ -38,7 +38,7 @@ inline constexpr std::size_t kFaultKindCount = 14;
 
 // The device nodes a fault can name, in the order (and with the names) of devices::Device.
 enum class FaultNode : std::uint8_t {
-  pressure, attitude, stern_servo, thruster, echo_forward, echo_aft, speed_log, mission, none
+  pressure, attitude, stern_servo, thruster, echo_down, echo_ahead, speed_log, mission, none
 };
 
 // The device's --no-device name ("pressure" ... "mission"); "none" for FaultNode::none.

@@ -29,7 +29,7 @@ void write_csv_header(std::ostream& out) {
   out << "t_s,u_m_s,w_m_s,q_rad_s,x_m,z_m,theta_rad,plane_rad,rpm,depth_rate_m_s,"
          "seabed_depth_m,wave_elevation_m,current_x_m_s,current_z_m_s,wave_heave_N,wave_pitch_Nm,"
          "depth_m,depth_valid,pitch_rate_rad_s,pitch_rate_valid,pitch_rad,pitch_valid,speed_m_s,speed_valid,"
-         "echo1_range_m,echo1_valid,echo2_range_m,echo2_valid,plane_feedback_rad,plane_feedback_valid,"
+         "echo_down_range_m,echo_down_valid,echo_ahead_range_m,echo_ahead_valid,plane_feedback_rad,plane_feedback_valid,"
          "rpm_feedback,rpm_feedback_valid\n";
 }
 
@@ -57,8 +57,8 @@ void write_csv_row(std::ostream& out, const Simulation& sim) {
   put_reading(out, ss.pitch_rate().reading());
   put_reading(out, ss.pitch());
   put_reading(out, ss.speed());
-  put_reading(out, ss.echo(0).reading());
-  put_reading(out, ss.echo(1).reading());
+  put_reading(out, ss.echo(kEchoDown).reading());
+  put_reading(out, ss.echo(kEchoAhead).reading());
   put_reading(out, ss.plane());
   put_reading(out, ss.rpm());
   out << '\n';

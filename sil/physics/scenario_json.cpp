@@ -229,7 +229,7 @@ void sensors(JsonWriter& j, const SensorSuiteConfig& s) {
   j.end_object();
   plain_sensor(j, "pitch", s.pitch);
   plain_sensor(j, "speed", s.speed);
-  const char* echo_keys[2] = {"echo_sounder_1", "echo_sounder_2"};
+  const char* echo_keys[2] = {"echo_sounder_down", "echo_sounder_ahead"};  // [kEchoDown], [kEchoAhead]
   for (std::size_t i = 0; i < 2; ++i) {
     j.key(echo_keys[i]);
     j.begin_object();

@@ -100,7 +100,9 @@ void read_sensors(TomlReader& root, Scenario& s, double water_density, double at
   };
   plain("pitch", "rad", 3.2, 50.0, s.sensors.pitch);
   plain("speed", "m_s", 10.0, 5.0, s.sensors.speed);
-  const char* echo_keys[2] = {"echo_sounder_1", "echo_sounder_2"};
+  // [kEchoDown] looks straight down (altitude), [kEchoAhead] 30 deg ahead of body-down: the
+  // ECHO_SOUNDER_DOWN and ECHO_SOUNDER_AHEAD frames.
+  const char* echo_keys[2] = {"echo_sounder_down", "echo_sounder_ahead"};
   const double echo_default_beam_deg[2] = {0.0, 30.0};
   for (int i = 0; i < 2; ++i) {
     auto t = sub(echo_keys[i]);

@@ -11,12 +11,18 @@
 
 namespace divepilot::sil {
 
+// The two echo sounders, as indices of SensorSuiteConfig::echo and SensorSuite::echo(): the one
+// looking straight down (ECHO_SOUNDER_DOWN, altitude) and the one tilted ahead (ECHO_SOUNDER_AHEAD,
+// the seabed ahead); the scenario's [sensors.echo_sounder_down] and [sensors.echo_sounder_ahead].
+inline constexpr int kEchoDown = 0;
+inline constexpr int kEchoAhead = 1;
+
 struct SensorSuiteConfig {
   DepthSensorConfig depth;
   PitchRateGyroConfig pitch_rate;
   SensorChannelConfig pitch;          // attitude, rad
   SensorChannelConfig speed;          // forward speed through the water, m/s
-  std::array<EchoSounderConfig, 2> echo;
+  std::array<EchoSounderConfig, 2> echo;  // [kEchoDown], [kEchoAhead]
   SensorChannelConfig plane;          // servo feedback, rad
   SensorChannelConfig rpm;            // thruster feedback, rpm
 };
@@ -32,7 +38,7 @@ class SensorSuite {
  public:
   explicit SensorSuite(const SensorSuiteConfig& c)
       : depth_(c.depth), pitch_rate_(c.pitch_rate), pitch_(c.pitch), speed_(c.speed),
-        echo_{EchoSounder(c.echo[0]), EchoSounder(c.echo[1])}, plane_(c.plane), rpm_(c.rpm) {}
+        echo_{EchoSounder(c.echo[kEchoDown]), EchoSounder(c.echo[kEchoAhead])}, plane_(c.plane), rpm_(c.rpm) {}
 
   void update(double t_s, double dt_s, const SensorTruth& truth, const Seabed& seabed) noexcept {
     depth_.update(t_s, dt_s, truth.vehicle.depth_m);
@@ -48,6 +54,7 @@ class SensorSuite {
   [[nodiscard]] const PitchRateGyro& pitch_rate() const noexcept { return pitch_rate_; }
   [[nodiscard]] const SensorReading& pitch() const noexcept { return pitch_.reading(); }
   [[nodiscard]] const SensorReading& speed() const noexcept { return speed_.reading(); }
+  // kEchoDown or kEchoAhead.
   [[nodiscard]] const EchoSounder& echo(int i) const noexcept { return echo_[static_cast<std::size_t>(i)]; }
   [[nodiscard]] const SensorReading& plane() const noexcept { return plane_.reading(); }
   [[nodiscard]] const SensorReading& rpm() const noexcept { return rpm_.reading(); }

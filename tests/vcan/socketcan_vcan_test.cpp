@@ -309,8 +309,8 @@ TEST(VcanCycle, AutopilotDevicesCompleteEveryCycleOverSocketCan) {
   AttitudeSensorDevice attitude;
   SternPlaneServoDevice servo;
   ThrusterDevice thruster;
-  ForwardEchoSounderDevice echo_fwd;
-  AftEchoSounderDevice echo_aft;
+  DownEchoSounderDevice echo_down;
+  AheadEchoSounderDevice echo_ahead;
   SpeedLogDevice speed_log;
   SternPlaneServoCommandReceiver servo_commands;
   constexpr int kCycles = 20;
@@ -334,9 +334,9 @@ TEST(VcanCycle, AutopilotDevicesCompleteEveryCycleOverSocketCan) {
     (void)sim_port.send(f);
     CHECK(thruster.encode({{}, 1000.0, 5.0, 0}, f).ok());
     (void)sim_port.send(f);
-    CHECK(echo_fwd.encode({{}, 12.0, 80.0, 0}, f).ok());
+    CHECK(echo_down.encode({{}, 12.0, 80.0, 0}, f).ok());
     (void)sim_port.send(f);
-    CHECK(echo_aft.encode({{}, 13.0, 80.0, 0}, f).ok());
+    CHECK(echo_ahead.encode({{}, 13.0, 80.0, 0}, f).ok());
     (void)sim_port.send(f);
     CHECK(speed_log.encode({{}, 1.5, 0}, f).ok());
     (void)sim_port.send(f);
@@ -349,7 +349,7 @@ TEST(VcanCycle, AutopilotDevicesCompleteEveryCycleOverSocketCan) {
   CanFrame in{};
   while (sim_port.receive(in, clock.now() + 100ms) == ReceiveStatus::kFrame) (void)servo_commands.handle(in);
   UNSIGNED_LONGS_EQUAL(kCycles, ap.pressure.statistics().valid);
-  UNSIGNED_LONGS_EQUAL(kCycles, ap.echo_aft.statistics().valid);
+  UNSIGNED_LONGS_EQUAL(kCycles, ap.echo_ahead.statistics().valid);
   UNSIGNED_LONGS_EQUAL(kCycles, ap.speed_log.statistics().valid);
   UNSIGNED_LONGS_EQUAL(0, ap.unknown_frames());  // heartbeats never passed the kernel filter
   DOUBLES_EQUAL(150'000.0 + kCycles - 1, ap.pressure.latest().pressure_pa, 0.5);

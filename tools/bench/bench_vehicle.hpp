@@ -195,8 +195,8 @@ class InputsDriver {
     in.attitude = {v_.pitch_rad(), v_.pitch_rate_rad_s(), t};
     in.servo = {v_.plane_rad, t};
     in.thruster = {v_.rpm, t};
-    in.echo_forward = {v_.altitude_m(), 90.0, t};
-    in.echo_aft = {v_.altitude_m() + 0.5, 85.0, t};
+    in.echo_down = {v_.altitude_m(), 90.0, t};
+    in.echo_ahead = {v_.altitude_m() + 0.5, 85.0, t};
     in.speed_log = {1.5, t};
     const long setpoint_k = k - k % 5;  // 10 Hz
     in.setpoint = {setpoint_depth(setpoint_k), 0.0, 1.5, static_cast<double>(setpoint_k) * kCyclePeriod};
@@ -255,8 +255,8 @@ struct BusDevices {
     put(port, attitude_tx, hal::AttitudeReading{{}, v.pitch_rate_rad_s(), v.pitch_rad(), 0.0, 0});
     put(port, servo_tx, hal::SternServoFeedback{{}, v.plane_rad, 1.25, 0});
     put(port, thruster_tx, hal::ThrusterFeedback{{}, v.rpm, 7.5, 0});
-    put(port, echo_forward_tx, hal::EchoSounderReading{{}, v.altitude_m(), 90.0, 0});
-    put(port, echo_aft_tx, hal::EchoSounderReading{{}, v.altitude_m() + 0.5, 85.0, 0});
+    put(port, echo_down_tx, hal::EchoSounderReading{{}, v.altitude_m(), 90.0, 0});
+    put(port, echo_ahead_tx, hal::EchoSounderReading{{}, v.altitude_m() + 0.5, 85.0, 0});
     put(port, speed_log_tx, hal::SpeedLogReading{{}, 1.5, 0});
   }
 
@@ -294,8 +294,8 @@ struct BusDevices {
   hal::drivers::AttitudeSensorDevice attitude_tx;
   hal::drivers::SternPlaneServoDevice servo_tx;
   hal::drivers::ThrusterDevice thruster_tx;
-  hal::drivers::ForwardEchoSounderDevice echo_forward_tx;
-  hal::drivers::AftEchoSounderDevice echo_aft_tx;
+  hal::drivers::DownEchoSounderDevice echo_down_tx;
+  hal::drivers::AheadEchoSounderDevice echo_ahead_tx;
   hal::drivers::SpeedLogDevice speed_log_tx;
   hal::drivers::MissionSetpointSender setpoint_tx;
   hal::drivers::MissionModeSender mode_tx;

@@ -112,8 +112,8 @@ struct Devices {
   drivers::AttitudeSensorDevice attitude;
   drivers::SternPlaneServoDevice servo;
   drivers::ThrusterDevice thruster;
-  drivers::ForwardEchoSounderDevice echo_forward;
-  drivers::AftEchoSounderDevice echo_aft;
+  drivers::DownEchoSounderDevice echo_down;
+  drivers::AheadEchoSounderDevice echo_ahead;
   drivers::SpeedLogDevice speed_log;
   drivers::MissionSetpointSender setpoint;
   drivers::MissionModeSender mode;
@@ -129,8 +129,8 @@ struct Devices {
     put(port, attitude, AttitudeReading{{}, 0.001, 0.02, 0.0, 0});
     put(port, servo, SternServoFeedback{{}, plane_rad, 1.0, 0});
     put(port, thruster, ThrusterFeedback{{}, 500.0, 5.0, 0});
-    put(port, echo_forward, EchoSounderReading{{}, 20.0, 90.0, 0});
-    put(port, echo_aft, EchoSounderReading{{}, 21.0, 90.0, 0});
+    put(port, echo_down, EchoSounderReading{{}, 20.0, 90.0, 0});
+    put(port, echo_ahead, EchoSounderReading{{}, 21.0, 90.0, 0});
     put(port, speed_log, SpeedLogReading{{}, 1.5, 0});
     if (sync_index % 5 == 0) {  // 10 Hz at 50 Hz cycles, like the mission computer
       put(port, setpoint, MissionSetpoints{{}, 15.0, 10.0, 1.5});

@@ -20,12 +20,12 @@ FrameStatus AutopilotDevices::handle(const CanFrame& frame) noexcept {
     mark(Device::kThruster);
     return s;
   }
-  if ((s = echo_forward.handle(frame)) != FrameStatus::kNotMine) {
-    mark(Device::kEchoForward);
+  if ((s = echo_down.handle(frame)) != FrameStatus::kNotMine) {
+    mark(Device::kEchoDown);
     return s;
   }
-  if ((s = echo_aft.handle(frame)) != FrameStatus::kNotMine) {
-    mark(Device::kEchoAft);
+  if ((s = echo_ahead.handle(frame)) != FrameStatus::kNotMine) {
+    mark(Device::kEchoAhead);
     return s;
   }
   if ((s = speed_log.handle(frame)) != FrameStatus::kNotMine) {

@@ -65,10 +65,10 @@ TEST(FlightCycleMapping, EveryDriverReadingReachesInputsWithItsStamp) {
   DOUBLES_EQUAL(d.attitude.pitch_rate_rad_s, in.attitude.pitch_rate_rad_s, 5e-5);
   DOUBLES_EQUAL(d.servo.angle_rad, in.servo.angle_rad, 5e-5);
   DOUBLES_EQUAL(d.thruster.speed_rpm, in.thruster.speed_rpm, 0.5);
-  DOUBLES_EQUAL(d.echo_forward.range_m, in.echo_forward.range_m, 0.005);
-  DOUBLES_EQUAL(d.echo_forward.quality_percent, in.echo_forward.quality_percent, 0.5);
-  DOUBLES_EQUAL(d.echo_aft.range_m, in.echo_aft.range_m, 0.005);
-  DOUBLES_EQUAL(d.echo_aft.quality_percent, in.echo_aft.quality_percent, 0.5);
+  DOUBLES_EQUAL(d.echo_down.range_m, in.echo_down.range_m, 0.005);
+  DOUBLES_EQUAL(d.echo_down.quality_percent, in.echo_down.quality_percent, 0.5);
+  DOUBLES_EQUAL(d.echo_ahead.range_m, in.echo_ahead.range_m, 0.005);
+  DOUBLES_EQUAL(d.echo_ahead.quality_percent, in.echo_ahead.quality_percent, 0.5);
   DOUBLES_EQUAL(d.setpoint.depth_m, in.setpoint.depth_m, 0.005);
   DOUBLES_EQUAL(d.setpoint.altitude_m, in.setpoint.altitude_m, 0.005);
   DOUBLES_EQUAL(d.setpoint.speed_m_s, in.setpoint.speed_m_s, 0.01);
@@ -77,7 +77,7 @@ TEST(FlightCycleMapping, EveryDriverReadingReachesInputsWithItsStamp) {
   // Stamps: the receive time of this cycle's frames, in seconds since the first slot.
   int i = 0;
   for (double s : {in.pressure.stamp_s, in.attitude.stamp_s, in.servo.stamp_s, in.thruster.stamp_s,
-                   in.echo_forward.stamp_s, in.echo_aft.stamp_s, in.setpoint.stamp_s, in.mode_request.stamp_s}) {
+                   in.echo_down.stamp_s, in.echo_ahead.stamp_s, in.setpoint.stamp_s, in.mode_request.stamp_s}) {
     DOUBLES_EQUAL_TEXT(0.04, s, 1e-12, std::to_string(i++).c_str());
   }
   CHECK_FALSE(in.bus.bus_off);
@@ -92,8 +92,8 @@ TEST(FlightCycleMapping, NeverReceivedDevicesHaveStampMinusOne) {
   const CycleRecord r = rig->step();
   const autopilot::Inputs& in = rig->cycle->last_inputs();
   DOUBLES_EQUAL(0.0, in.pressure.stamp_s, 1e-12);
-  for (double s : {in.attitude.stamp_s, in.servo.stamp_s, in.thruster.stamp_s, in.echo_forward.stamp_s,
-                   in.echo_aft.stamp_s, in.speed_log.stamp_s, in.setpoint.stamp_s, in.mode_request.stamp_s}) {
+  for (double s : {in.attitude.stamp_s, in.servo.stamp_s, in.thruster.stamp_s, in.echo_down.stamp_s,
+                   in.echo_ahead.stamp_s, in.speed_log.stamp_s, in.setpoint.stamp_s, in.mode_request.stamp_s}) {
     DOUBLES_EQUAL(-1.0, s, 0.0);
   }
   // Every device but the pressure sensor; not the speed log, which this vehicle has not fitted.
@@ -306,7 +306,7 @@ TEST(FlightCycleOverrun, RealTimeCollectionEndsAtTheDeadlineWithTheMissingBit) {
   timing.collect_window = 5ms;
   FlightRig rig{clock, timing};
   rig.cycle->start_at(Nanoseconds{0});
-  rig.devices.answering = test::ScriptedDevices::kAllDevices & ~0x10U;  // forward echo sounder silent
+  rig.devices.answering = test::ScriptedDevices::kAllDevices & ~0x10U;  // the down echo sounder silent
   const CycleRecord& r = rig.step();
   UNSIGNED_LONGS_EQUAL(0x10, r.missing_mask);
   UNSIGNED_LONGS_EQUAL(1, r.missed_frames);

@@ -69,7 +69,7 @@ TEST(FlightSafetyInputs, PreOperationalStateAndEmergencyCodeReachTheirSlot) {
   rig->devices.heartbeat_state = hal::drivers::NmtState::kPreOperational;
   rig->devices.extra_heartbeats = 1U << static_cast<unsigned>(autopilot::NodeSlot::thruster);
   rig->devices.emcy_pending = true;
-  rig->devices.emcy_slot = static_cast<std::size_t>(autopilot::NodeSlot::echo_aft);
+  rig->devices.emcy_slot = static_cast<std::size_t>(autopilot::NodeSlot::echo_ahead);
   rig->devices.emcy_code = 0x5000;
   (void)rig->step();
   (void)rig->step();
@@ -77,9 +77,9 @@ TEST(FlightSafetyInputs, PreOperationalStateAndEmergencyCodeReachTheirSlot) {
   const autopilot::NodeInput& thruster = in.nodes[static_cast<std::size_t>(autopilot::NodeSlot::thruster)];
   UNSIGNED_LONGS_EQUAL(127, thruster.nmt_state);
   DOUBLES_EQUAL(0.0, thruster.heartbeat_stamp_s, 1e-12);
-  const autopilot::NodeInput& aft = in.nodes[static_cast<std::size_t>(autopilot::NodeSlot::echo_aft)];
-  UNSIGNED_LONGS_EQUAL(0x5000, aft.emcy_code);
-  DOUBLES_EQUAL(0.0, aft.emcy_stamp_s, 1e-12);
+  const autopilot::NodeInput& ahead = in.nodes[static_cast<std::size_t>(autopilot::NodeSlot::echo_ahead)];
+  UNSIGNED_LONGS_EQUAL(0x5000, ahead.emcy_code);
+  DOUBLES_EQUAL(0.0, ahead.emcy_stamp_s, 1e-12);
   DOUBLES_EQUAL(-1.0, in.nodes[static_cast<std::size_t>(autopilot::NodeSlot::pressure)].heartbeat_stamp_s, 0.0);
   // Neither counts as an answer: every device still answered with its own frame.
   UNSIGNED_LONGS_EQUAL(0, in.bus.missing_frames);

@@ -31,8 +31,8 @@ struct ScriptedDevices {
   hal::SternServoFeedback servo{{}, 0.031, 1.25, 0};
   bool servo_follows_command{true};
   hal::ThrusterFeedback thruster{{}, 1180.0, 7.5, 0};
-  hal::EchoSounderReading echo_forward{{}, 18.5, 90.0, 0};
-  hal::EchoSounderReading echo_aft{{}, 19.25, 85.0, 0};
+  hal::EchoSounderReading echo_down{{}, 18.5, 90.0, 0};
+  hal::EchoSounderReading echo_ahead{{}, 19.25, 85.0, 0};
   hal::SpeedLogReading speed_log{{}, 1.25, 0};
   // Which of them answer (bit per AutopilotDevices::Device).
   static constexpr std::uint32_t kAllDevices = hal::drivers::AutopilotDevices::kAllDevices;
@@ -69,8 +69,8 @@ struct ScriptedDevices {
   hal::drivers::AttitudeSensorDevice attitude_tx;
   hal::drivers::SternPlaneServoDevice servo_tx;
   hal::drivers::ThrusterDevice thruster_tx;
-  hal::drivers::ForwardEchoSounderDevice echo_forward_tx;
-  hal::drivers::AftEchoSounderDevice echo_aft_tx;
+  hal::drivers::DownEchoSounderDevice echo_down_tx;
+  hal::drivers::AheadEchoSounderDevice echo_ahead_tx;
   hal::drivers::SpeedLogDevice speed_log_tx;
   hal::drivers::MissionSetpointSender setpoint_tx;
   hal::drivers::MissionModeSender mode_tx;
@@ -144,8 +144,8 @@ struct ScriptedDevices {
     if ((answering & 0x02U) != 0U) put(port, attitude_tx, attitude);
     if ((answering & 0x04U) != 0U) put(port, servo_tx, servo);
     if ((answering & 0x08U) != 0U) put(port, thruster_tx, thruster);
-    if ((answering & 0x10U) != 0U) put(port, echo_forward_tx, echo_forward);
-    if ((answering & 0x20U) != 0U) put(port, echo_aft_tx, echo_aft);
+    if ((answering & 0x10U) != 0U) put(port, echo_down_tx, echo_down);
+    if ((answering & 0x20U) != 0U) put(port, echo_ahead_tx, echo_ahead);
     if ((answering & 0x40U) != 0U) put(port, speed_log_tx, speed_log);
   }
 

@@ -300,7 +300,7 @@ TEST(AutopilotFailsafe, MinAltitudeCeilingKeepsTheVehicleOffTheSeabed) {
       ap, p, c, 300 * 50,
       [&](int k, Inputs& in) {
         in.setpoint = {31.0, 0.0, 1.8, k * kPeriod};
-        in.echo_forward = {32.0 - p.x(2), 90.0, k * kPeriod};
+        in.echo_down = {32.0 - p.x(2), 90.0, k * kPeriod};
       },
       [&](int, const Outputs&, const LinearPlant& plant) { peak = std::fmax(peak, plant.x(2)); });
   DOUBLES_EQUAL(28.5, out.depth_setpoint_m, 1e-9);

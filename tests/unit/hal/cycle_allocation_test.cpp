@@ -28,8 +28,8 @@ struct SimulatedDevices {
   AttitudeSensorDevice attitude;
   SternPlaneServoDevice servo;
   ThrusterDevice thruster;
-  ForwardEchoSounderDevice echo_fwd;
-  AftEchoSounderDevice echo_aft;
+  DownEchoSounderDevice echo_down;
+  AheadEchoSounderDevice echo_ahead;
   SpeedLogDevice speed_log;
   SternPlaneServoCommandReceiver servo_commands;
   ThrusterCommandReceiver thruster_commands;
@@ -47,8 +47,8 @@ struct SimulatedDevices {
         (void)attitude.encode({{}, 0.01, 0.1 * t_s, 0.0, 0}, f), (void)port.send(f);
         (void)servo.encode({{}, servo_angle, 1.5, 0}, f), (void)port.send(f);
         (void)thruster.encode({{}, 1200.0, 8.0, 0}, f), (void)port.send(f);
-        (void)echo_fwd.encode({{}, 20.0 - t_s, 90.0, 0}, f), (void)port.send(f);
-        (void)echo_aft.encode({{}, 21.0 - t_s, 85.0, 0}, f), (void)port.send(f);
+        (void)echo_down.encode({{}, 20.0 - t_s, 90.0, 0}, f), (void)port.send(f);
+        (void)echo_ahead.encode({{}, 21.0 - t_s, 85.0, 0}, f), (void)port.send(f);
         (void)speed_log.encode({{}, 1.5, 0}, f), (void)port.send(f);
       } else {
         (void)servo_commands.handle(in);
@@ -100,7 +100,7 @@ TEST(CycleOnMemoryBus, LockstepCyclesAllocateNothingAndEveryFramePasses) {
   LONGS_EQUAL(kCycles, complete_cycles);
   UNSIGNED_LONGS_EQUAL(kCycles, sim.syncs);
   UNSIGNED_LONGS_EQUAL(kCycles, ap.pressure.statistics().valid);
-  UNSIGNED_LONGS_EQUAL(kCycles, ap.echo_aft.statistics().valid);
+  UNSIGNED_LONGS_EQUAL(kCycles, ap.echo_ahead.statistics().valid);
   UNSIGNED_LONGS_EQUAL(kCycles, sim.servo_commands.statistics().valid);
   UNSIGNED_LONGS_EQUAL(0, sim.servo_commands.statistics().rejected());
   UNSIGNED_LONGS_EQUAL(kCycles, sim.thruster_commands.statistics().valid);

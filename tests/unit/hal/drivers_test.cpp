@@ -88,18 +88,18 @@ TEST(SensorDrivers, AttitudeAndBothEchoSoundersRoundTrip) {
   DOUBLES_EQUAL(0.2345, att.latest().pitch_rad, 5e-5);
   DOUBLES_EQUAL(2.9999, att.latest().roll_rate_rad_s, 5e-5);
 
-  ForwardEchoSounderDevice fwd_dev;
-  AftEchoSounderDevice aft_dev;
-  ForwardEchoSounderDriver fwd;
-  AftEchoSounderDriver aft;
-  CHECK(fwd_dev.encode(EchoSounderReading{{}, 12.34, 87, 0}, f).ok());
-  ENUMS_EQUAL_INT(FrameStatus::kNotMine, aft.handle(f));
-  ENUMS_EQUAL_INT(FrameStatus::kValid, fwd.handle(f));
-  CHECK(aft_dev.encode(EchoSounderReading{{}, 199.99, 0, 0}, f).ok());
-  ENUMS_EQUAL_INT(FrameStatus::kValid, aft.handle(f));
-  DOUBLES_EQUAL(12.34, fwd.latest().range_m, 0.005);
-  DOUBLES_EQUAL(87, fwd.latest().quality_percent, 0);
-  DOUBLES_EQUAL(199.99, aft.latest().range_m, 0.005);
+  DownEchoSounderDevice down_dev;
+  AheadEchoSounderDevice ahead_dev;
+  DownEchoSounderDriver down;
+  AheadEchoSounderDriver ahead;
+  CHECK(down_dev.encode(EchoSounderReading{{}, 12.34, 87, 0}, f).ok());
+  ENUMS_EQUAL_INT(FrameStatus::kNotMine, ahead.handle(f));
+  ENUMS_EQUAL_INT(FrameStatus::kValid, down.handle(f));
+  CHECK(ahead_dev.encode(EchoSounderReading{{}, 199.99, 0, 0}, f).ok());
+  ENUMS_EQUAL_INT(FrameStatus::kValid, ahead.handle(f));
+  DOUBLES_EQUAL(12.34, down.latest().range_m, 0.005);
+  DOUBLES_EQUAL(87, down.latest().quality_percent, 0);
+  DOUBLES_EQUAL(199.99, ahead.latest().range_m, 0.005);
 }
 
 TEST_GROUP(ActuatorDrivers){};
@@ -253,8 +253,8 @@ TEST(AutopilotDevices, CycleCompletesWhenEverySensorAndActuatorAnswered) {
   AttitudeSensorDevice a;
   SternPlaneServoDevice s;
   ThrusterDevice t;
-  ForwardEchoSounderDevice e1;
-  AftEchoSounderDevice e2;
+  DownEchoSounderDevice echo_down;
+  AheadEchoSounderDevice echo_ahead;
   SpeedLogDevice u;
   CHECK(p.encode({{}, 101'325.0, 10, 0}, f).ok());
   ENUMS_EQUAL_INT(FrameStatus::kValid, devices.handle(f));
@@ -264,13 +264,13 @@ TEST(AutopilotDevices, CycleCompletesWhenEverySensorAndActuatorAnswered) {
   (void)devices.handle(f);
   CHECK(t.encode({{}, 0, 0, 0}, f).ok());
   (void)devices.handle(f);
-  CHECK(e1.encode({{}, 10, 90, 0}, f).ok());
+  CHECK(echo_down.encode({{}, 10, 90, 0}, f).ok());
   (void)devices.handle(f);
   CHECK(u.encode({{}, 1.5, 0}, f).ok());
   ENUMS_EQUAL_INT(FrameStatus::kValid, devices.handle(f));
   CHECK_FALSE(devices.cycle_complete());
-  UNSIGNED_LONGS_EQUAL(1U << static_cast<unsigned>(AutopilotDevices::Device::kEchoAft), devices.missing_this_cycle());
-  CHECK(e2.encode({{}, 10, 90, 1}, f).ok());  // invalid, but it answered
+  UNSIGNED_LONGS_EQUAL(1U << static_cast<unsigned>(AutopilotDevices::Device::kEchoAhead), devices.missing_this_cycle());
+  CHECK(echo_ahead.encode({{}, 10, 90, 1}, f).ok());  // invalid, but it answered
   ENUMS_EQUAL_INT(FrameStatus::kDeviceInvalid, devices.handle(f));
   CHECK(devices.cycle_complete());
   devices.begin_cycle();

@@ -160,11 +160,11 @@ TEST(MessageCodec, CrcBindsThePayloadToItsId) {
 
 TEST(MessageCodec, BytesBeyondTheDlcNeverReachAValue) {
   CanFrame f{};
-  const Values in = midpoints(kEchoSounderForward);
-  CHECK(encode(kEchoSounderForward, in, 0, f).ok());
+  const Values in = midpoints(kEchoSounderDown);
+  CHECK(encode(kEchoSounderDown, in, 0, f).ok());
   for (std::size_t i = f.dlc; i < 8; ++i) f.data[i] = 0xFF;
   Values out{};
-  CHECK(decode(kEchoSounderForward, f, out).ok());
+  CHECK(decode(kEchoSounderDown, f, out).ok());
 }
 
 TEST(MessageCodec, TableIdsFollowTheCanopenPredefinedConnectionSet) {
@@ -176,8 +176,8 @@ TEST(MessageCodec, TableIdsFollowTheCanopenPredefinedConnectionSet) {
   UNSIGNED_LONGS_EQUAL(0x191, kAttitude.cob_id());
   UNSIGNED_LONGS_EQUAL(0x1A0, kSternServoStatus.cob_id());
   UNSIGNED_LONGS_EQUAL(0x1A1, kThrusterStatus.cob_id());
-  UNSIGNED_LONGS_EQUAL(0x1B0, kEchoSounderForward.cob_id());
-  UNSIGNED_LONGS_EQUAL(0x1B1, kEchoSounderAft.cob_id());
+  UNSIGNED_LONGS_EQUAL(0x1B0, kEchoSounderDown.cob_id());
+  UNSIGNED_LONGS_EQUAL(0x1B1, kEchoSounderAhead.cob_id());
   UNSIGNED_LONGS_EQUAL(0x192, kSpeedLog.cob_id());
   UNSIGNED_LONGS_EQUAL(0x201, kMissionSetpoint.cob_id());
   UNSIGNED_LONGS_EQUAL(0x220, kSternServoCommand.cob_id());

@@ -39,10 +39,10 @@ struct Bench {
   double q_rad_s{0.0};
   double plane_rad{0.0};
   double rpm{1500.0};
-  double range_forward_m{20.0};
-  double range_aft_m{21.0};
-  double quality_forward{100.0};
-  double quality_aft{100.0};
+  double range_down_m{20.0};
+  double range_ahead_m{21.0};
+  double quality_down{100.0};
+  double quality_ahead{100.0};
   double speed_m_s{1.5};      // the speed log's (dithered by 1 mm/s like the others)
   bool dither{true};
   bool pressure_on{true};
@@ -85,8 +85,8 @@ struct Bench {
       in.thruster.stamp_s = t;
     }
     if (echo_on) {
-      in.echo_forward = {range_forward_m, quality_forward, t};
-      in.echo_aft = {range_aft_m, quality_aft, t};
+      in.echo_down = {range_down_m, quality_down, t};
+      in.echo_ahead = {range_ahead_m, quality_ahead, t};
     }
     if (speed_log_on) in.speed_log = {speed_m_s + (speed_dither ? 0.001 * d : 0.0), t};
     if (mission_on && k % 5 == 0) in.setpoint.stamp_s = t;

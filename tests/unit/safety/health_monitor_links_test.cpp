@@ -136,17 +136,17 @@ TEST(HealthMonitorThruster, AsternIsJudgedOnMagnitude) {
 
 TEST_GROUP(HealthMonitorAltitude){};
 
-TEST(HealthMonitorAltitude, ForwardFirstThenAft) {
+TEST(HealthMonitorAltitude, DownBeamFirstThenTheBeamAhead) {
   Bench b;
   b.start();
   b.step();
   DOUBLES_EQUAL(20.0, b.report().altitude_m, 0.0);
-  b.quality_forward = 0.0;  // no bottom lock forward
+  b.quality_down = 0.0;  // no bottom lock below
   b.step();
   CHECK(b.report().altitude_valid);
   DOUBLES_EQUAL(21.0, b.report().altitude_m, 0.0);
-  b.quality_forward = 100.0;
-  b.range_forward_m = std::numeric_limits<double>::quiet_NaN();
+  b.quality_down = 100.0;
+  b.range_down_m = std::numeric_limits<double>::quiet_NaN();
   b.step();
   DOUBLES_EQUAL(21.0, b.report().altitude_m, 0.0);
 }
@@ -166,8 +166,8 @@ TEST(HealthMonitorAltitude, InvalidOnlyMattersWhenNeeded) {
   Bench b;
   b.start();
   b.run_to(100);
-  b.quality_forward = 0.0;
-  b.quality_aft = 0.0;
+  b.quality_down = 0.0;
+  b.quality_ahead = 0.0;
   b.run_to(1000);
   CHECK_FALSE(b.report().altitude_valid);
   DOUBLES_EQUAL(20.0, b.report().altitude_m, 0.0);  // held
@@ -179,12 +179,12 @@ TEST(HealthMonitorAltitude, InvalidAfterHalfASecondWhenNeeded) {
   b.obs.altitude_needed = true;
   b.start();
   b.run_to(100);
-  b.quality_forward = 0.0;
-  b.quality_aft = 0.0;
+  b.quality_down = 0.0;
+  b.quality_ahead = 0.0;
   LONGS_EQUAL(124, b.until(FaultId::altitude_invalid, kRaised, 100));  // bad from 100
   CHECK_RAISED_ONCE(b, FaultId::altitude_invalid, 124);
   b.run_to(200);
-  b.quality_aft = 50.0;
+  b.quality_ahead = 50.0;
   LONGS_EQUAL(224, b.until(FaultId::altitude_invalid, kCleared, 100));
   LONGS_EQUAL(bit(FaultId::altitude_invalid), b.ever_raised);
 }
@@ -193,15 +193,15 @@ TEST(HealthMonitorAltitude, MinAltitudeAtOnceAndHeldWhileTheSounderIsBlind) {
   Bench b;
   b.start();
   b.run_to(100);
-  b.range_forward_m = 2.9;  // < min_altitude_m 3
+  b.range_down_m = 2.9;  // < min_altitude_m 3
   LONGS_EQUAL(100, b.until(FaultId::min_altitude, kRaised, 1));
   CHECK_RAISED_ONCE(b, FaultId::min_altitude, 100);
-  b.quality_forward = 0.0;
-  b.quality_aft = 0.0;
+  b.quality_down = 0.0;
+  b.quality_ahead = 0.0;
   b.run_to(400);  // blind for 300 cycles: no evidence of clearance, the fault holds
   CHECK(has(b.report().active, FaultId::min_altitude));
-  b.quality_forward = 100.0;
-  b.range_forward_m = 3.5;
+  b.quality_down = 100.0;
+  b.range_down_m = 3.5;
   LONGS_EQUAL(524, b.until(FaultId::min_altitude, kCleared, 200));  // good 400..524
   LONGS_EQUAL(bit(FaultId::min_altitude), b.ever_raised);
 }
@@ -209,7 +209,7 @@ TEST(HealthMonitorAltitude, MinAltitudeAtOnceAndHeldWhileTheSounderIsBlind) {
 TEST(HealthMonitorAltitude, MinAltitudeOff) {
   Bench b;
   b.cfg.min_altitude_m = 0.0;
-  b.range_forward_m = 0.5;
+  b.range_down_m = 0.5;
   b.start();
   b.run_to(200);
   LONGS_EQUAL(0, b.ever_raised);
@@ -280,7 +280,7 @@ TEST(HealthMonitorNodes, EachNodeSilentThreeSecondsAfterItsLastHeartbeat) {
 
 TEST(HealthMonitorNodes, NoHeartbeatYetIsNotATimeout) {
   Bench b;  // a node still booting (or not fitted): its data, if missing, goes stale instead
-  b.heartbeat_on[slot(NodeSlot::echo_aft)] = false;
+  b.heartbeat_on[slot(NodeSlot::echo_ahead)] = false;
   b.start();
   b.run_to(1000);
   LONGS_EQUAL(0, b.ever_raised);

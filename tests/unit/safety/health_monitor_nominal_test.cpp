@@ -81,8 +81,8 @@ TEST(HealthMonitorNominal, ThirtyMinutesOfTheDefaultScenarioRaiseNothing) {
     b.plane_rad = quantise(plane_model, 0.001);
     b.obs.thruster_expected_rpm = 1500.0;
     b.rpm = 1500.0 + rpm_noise(rng);
-    b.range_forward_m = echo_sample;
-    b.range_aft_m = echo_sample / std::cos(0.5236);  // 30 deg beam
+    b.range_down_m = echo_sample;
+    b.range_ahead_m = echo_sample / std::cos(0.5236);  // 30 deg beam
     const HealthReport& r = b.step();
     if (!r.depth_valid) ++invalid_depth;
     if (!r.attitude_valid) ++invalid_attitude;

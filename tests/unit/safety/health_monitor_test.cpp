@@ -83,7 +83,7 @@ TEST(HealthMonitorDepth, NominalBenchRaisesNothingAndReportsTheDepth) {
   CHECK(b.report().attitude_valid);
   DOUBLES_EQUAL(10.0005, b.report().depth_m, 1e-9);  // cycle 999 is odd: dithered
   CHECK(b.report().altitude_valid);
-  DOUBLES_EQUAL(20.0, b.report().altitude_m, 0.0);  // forward first
+  DOUBLES_EQUAL(20.0, b.report().altitude_m, 0.0);  // the down beam first
 }
 
 TEST(HealthMonitorDepth, StaleOnTheSeventhCycleAfterTheLastFrame) {

@@ -71,9 +71,9 @@ TEST(DeviceEmulator, FramesDecodeBackToTheSensorOutputsOfTheSimulation) {
   DOUBLES_EQUAL(s.plane().value, b.ap.stern_servo.feedback().angle_rad, 0.5e-4);
   DOUBLES_EQUAL(s.rpm().value, b.ap.thruster.feedback().speed_rpm, 0.5);
   // Echo sounders: seabed at 40 m under a vehicle near 5 m, both with a lock.
-  DOUBLES_EQUAL(s.echo(0).reading().value, b.ap.echo_forward.latest().range_m, 0.5e-2);
-  DOUBLES_EQUAL(s.echo(1).reading().value, b.ap.echo_aft.latest().range_m, 0.5e-2);
-  CHECK(b.ap.echo_forward.latest().quality_percent > 0.0);
+  DOUBLES_EQUAL(s.echo(kEchoDown).reading().value, b.ap.echo_down.latest().range_m, 0.5e-2);
+  DOUBLES_EQUAL(s.echo(kEchoAhead).reading().value, b.ap.echo_ahead.latest().range_m, 0.5e-2);
+  CHECK(b.ap.echo_down.latest().quality_percent > 0.0);
   // Speed log: the speed through the water, in 1 mm/s steps, near the 1.55 m/s of 1500 rpm.
   DOUBLES_EQUAL(s.speed().value, b.ap.speed_log.latest().speed_m_s, 0.5e-3);
   CHECK(b.ap.speed_log.latest().speed_m_s > 1.0);

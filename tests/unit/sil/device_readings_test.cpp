@@ -42,13 +42,13 @@ TEST(DeviceReadings, ADropoutIsSentAsAnInvalidMeasurement) {
 
 TEST(DeviceReadings, NoBottomWithinRangeIsAValidFrameWithoutLock) {
   Scenario s = load_scenario(sil_path("scenarios/remus100-5-to-15m.toml"));
-  s.sensors.echo[0].max_range_m = 10.0;  // seabed 35 m below: out of range
+  s.sensors.echo[kEchoDown].max_range_m = 10.0;  // seabed 35 m below: out of range
   Simulation sim(s);
   DeviceReadings r(s);
   r.sample(sim);
-  LONGS_EQUAL(0, r.echo(0).device_status);
-  DOUBLES_EQUAL(0.0, r.echo(0).quality_percent, 0.0);
-  CHECK(r.echo(1).quality_percent > 0.0);  // the other one (60 m) has the bottom
+  LONGS_EQUAL(0, r.echo(kEchoDown).device_status);
+  DOUBLES_EQUAL(0.0, r.echo(kEchoDown).quality_percent, 0.0);
+  CHECK(r.echo(kEchoAhead).quality_percent > 0.0);  // the other one (60 m) has the bottom
 }
 
 TEST(DeviceReadings, TheSpeedLogSendsTheSpeedSensorAndFlagsItsDropouts) {

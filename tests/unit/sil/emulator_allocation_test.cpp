@@ -45,7 +45,7 @@ TEST(EmulatorAllocation, ALockstepCycleWithFaultsAllocatesNothing) {
   add(FaultKind::emcy, FaultNode::thruster).error_code = 0x4210;
   add(FaultKind::bus_off, FaultNode::stern_servo);
   add(FaultKind::servo_jam, FaultNode::stern_servo);
-  add(FaultKind::nan_payload, FaultNode::echo_forward).channel = FaultChannel::range;
+  add(FaultKind::nan_payload, FaultNode::echo_down).channel = FaultChannel::range;
   EmulatorBench b(s);
   b.cycle(0.02, 1500.0);
   divepilot::test::AllocationScope allocations;

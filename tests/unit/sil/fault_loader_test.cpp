@@ -58,7 +58,7 @@ TEST(FaultLoader, EveryKindLoadsWithItsKeys) {
       "[[fault]]\nkind = \"bias_step\"\ndevice = \"pressure\"\nbias_m = 5.0\nstart_s = 10.0\n"
       "[[fault]]\nkind = \"noise_burst\"\ndevice = \"attitude\"\nnoise_sd_rad_s = 0.02\nstart_s = 10.0\n"
       "[[fault]]\nkind = \"bad_crc\"\ndevice = \"mission\"\nfraction = 0.25\nstart_s = 10.0\n"
-      "[[fault]]\nkind = \"node_silence\"\nnode = \"echo-aft\"\nheartbeat_only = true\nstart_s = 10.0\n"
+      "[[fault]]\nkind = \"node_silence\"\nnode = \"echo-ahead\"\nheartbeat_only = true\nstart_s = 10.0\n"
       "[[fault]]\nkind = \"servo_jam\"\nstart_s = 10.0\n"
       "[[fault]]\nkind = \"servo_slow\"\nfactor = 20.0\nstart_s = 10.0\n"
       "[[fault]]\nkind = \"thruster_loss\"\nstart_s = 10.0\n"
@@ -79,7 +79,7 @@ TEST(FaultLoader, EveryKindLoadsWithItsKeys) {
   CHECK(s.faults[5].node == FaultNode::mission);
   DOUBLES_EQUAL(0.25, s.faults[5].fraction, 0.0);
   CHECK(s.faults[6].heartbeat_only);
-  CHECK(s.faults[6].node == FaultNode::echo_aft);
+  CHECK(s.faults[6].node == FaultNode::echo_ahead);
   DOUBLES_EQUAL(20.0, s.faults[8].factor, 0.0);
   CHECK(s.faults[10].node == FaultNode::stern_servo);
   LONGS_EQUAL(16, s.faults[11].ids.size());

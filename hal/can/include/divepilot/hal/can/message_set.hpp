@@ -16,7 +16,7 @@ namespace divepilot::hal::can {
 namespace detail {
 inline constexpr std::uint32_t kAllDevices =
     node_bit(Node::kPressureSensor) | node_bit(Node::kAttitudeSensor) | node_bit(Node::kSternServo) |
-    node_bit(Node::kThruster) | node_bit(Node::kEchoSounderForward) | node_bit(Node::kEchoSounderAft) |
+    node_bit(Node::kThruster) | node_bit(Node::kEchoSounderDown) | node_bit(Node::kEchoSounderAhead) |
     node_bit(Node::kSpeedLog) | node_bit(Node::kMissionComputer);
 inline constexpr std::uint32_t kSyncConsumers = kAllDevices & ~node_bit(Node::kMissionComputer);
 // Bit 0 of every device status byte: the device itself says this measurement is not valid.
@@ -152,19 +152,25 @@ inline constexpr MessageDefinition kAttitude{
     "ATTITUDE", FunctionCode::kTpdo1, node_id(Node::kAttitudeSensor), node_index(Node::kAttitudeSensor),
     node_bit(Node::kAutopilot), 7, kEveryCycle, kAttitudeSignals, "Pitch gyro / attitude sensor"};
 
+// The two echo sounders: ECHO_SOUNDER_DOWN (node 0x30, COB-ID 0x1B0) looks straight down in the
+// body, so its range is the altitude (1/cos(pitch) longer over a flat seabed when pitched);
+// ECHO_SOUNDER_AHEAD (node 0x31, COB-ID 0x1B1) is tilted forward of body-down by its beam angle
+// and sees the seabed ahead. Until issue 16 they were named ECHO_SOUNDER_FWD (0x30) and
+// ECHO_SOUNDER_AFT (0x31), the wrong way round: measured, 0x30 carries the down beam. The names
+// changed; the ids and the bytes on the wire (what the fitted sounders send) did not.
 inline constexpr std::array<SignalDefinition, 3> kEchoSounderSignals{{
-    {"range", 0, 16, false, 0.01, 0, 0, 200, "m", SignalRole::kData, "Slant range to the seabed"},
+    {"range", 0, 16, false, 0.01, 0, 0, 200, "m", SignalRole::kData, "Range to the seabed along the beam"},
     {"quality", 16, 8, false, 1, 0, 0, 100, "%", SignalRole::kData, "Return quality; 0 = no bottom lock"},
     {"status", 24, 8, false, 1, 0, 0, 255, "", SignalRole::kData, "bit0 invalid, bit1 degraded"},
 }};
-inline constexpr MessageDefinition kEchoSounderForward{
-    "ECHO_SOUNDER_FWD", FunctionCode::kTpdo1, node_id(Node::kEchoSounderForward),
-    node_index(Node::kEchoSounderForward), node_bit(Node::kAutopilot), 4, kEveryCycle, kEchoSounderSignals,
-    "Forward-looking echo sounder (seabed ahead)"};
-inline constexpr MessageDefinition kEchoSounderAft{
-    "ECHO_SOUNDER_AFT", FunctionCode::kTpdo1, node_id(Node::kEchoSounderAft),
-    node_index(Node::kEchoSounderAft), node_bit(Node::kAutopilot), 4, kEveryCycle, kEchoSounderSignals,
-    "Downward echo sounder (seabed below)"};
+inline constexpr MessageDefinition kEchoSounderDown{
+    "ECHO_SOUNDER_DOWN", FunctionCode::kTpdo1, node_id(Node::kEchoSounderDown),
+    node_index(Node::kEchoSounderDown), node_bit(Node::kAutopilot), 4, kEveryCycle, kEchoSounderSignals,
+    "Downward echo sounder: straight-down beam (altitude under the vehicle)"};
+inline constexpr MessageDefinition kEchoSounderAhead{
+    "ECHO_SOUNDER_AHEAD", FunctionCode::kTpdo1, node_id(Node::kEchoSounderAhead),
+    node_index(Node::kEchoSounderAhead), node_bit(Node::kAutopilot), 4, kEveryCycle, kEchoSounderSignals,
+    "Forward-looking echo sounder: beam tilted ahead of body-down by its beam angle (seabed ahead)"};
 
 // A speed log (DVL water track, electromagnetic or paddle-wheel log): the vehicle's forward
 // speed through the water, which guidance and the speed-dependent terms need and the shaft rpm
@@ -293,8 +299,8 @@ inline constexpr std::array<MessageDefinition, kNodes.size()> kHeartbeats{{
     detail::heartbeat("HEARTBEAT_ATTITUDE_SENSOR", Node::kAttitudeSensor),
     detail::heartbeat("HEARTBEAT_STERN_SERVO", Node::kSternServo),
     detail::heartbeat("HEARTBEAT_THRUSTER", Node::kThruster),
-    detail::heartbeat("HEARTBEAT_ECHO_SOUNDER_FWD", Node::kEchoSounderForward),
-    detail::heartbeat("HEARTBEAT_ECHO_SOUNDER_AFT", Node::kEchoSounderAft),
+    detail::heartbeat("HEARTBEAT_ECHO_SOUNDER_DOWN", Node::kEchoSounderDown),
+    detail::heartbeat("HEARTBEAT_ECHO_SOUNDER_AHEAD", Node::kEchoSounderAhead),
     detail::heartbeat("HEARTBEAT_SPEED_LOG", Node::kSpeedLog),
     detail::heartbeat("HEARTBEAT_MISSION_COMPUTER", Node::kMissionComputer),
 }};
@@ -304,8 +310,8 @@ inline constexpr std::array<MessageDefinition, kNodes.size()> kEmergencies{{
     detail::emcy("EMCY_ATTITUDE_SENSOR", Node::kAttitudeSensor),
     detail::emcy("EMCY_STERN_SERVO", Node::kSternServo),
     detail::emcy("EMCY_THRUSTER", Node::kThruster),
-    detail::emcy("EMCY_ECHO_SOUNDER_FWD", Node::kEchoSounderForward),
-    detail::emcy("EMCY_ECHO_SOUNDER_AFT", Node::kEchoSounderAft),
+    detail::emcy("EMCY_ECHO_SOUNDER_DOWN", Node::kEchoSounderDown),
+    detail::emcy("EMCY_ECHO_SOUNDER_AHEAD", Node::kEchoSounderAhead),
     detail::emcy("EMCY_SPEED_LOG", Node::kSpeedLog),
     detail::emcy("EMCY_MISSION_COMPUTER", Node::kMissionComputer),
 }};
@@ -314,7 +320,7 @@ inline constexpr std::array<MessageDefinition, kNodes.size()> kEmergencies{{
 // emergencies); the DBC and the bus load iterate this.
 inline constexpr std::array<const MessageDefinition*, 15 + 2 * kNodes.size()> kMessageSet{{
     &kNmt, &kSync, &kAutopilotStatus, &kAutopilotHealth, &kPressure, &kAttitude, &kSternServoStatus, &kThrusterStatus,
-    &kEchoSounderForward, &kEchoSounderAft, &kSpeedLog, &kMissionSetpoint, &kSternServoCommand, &kThrusterCommand,
+    &kEchoSounderDown, &kEchoSounderAhead, &kSpeedLog, &kMissionSetpoint, &kSternServoCommand, &kThrusterCommand,
     &kMissionMode,
     &kHeartbeats[0], &kHeartbeats[1], &kHeartbeats[2], &kHeartbeats[3],
     &kHeartbeats[4], &kHeartbeats[5], &kHeartbeats[6], &kHeartbeats[7], &kHeartbeats[8],

@@ -18,8 +18,8 @@ enum class Node : std::uint8_t {
   kAttitudeSensor,
   kSternServo,
   kThruster,
-  kEchoSounderForward,
-  kEchoSounderAft,
+  kEchoSounderDown,
+  kEchoSounderAhead,
   kSpeedLog,
   kMissionComputer,
 };
@@ -32,8 +32,8 @@ inline constexpr std::array<NodeDefinition, 9> kNodes{{
     {"ATTITUDE_SENSOR", 0x11},
     {"STERN_SERVO", 0x20},
     {"THRUSTER", 0x21},
-    {"ECHO_SOUNDER_FWD", 0x30},
-    {"ECHO_SOUNDER_AFT", 0x31},
+    {"ECHO_SOUNDER_DOWN", 0x30},
+    {"ECHO_SOUNDER_AHEAD", 0x31},
     {"SPEED_LOG", 0x12},
     {"MISSION_COMPUTER", 0x40},
 }};

@@ -30,7 +30,7 @@ namespace divepilot::hal::drivers {
 class AutopilotDevices {
  public:
   enum class Device : std::uint8_t {
-    kPressure, kAttitude, kSternServo, kThruster, kEchoForward, kEchoAft, kSpeedLog, kCount
+    kPressure, kAttitude, kSternServo, kThruster, kEchoDown, kEchoAhead, kSpeedLog, kCount
   };
   static constexpr std::uint32_t kAllDevices = (1U << static_cast<unsigned>(Device::kCount)) - 1U;
   static constexpr std::size_t kDeviceFilterCount = 9;
@@ -43,8 +43,8 @@ class AutopilotDevices {
         AttitudeSensorDriver::filter(),
         SternPlaneServoDriver::filter(),
         ThrusterDriver::filter(),
-        ForwardEchoSounderDriver::filter(),
-        AftEchoSounderDriver::filter(),
+        DownEchoSounderDriver::filter(),
+        AheadEchoSounderDriver::filter(),
         SpeedLogDriver::filter(),
         FrameReceiver<MissionSetpoints, can::kMissionSetpoint>::filter(),
         FrameReceiver<MissionModeRequest, can::kMissionMode>::filter()};
@@ -83,8 +83,8 @@ class AutopilotDevices {
   AttitudeSensorDriver attitude{};
   SternPlaneServoDriver stern_servo{};
   ThrusterDriver thruster{};
-  ForwardEchoSounderDriver echo_forward{};
-  AftEchoSounderDriver echo_aft{};
+  DownEchoSounderDriver echo_down{};
+  AheadEchoSounderDriver echo_ahead{};
   SpeedLogDriver speed_log{};
   MissionLinkDriver mission{};
   NodeMonitor nodes{};

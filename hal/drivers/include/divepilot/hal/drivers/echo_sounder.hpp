@@ -9,10 +9,10 @@ namespace divepilot::hal::drivers {
 template <>
 struct FrameMapping<EchoSounderReading> {
   // Both sounders share one signal list, so one mapping serves both frames.
-  static_assert(can::kEchoSounderForward.signals.data() == can::kEchoSounderAft.signals.data());
-  static constexpr std::size_t kRange = signal_index<can::kEchoSounderForward>("range");
-  static constexpr std::size_t kQuality = signal_index<can::kEchoSounderForward>("quality");
-  static constexpr std::size_t kStatus = signal_index<can::kEchoSounderForward>("status");
+  static_assert(can::kEchoSounderDown.signals.data() == can::kEchoSounderAhead.signals.data());
+  static constexpr std::size_t kRange = signal_index<can::kEchoSounderDown>("range");
+  static constexpr std::size_t kQuality = signal_index<can::kEchoSounderDown>("quality");
+  static constexpr std::size_t kStatus = signal_index<can::kEchoSounderDown>("status");
 
   static void to_values(const EchoSounderReading& r, std::span<double> v) noexcept {
     v[kRange] = r.range_m;
@@ -26,9 +26,9 @@ struct FrameMapping<EchoSounderReading> {
   }
 };
 
-using ForwardEchoSounderDriver = FrameReceiver<EchoSounderReading, can::kEchoSounderForward>;
-using AftEchoSounderDriver = FrameReceiver<EchoSounderReading, can::kEchoSounderAft>;
-using ForwardEchoSounderDevice = FrameSender<EchoSounderReading, can::kEchoSounderForward>;
-using AftEchoSounderDevice = FrameSender<EchoSounderReading, can::kEchoSounderAft>;
+using DownEchoSounderDriver = FrameReceiver<EchoSounderReading, can::kEchoSounderDown>;
+using AheadEchoSounderDriver = FrameReceiver<EchoSounderReading, can::kEchoSounderAhead>;
+using DownEchoSounderDevice = FrameSender<EchoSounderReading, can::kEchoSounderDown>;
+using AheadEchoSounderDevice = FrameSender<EchoSounderReading, can::kEchoSounderAhead>;
 
 }  // namespace divepilot::hal::drivers

@@ -21,8 +21,8 @@ class NodeMonitor {
  public:
   // The watched nodes, in the order of the core's autopilot::NodeSlot (the app asserts it).
   static constexpr std::array<can::Node, 8> kWatched{
-      can::Node::kPressureSensor, can::Node::kAttitudeSensor,     can::Node::kSternServo,
-      can::Node::kThruster,       can::Node::kEchoSounderForward, can::Node::kEchoSounderAft,
+      can::Node::kPressureSensor, can::Node::kAttitudeSensor,  can::Node::kSternServo,
+      can::Node::kThruster,       can::Node::kEchoSounderDown, can::Node::kEchoSounderAhead,
       can::Node::kSpeedLog,       can::Node::kMissionComputer};
   static constexpr std::size_t kNodeCount = kWatched.size();
   // One exact filter per heartbeat and per EMCY id: exact ids keep junk (a frame flood) out in
