@@ -15,6 +15,13 @@
 //    a vehicle running its mission from its own config has no mission computer to miss.
 //  - A node's heartbeat timeout only after its first heartbeat: before it the node is booting (or
 //    absent); the missing data of an absent node is caught by the staleness checks.
+//  - Altitude: the down beam's range (raw: over a flat seabed it is 1/cos(pitch) long, 1.5 % at
+//    10 deg, on the safe side); only without it the beam ahead's range r, as r cos(beam angle + pitch)
+//    (the vertical through the point it hits, ahead of the vehicle: on a seabed rising ahead that is
+//    less than under the vehicle, again on the safe side). Without a valid pitch that cycle there
+//    is no altitude from the beam ahead: cos(beam angle) alone would be 22 % high at 30 deg nose up
+//    15 deg. Nor beyond 80 deg of tilt, where the beam is nearly level and r says little about
+//    the seabed below.
 //  - max_depth and min_altitude hold their verdict while depth (altitude) is invalid: no
 //    measurement is neither evidence of danger nor of safety, and clearing needs the full clear
 //    count of valid, safe cycles after it. The depth faults themselves say the sensor is gone.
@@ -29,6 +36,7 @@ namespace divepilot::safety {
 namespace {
 
 constexpr double kTimeTolerance_s = 1e-6;
+constexpr double kMaxBeamTilt_rad = 1.3962634015954636;  // 80 deg from the vertical
 constexpr std::uint8_t kNmtOperational = 5;
 
 constexpr std::size_t index(FaultId f) noexcept { return static_cast<std::size_t>(f); }
@@ -251,13 +259,18 @@ void HealthMonitor::update_actuators(const autopilot::Inputs& in, const CoreObse
 void HealthMonitor::update_altitude(const autopilot::Inputs& in, const CoreObservations& obs) noexcept {
   const double now = in.time_s;
   const double stale_s = config_.echo_stale_s;
-  bool valid = true;
+  bool valid = false;  // else altitude_m holds
   if (echo_usable(in.echo_down, now, stale_s)) {
     report_.altitude_m = in.echo_down.range_m;
-  } else if (echo_usable(in.echo_ahead, now, stale_s)) {
-    report_.altitude_m = in.echo_ahead.range_m;
-  } else {
-    valid = false;  // altitude_m holds
+    valid = true;
+  } else if (echo_usable(in.echo_ahead, now, stale_s) && report_.attitude_valid) {
+    // The body beam (sin a, cos a) (x forward, z down) pitched by theta (nose up +) points down by
+    // cos a cos theta - sin a sin theta = cos(a + theta), as sil/physics/echo_sounder.hpp tilts it.
+    const double tilt = config_.echo_ahead_beam_angle_rad + in.attitude.pitch_rad;
+    if (std::fabs(tilt) < kMaxBeamTilt_rad) {
+      report_.altitude_m = in.echo_ahead.range_m * std::cos(tilt);
+      valid = true;
+    }
   }
   report_.altitude_valid = valid;
   judge(FaultId::altitude_invalid, obs.altitude_needed && !valid, now);

@@ -100,6 +100,11 @@ struct HealthConfig {
   double period_s{0.02};
   double sensor_stale_s{0.1};           // 5 cycles at 50 Hz (every sensor answers every SYNC)
   double echo_stale_s{0.1};             // echo sounders: the same unless they answer slower
+  // The sounder ahead's beam, tilted forward of body-down (ECHO_SOUNDER_AHEAD; the configuration's
+  // sensors.echo_ahead.beam_angle_deg, 0 <= angle < 80 deg). Where the down beam has no usable
+  // range, the altitude is this beam's range r cos(angle + pitch): r alone is 1/cos(angle) high
+  // (15 % at 30 deg).
+  double echo_ahead_beam_angle_rad{0.5235987755982988};  // 30 deg
 
   // Depth (from pressure, m, positive down).
   double depth_min_m{-1.0};             // above the surface by more than waves explain: a bad sensor
@@ -168,8 +173,11 @@ struct HealthReport {
   double depth_rate_m_s{0.0};          // low-passed; held while the depth is invalid
   bool attitude_valid{false};          // likewise: fresh, finite pitch and q, the pitch passed
                                        // its gate, attitude_stale/jump/stuck not active
+  // altitude_valid: the down beam's range while it is usable (fresh, lock, finite, >= 0), else the
+  // beam ahead's range r cos(beam angle + pitch) while that one is usable and the attitude valid
+  // with |beam angle + pitch| < 80 deg; else invalid (altitude_m holds).
   bool altitude_valid{false};
-  double altitude_m{0.0};              // from the echo sounder with lock (the down beam first)
+  double altitude_m{0.0};
   bool speed_valid{false};             // a fitted speed log, fresh, plausible, speed_invalid not active
   double speed_m_s{0.0};               // held while invalid, 0 before the first
 };

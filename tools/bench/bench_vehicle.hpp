@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -63,6 +64,7 @@ namespace divepilot::bench {
 inline constexpr double kFoot = 0.3048;
 inline constexpr double kCyclePeriod = 0.02;
 inline constexpr double kSeabedDepth = 80.0;     // m
+inline constexpr double kEchoAheadBeamRad = 0.5235987755982988;  // 30 deg, the configuration's default
 inline constexpr long kSetpointHold = 10000;     // cycles (200 s) per set point
 inline constexpr double kCruiseRpm = 1200.0;
 inline constexpr double kSurfacePa = 101325.0;
@@ -158,6 +160,8 @@ struct Vehicle {
   double pitch_rad() noexcept { return x(1) + 2e-4 * noise(); }
   double pitch_rate_rad_s() noexcept { return x(0) + 2e-4 * noise(); }
   [[nodiscard]] double altitude_m() const noexcept { return kSeabedDepth - x(2); }
+  // The sounder ahead's range over the flat seabed (its beam points down by cos(angle + pitch)).
+  [[nodiscard]] double range_ahead_m() const noexcept { return altitude_m() / std::cos(kEchoAheadBeamRad + x(1)); }
 
   model::DivePlaneModel m;
   model::StateMatrix ad;
@@ -196,7 +200,7 @@ class InputsDriver {
     in.servo = {v_.plane_rad, t};
     in.thruster = {v_.rpm, t};
     in.echo_down = {v_.altitude_m(), 90.0, t};
-    in.echo_ahead = {v_.altitude_m() + 0.5, 85.0, t};
+    in.echo_ahead = {v_.range_ahead_m(), 85.0, t};
     in.speed_log = {1.5, t};
     const long setpoint_k = k - k % 5;  // 10 Hz
     in.setpoint = {setpoint_depth(setpoint_k), 0.0, 1.5, static_cast<double>(setpoint_k) * kCyclePeriod};
@@ -256,7 +260,7 @@ struct BusDevices {
     put(port, servo_tx, hal::SternServoFeedback{{}, v.plane_rad, 1.25, 0});
     put(port, thruster_tx, hal::ThrusterFeedback{{}, v.rpm, 7.5, 0});
     put(port, echo_down_tx, hal::EchoSounderReading{{}, v.altitude_m(), 90.0, 0});
-    put(port, echo_ahead_tx, hal::EchoSounderReading{{}, v.altitude_m() + 0.5, 85.0, 0});
+    put(port, echo_ahead_tx, hal::EchoSounderReading{{}, v.range_ahead_m(), 85.0, 0});
     put(port, speed_log_tx, hal::SpeedLogReading{{}, 1.5, 0});
   }
 

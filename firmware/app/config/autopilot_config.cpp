@@ -163,6 +163,19 @@ void read_envelope_and_safety(Reader& r, AutopilotConfig& c) {
   }
 }
 
+// [sensors]: the mounting the health monitor needs. The sounder ahead's beam angle (forward of
+// body-down): its range alone gives the altitude range cos(angle + pitch); from 80 deg the beam is
+// nearly level and its range says little about the seabed below.
+void read_sensors(Reader& r, AutopilotConfig& c) {
+  constexpr std::string_view kKey = "sensors.echo_ahead.beam_angle_deg";
+  constexpr std::string_view kAccepted = "0 .. 80 deg, 80 excluded (forward of body-down)";
+  constexpr double kMaxDeg = 80.0;
+  constexpr double kDegPerRad = 57.29577951308232;
+  double& angle = c.health.echo_ahead_beam_angle_rad;
+  r.degrees(kKey, angle, 0.0, kMaxDeg, kAccepted);
+  if (angle >= kMaxDeg / kDegPerRad) r.fail(kKey, "out of range", kAccepted);
+}
+
 // [failsafe]: one reaction per rule (safety/failsafe_policy.hpp), from that rule's accepted set.
 void read_failsafe(Reader& r, AutopilotConfig& c) {
   using safety::Reaction;
@@ -486,6 +499,7 @@ std::string read_autopilot_config(const toml::table& root, const std::string& so
            "0 .. 1 m/s per rpm (0: the fixed max_depth_rate_m_s alone)");
   r.number("timeouts.setpoint_stale_s", c.timeouts.setpoint_stale_s, 0.0, 3600.0, "0 .. 3600 s");
   read_envelope_and_safety(r, c);
+  read_sensors(r, c);
   if (r.present("guidance.max_pitch_deg") && c.guidance.max_pitch_rad > c.envelope.max_pitch_rad + 1e-12) {
     r.fail("guidance.max_pitch_deg", "above envelope.max_pitch_deg", "<= envelope.max_pitch_deg");
   }

@@ -343,6 +343,60 @@ TEST(AutopilotConfig, TheEchoSoundersMayHaveTheirOwnStalenessLimit) {
   DOUBLES_EQUAL(0.5, c.health.echo_stale_s, 0.0);
 }
 
+// sensors.echo_ahead.beam_angle_deg: the tilt of the sounder ahead's beam (30 deg by default and
+// in the example), in [0, 80) deg; each bad value is the one-line message with the key, the value
+// and what is accepted.
+TEST(AutopilotConfig, TheBeamAheadsAngleIsReadInDegreesAndRangeChecked) {
+  AutopilotConfig c;
+  DOUBLES_EQUAL(30.0 * kDeg, c.health.echo_ahead_beam_angle_rad, 1e-15);
+  auto r = load_autopilot_config(DIVEPILOT_EXAMPLE_CONFIG, c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  DOUBLES_EQUAL(30.0 * kDeg, c.health.echo_ahead_beam_angle_rad, 1e-15);
+  for (const char* good : {"0", "20.0", "79.9"}) {
+    AutopilotConfig d;
+    r = parse_autopilot_config(std::string("[sensors.echo_ahead]\nbeam_angle_deg = ") + good + "\n", "inline", d);
+    CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+    DOUBLES_EQUAL(std::stod(good) * kDeg, d.health.echo_ahead_beam_angle_rad, 1e-15);
+  }
+  struct Bad {
+    const char* line;
+    const char* message;
+  };
+  constexpr const char* kAccepted = "; accepted 0 .. 80 deg, 80 excluded (forward of body-down)";
+  const Bad bad[] = {
+      {"beam_angle_deg = nan", "inline:2: key 'sensors.echo_ahead.beam_angle_deg' = nan: not a finite number"},
+      {"beam_angle_deg = inf", "inline:2: key 'sensors.echo_ahead.beam_angle_deg' = inf: not a finite number"},
+      {"beam_angle_deg = -inf", "inline:2: key 'sensors.echo_ahead.beam_angle_deg' = -inf: not a finite number"},
+      {"beam_angle_deg = -1", "inline:2: key 'sensors.echo_ahead.beam_angle_deg' = -1: out of range"},
+      {"beam_angle_deg = -0.001", "inline:2: key 'sensors.echo_ahead.beam_angle_deg' = -0.001: out of range"},
+      {"beam_angle_deg = 80", "inline:2: key 'sensors.echo_ahead.beam_angle_deg' = 80: out of range"},
+      {"beam_angle_deg = 80.0", "inline:2: key 'sensors.echo_ahead.beam_angle_deg' = 80: out of range"},
+      {"beam_angle_deg = 90.5", "inline:2: key 'sensors.echo_ahead.beam_angle_deg' = 90.5: out of range"},
+      {"beam_angle_deg = \"30\"", "inline:2: key 'sensors.echo_ahead.beam_angle_deg' = \"30\": not a number"},
+      {"beam_angle_deg = \"\"", "inline:2: key 'sensors.echo_ahead.beam_angle_deg' = \"\": not a number"},
+      {"beam_angle_deg = true", "inline:2: key 'sensors.echo_ahead.beam_angle_deg' = true: not a number"},
+      {"beam_angle_deg = [30]", "inline:2: key 'sensors.echo_ahead.beam_angle_deg' = [30]: not a number"},
+  };
+  for (const Bad& b : bad) {
+    AutopilotConfig d;
+    r = parse_autopilot_config(std::string("[sensors.echo_ahead]\n") + b.line + "\n", "inline", d);
+    CHECK_FALSE_TEXT(r.ok, b.line);
+    STRCMP_EQUAL((std::string(b.message) + kAccepted).c_str(), r.message.c_str());  // the whole, one line
+    DOUBLES_EQUAL(30.0 * kDeg, d.health.echo_ahead_beam_angle_rad, 1e-15);  // unchanged on failure
+  }
+  // No value at all is not TOML: the parser's one line, with the line it stopped on (it names no
+  // key: "inline:2: TOML syntax error: Error while parsing key-value pair: expected value, ...").
+  AutopilotConfig empty;
+  r = parse_autopilot_config("[sensors.echo_ahead]\nbeam_angle_deg =\n", "inline", empty);
+  CHECK_FALSE(r.ok);
+  STRCMP_CONTAINS("inline:2: TOML syntax error: ", r.message.c_str());
+  CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
+  AutopilotConfig e;
+  r = parse_autopilot_config("[sensors.echo_ahead]\nbeam_angle_rad = 0.5\n", "inline", e);
+  CHECK_FALSE(r.ok);
+  STRCMP_CONTAINS("key 'sensors.echo_ahead.beam_angle_rad' = 0.5: unknown key", r.message.c_str());
+}
+
 TEST(AutopilotConfig, SafetyKeysReachTheHealthConfig) {
   AutopilotConfig c;
   const auto r = parse_autopilot_config(

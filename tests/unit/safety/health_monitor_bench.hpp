@@ -40,7 +40,7 @@ struct Bench {
   double plane_rad{0.0};
   double rpm{1500.0};
   double range_down_m{20.0};
-  double range_ahead_m{21.0};
+  double range_ahead_m{23.094};  // the same flat seabed on the 30 deg beam: 20 / cos 30 deg
   double quality_down{100.0};
   double quality_ahead{100.0};
   double speed_m_s{1.5};      // the speed log's (dithered by 1 mm/s like the others)

@@ -136,19 +136,118 @@ TEST(HealthMonitorThruster, AsternIsJudgedOnMagnitude) {
 
 TEST_GROUP(HealthMonitorAltitude){};
 
+// Both usable: the down beam's range as it is. Without it: the beam ahead's 23.094 m x cos 30 deg
+// (pitch 0) = 20.000 m, not its raw range (15 % high).
 TEST(HealthMonitorAltitude, DownBeamFirstThenTheBeamAhead) {
   Bench b;
+  b.dither = false;  // pitch exactly 0
+  b.range_down_m = 19.5;  // a little apart from the beam ahead's 20.000 m, to tell which was used
   b.start();
   b.step();
-  DOUBLES_EQUAL(20.0, b.report().altitude_m, 0.0);
+  CHECK(b.report().altitude_valid);
+  DOUBLES_EQUAL(19.5, b.report().altitude_m, 0.0);
   b.quality_down = 0.0;  // no bottom lock below
   b.step();
   CHECK(b.report().altitude_valid);
-  DOUBLES_EQUAL(21.0, b.report().altitude_m, 0.0);
+  DOUBLES_EQUAL(20.0, b.report().altitude_m, 5e-4);
   b.quality_down = 100.0;
   b.range_down_m = std::numeric_limits<double>::quiet_NaN();
   b.step();
-  DOUBLES_EQUAL(21.0, b.report().altitude_m, 0.0);
+  CHECK(b.report().altitude_valid);
+  DOUBLES_EQUAL(20.0, b.report().altitude_m, 5e-4);
+  b.range_down_m = 19.5;
+  b.step();
+  DOUBLES_EQUAL(19.5, b.report().altitude_m, 0.0);  // back to the down beam at once
+}
+
+// The beam ahead alone, 10 m over a flat seabed (the simulator's geometry, sil/physics/echo_sounder.hpp:
+// range = altitude / cos(beam angle + pitch), pitch nose up positive): each range below comes back
+// as 10.000 m (+-0.5 mm, the ranges are rounded to the millimetre).
+TEST(HealthMonitorAltitude, TheBeamAheadAloneIsRangeTimesCosOfBeamAngleAndPitch) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  struct Case {
+    double beam_deg;
+    double pitch_deg;
+    double range_m;
+  };
+  const Case cases[] = {
+      {30.0, 0.0, 11.547},    // 10 / cos 30: the raw range would be 15 % high
+      {30.0, 10.0, 13.054},   // nose up 10: the beam 40 deg off the vertical, 10 / cos 40
+      {30.0, -10.0, 10.642},  // nose down 10: 20 deg, 10 / cos 20
+      {30.0, 45.0, 38.637},   // 75 deg: still below the 80 deg limit
+      {20.0, 0.0, 10.642},    // another mounting (sensors.echo_ahead.beam_angle_deg = 20)
+      {0.0, 10.0, 10.154},    // a beam ahead mounted straight down: 10 / cos 10
+  };
+  for (const Case& c : cases) {
+    Bench b;
+    b.cfg.echo_ahead_beam_angle_rad = c.beam_deg * kDeg;
+    b.dither = false;
+    b.pitch_rad = c.pitch_deg * kDeg;
+    b.quality_down = 0.0;  // the down beam has no bottom throughout
+    b.range_ahead_m = c.range_m;
+    b.start();
+    b.run_to(10);
+    CHECK_TEXT(b.report().attitude_valid, "the pitch is valid");
+    CHECK_TRUE(b.report().altitude_valid);
+    DOUBLES_EQUAL(10.0, b.report().altitude_m, 5e-4);
+  }
+}
+
+// Without a valid pitch that cycle the beam ahead gives no altitude (the last one holds, and
+// altitude_invalid counts when ALTITUDE needs it): cos(30 deg) alone would be 22 % high at 15 deg
+// nose up. Likewise with the beam within 10 deg of level (30 + 55 deg), where the range says
+// little about the seabed below.
+TEST(HealthMonitorAltitude, TheBeamAheadNeedsAValidPitchAndABeamBelowEightyDegrees) {
+  Bench b;
+  b.dither = false;
+  b.quality_down = 0.0;
+  b.range_ahead_m = 11.547;
+  b.start();
+  b.run_to(10);
+  CHECK(b.report().altitude_valid);
+  DOUBLES_EQUAL(10.0, b.report().altitude_m, 5e-4);
+  b.pitch_rad = std::numeric_limits<double>::quiet_NaN();  // attitude_jump: the pitch is not valid
+  b.step();
+  CHECK_FALSE(b.report().attitude_valid);
+  CHECK_FALSE(b.report().altitude_valid);
+  DOUBLES_EQUAL(10.0, b.report().altitude_m, 5e-4);  // held
+  b.pitch_rad = 0.0;
+  b.attitude_on = false;  // no attitude frames: stale after sensor_stale_s
+  b.run_to(100);
+  CHECK_FALSE(b.report().attitude_valid);
+  CHECK_FALSE(b.report().altitude_valid);
+  b.quality_down = 100.0;  // the down beam does not need the pitch
+  b.range_down_m = 9.0;
+  b.step();
+  CHECK(b.report().altitude_valid);
+  DOUBLES_EQUAL(9.0, b.report().altitude_m, 0.0);
+
+  Bench level;
+  level.dither = false;
+  level.pitch_rad = 55.0 * 3.14159265358979323846 / 180.0;  // the beam 85 deg off the vertical
+  level.quality_down = 0.0;
+  level.range_ahead_m = 60.0;
+  level.start();
+  level.run_to(10);
+  CHECK(level.report().attitude_valid);
+  CHECK_FALSE(level.report().altitude_valid);
+}
+
+TEST(HealthMonitorAltitude, NeitherBeamUsableIsNoAltitude) {
+  Bench b;
+  b.obs.altitude_needed = true;
+  b.start();
+  b.run_to(100);
+  CHECK(b.report().altitude_valid);
+  b.quality_down = 0.0;                                          // no lock below
+  b.range_ahead_m = std::numeric_limits<double>::quiet_NaN();    // a NaN range ahead
+  b.step();
+  CHECK_FALSE(b.report().altitude_valid);
+  DOUBLES_EQUAL(20.0, b.report().altitude_m, 0.0);  // the down beam's last, held
+  b.range_ahead_m = -1.0;  // a negative range is no range either
+  b.run_to(200);
+  CHECK_FALSE(b.report().altitude_valid);
+  CHECK(has(b.report().active, FaultId::altitude_invalid));  // needed: raised after 25 cycles
 }
 
 TEST(HealthMonitorAltitude, StaleSounderIsNoAltitude) {

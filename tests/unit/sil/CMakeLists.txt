@@ -28,7 +28,8 @@ divepilot_add_cpputest(test_sil_physics
 target_compile_definitions(test_sil_physics PRIVATE
   DIVEPILOT_SIL_DIR="${CMAKE_SOURCE_DIR}/sil")
 
-# The device emulators of divepilot-sim (sil/devices) against a scripted autopilot on the memory bus.
+# The device emulators of divepilot-sim (sil/devices) against a scripted autopilot on the memory bus
+# (and the autopilot's health monitor, for the altitude it makes of the simulated sounder ahead).
 divepilot_add_cpputest(test_sil_devices
   SOURCES
     device_emulator_test.cpp
@@ -37,7 +38,7 @@ divepilot_add_cpputest(test_sil_devices
     bus_faults_test.cpp
     emulator_allocation_test.cpp
     realtime_emulator_test.cpp
-  LIBRARIES divepilot_sim_devices divepilot_hal_memory divepilot_hal_posix
+  LIBRARIES divepilot_sim_devices divepilot_hal_memory divepilot_hal_posix divepilot_firmware
   LABELS unit)
 target_compile_definitions(test_sil_devices PRIVATE
   DIVEPILOT_SIL_DIR="${CMAKE_SOURCE_DIR}/sil")

@@ -155,9 +155,10 @@ inline constexpr MessageDefinition kAttitude{
 // The two echo sounders: ECHO_SOUNDER_DOWN (node 0x30, COB-ID 0x1B0) looks straight down in the
 // body, so its range is the altitude (1/cos(pitch) longer over a flat seabed when pitched);
 // ECHO_SOUNDER_AHEAD (node 0x31, COB-ID 0x1B1) is tilted forward of body-down by its beam angle
-// and sees the seabed ahead. Until issue 16 they were named ECHO_SOUNDER_FWD (0x30) and
-// ECHO_SOUNDER_AFT (0x31), the wrong way round: measured, 0x30 carries the down beam. The names
-// changed; the ids and the bytes on the wire (what the fitted sounders send) did not.
+// (the autopilot's sensors.echo_ahead.beam_angle_deg) and sees the seabed ahead. Until issue 16
+// they were named ECHO_SOUNDER_FWD (0x30) and ECHO_SOUNDER_AFT (0x31), the wrong way round:
+// measured, 0x30 carries the down beam. The names changed; the ids and the bytes on the wire (what
+// the fitted sounders send) did not.
 inline constexpr std::array<SignalDefinition, 3> kEchoSounderSignals{{
     {"range", 0, 16, false, 0.01, 0, 0, 200, "m", SignalRole::kData, "Range to the seabed along the beam"},
     {"quality", 16, 8, false, 1, 0, 0, 100, "%", SignalRole::kData, "Return quality; 0 = no bottom lock"},
