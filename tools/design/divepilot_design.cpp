@@ -56,7 +56,8 @@ std::complex<double> parse_pole(const std::string& field, const std::string& tex
   throw BadInput(field + ": '" + text + "' is not a pole (accepted: real or a+bi, e.g. -0.3+0.2i)");
 }
 
-core::Poles<3> parse_poles(const std::string& field, const std::string& text) {
+// `open`: every real part < 0 (an observer's error must decay); else <= 0 (the SMC keeps one at 0).
+core::Poles<3> parse_poles(const std::string& field, const std::string& text, bool open) {
   std::vector<std::complex<double>> v;
   std::stringstream ss(text);
   std::string item;
@@ -68,6 +69,10 @@ core::Poles<3> parse_poles(const std::string& field, const std::string& text) {
   for (const auto& p : v) {
     if (!std::isfinite(p.real()) || !std::isfinite(p.imag())) {
       throw BadInput(field + ": '" + text + "' contains a non-finite pole (accepted: finite values)");
+    }
+    if (p.real() > 0.0 || (open && p.real() == 0.0)) {
+      throw BadInput(field + ": '" + text + "' contains an unstable pole (accepted: real parts " +
+                     (open ? "< 0" : "<= 0") + ")");
     }
   }
   return {v[0], v[1], v[2]};
@@ -249,8 +254,12 @@ int run(int argc, char** argv) {
   if (!(cfg.cycle_period_s > 0.0 && cfg.cycle_period_s <= 1.0)) {
     throw BadInput("--period: value " + fmt(cfg.cycle_period_s) + " (accepted: 0 < T <= 1 s)");
   }
-  if (!poles_text.empty()) cfg.params<control::SmcLaw>().poles = parse_poles("--poles", poles_text);
-  if (!observer_poles_text.empty()) cfg.observer_poles = parse_poles("--observer-poles", observer_poles_text);
+  // Given but empty is an error, not the default: a script that lost its value must not design on it.
+  if (app.count("--poles") != 0) cfg.params<control::SmcLaw>().poles = parse_poles("--poles", poles_text, false);
+  if (app.count("--observer-poles") != 0) cfg.observer_poles = parse_poles("--observer-poles", observer_poles_text, true);
+  if (app.count("--measured") != 0 && measured_text.empty()) {
+    throw BadInput("--measured: empty (accepted: comma list of q, theta, z)");
+  }
   if (!measured_text.empty()) {
     control::MeasuredChannels ch = cfg.measured;
     ch.pitch_rate = ch.pitch = ch.depth = false;

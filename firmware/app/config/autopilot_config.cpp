@@ -93,8 +93,8 @@ struct Reader {
 
   // Poles: an array of N entries, each a number or a [re, im] pair (law_section_reader.hpp).
   template <int N = 3>
-  void poles(std::string_view key, core::Poles<N>& value) {
-    read_poles(top, key, value.data(), N);
+  void poles(std::string_view key, core::Poles<N>& value, PoleHalfPlane half_plane = PoleHalfPlane::closed_left) {
+    read_poles(top, key, value.data(), N, half_plane);
   }
 };
 
@@ -244,7 +244,7 @@ void read_four_state_observer(Reader& r, AutopilotConfig& c) {
            std::array<std::pair<const char*, autopilot::ObserverModel>, 3>{{{"auto", autopilot::ObserverModel::automatic},
                                                                             {"3state", autopilot::ObserverModel::three_state},
                                                                             {"4state", autopilot::ObserverModel::four_state}}});
-  r.poles<4>("observer.poles_4state_per_s", c.observer_poles_4);
+  r.poles<4>("observer.poles_4state_per_s", c.observer_poles_4, PoleHalfPlane::open_left);
   r.number("observer.plane_offset_pole_per_s", c.observer_offset_pole, -20.0, -0.01,
            "-20 .. -0.01 1/s (the 4-state observer's plane offset: its learning rate)");
   r.choice("observer.depth_only_gain", c.observer_kalman.enabled,
@@ -428,7 +428,7 @@ std::string read_autopilot_config(const toml::table& root, const std::string& so
     r.put("autopilot.law", std::string(e->name));
   }
   r.law("failsafe.fallback_law", c.fallback_law);
-  r.poles("observer.poles_per_s", c.observer_poles);
+  r.poles("observer.poles_per_s", c.observer_poles, PoleHalfPlane::open_left);
   if (const auto m = r.at("observer.measured"); m) {
     const toml::array* arr = m.as_array();
     control::MeasuredChannels ch = c.measured;

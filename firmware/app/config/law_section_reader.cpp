@@ -76,10 +76,12 @@ void read_numbers(TomlReader& r, std::string_view key, double* values, int n, do
   r.record(key, std::move(a));
 }
 
-void read_poles(TomlReader& r, std::string_view key, std::complex<double>* poles, int n) {
+void read_poles(TomlReader& r, std::string_view key, std::complex<double>* poles, int n, PoleHalfPlane half_plane) {
   const auto size = static_cast<std::size_t>(n);
+  const bool open = half_plane == PoleHalfPlane::open_left;
   if (const toml::node* node = r.node(key); node != nullptr) {
-    const std::string accepted = "an array of " + std::to_string(n) + " poles in 1/s, each a number or [re, im]";
+    const std::string accepted = "an array of " + std::to_string(n) + " poles in 1/s, each a number or [re, im], " +
+                                 (open ? "every real part < 0" : "every real part <= 0");
     const toml::array* arr = node->as_array();
     if (arr == nullptr || arr->size() != size) r.fail(key, "not an array of " + std::to_string(n), accepted);
     std::vector<std::complex<double>> p(size);
@@ -95,6 +97,10 @@ void read_poles(TomlReader& r, std::string_view key, std::complex<double>* poles
       }
       if (!std::isfinite(p[i].real()) || !std::isfinite(p[i].imag())) {
         r.fail(key, "element " + std::to_string(i) + " is not finite", accepted);
+      }
+      if (p[i].real() > 0.0 || (open && p[i].real() == 0.0)) {
+        r.fail(key, "element " + std::to_string(i) + (p[i].real() > 0.0 ? " is unstable (real part > 0)" : " does not decay (real part 0)"),
+               accepted);
       }
     }
     for (std::size_t i = 0; i < size; ++i) poles[i] = p[i];

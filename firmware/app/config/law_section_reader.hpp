@@ -46,8 +46,14 @@ class LawSectionReader final : public control::LawSection {
 void read_numbers(TomlReader& r, std::string_view key, double* values, int n, double lo, double hi,
                   std::string_view accepted);
 
-/// `n` poles at `key` (dotted, from the top of `r`), each a number or [re, im] pair and finite;
-/// an absent key keeps `poles`. The value used is recorded.
-void read_poles(TomlReader& r, std::string_view key, std::complex<double>* poles, int n);
+/// Where a set of poles may lie: a law's closed loop may keep a pole at 0 (Cristi1990's sliding
+/// direction), an observer's error must decay (every pole Re < 0).
+enum class PoleHalfPlane { closed_left, open_left };
+
+/// `n` poles at `key` (dotted, from the top of `r`), each a number or [re, im] pair, finite and in
+/// `half_plane` (a pole with a positive real part is an unstable design: refused at load, not
+/// flown); an absent key keeps `poles`. The value used is recorded.
+void read_poles(TomlReader& r, std::string_view key, std::complex<double>* poles, int n,
+                PoleHalfPlane half_plane = PoleHalfPlane::closed_left);
 
 }  // namespace divepilot::app::config

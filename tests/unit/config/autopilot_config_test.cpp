@@ -627,6 +627,38 @@ TEST(AutopilotConfig, FourStateObserverModelIsReadWithItsChecks) {
   }
 }
 
+// An unstable design is refused at load, with the key: a law's closed-loop poles may not have a
+// positive real part (the SMC's pole at 0, its sliding direction, stays allowed), an observer's
+// error must decay (every real part < 0). Before, [0, 0.2, 0.22] passed --check and flew with the
+// pitch pinned at -pi.
+TEST(AutopilotConfig, UnstablePolesAreRefusedAtLoadNamingTheKey) {
+  const struct {
+    const char* text;
+    const char* key;
+    const char* why;
+  } bad[] = {
+      {"[smc]\npoles_per_s = [0.0, 0.2, 0.22]\n", "smc.poles_per_s", "element 1 is unstable (real part > 0)"},
+      {"[smc]\npoles_per_s = [0.0, [0.1, 0.2], [0.1, -0.2]]\n", "smc.poles_per_s", "element 1 is unstable"},
+      {"[adaptive_smc]\npoles_per_s = [0.5, -0.25, -0.27]\n", "adaptive_smc.poles_per_s", "element 0 is unstable"},
+      {"[observer]\npoles_per_s = [0.5, -2, -3]\n", "observer.poles_per_s", "element 0 is unstable"},
+      {"[observer]\npoles_per_s = [-1, 0, -3]\n", "observer.poles_per_s", "element 1 does not decay (real part 0)"},
+      {"[observer]\npoles_4state_per_s = [-1, -2, [0, 1], [0, -1]]\n", "observer.poles_4state_per_s",
+       "element 2 does not decay"},
+  };
+  for (const auto& b : bad) {
+    AutopilotConfig c;
+    const auto r = parse_autopilot_config(b.text, "inline", c);
+    CHECK_FALSE_TEXT(r.ok, b.text);
+    STRCMP_CONTAINS((std::string("inline:2: key '") + b.key + "'").c_str(), r.message.c_str());
+    STRCMP_CONTAINS(b.why, r.message.c_str());
+    CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
+  }
+  AutopilotConfig ok;  // the shipped SMC surface: one pole at 0, the observer strictly stable
+  const auto r = parse_autopilot_config("[smc]\npoles_per_s = [0.0, -0.2, -0.22]\n[observer]\npoles_per_s = [-2, -2.2, -2.4]\n",
+                                        "inline", ok);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+}
+
 // observer.depth_only_gain picks the depth-only observer's gain ("poles", the default, or
 // "kalman"), and [observer.kalman] its noise figures, each range-checked with its key named.
 TEST(AutopilotConfig, TheDepthOnlyKalmanGainIsChosenAndItsNoiseRangeChecked) {
