@@ -15,6 +15,7 @@ include(Dependencies)
 include(Warnings)
 include(Sanitizers)
 include(CppUTestDiscover)
+include(BadInputTests)
 
 enable_testing()
 

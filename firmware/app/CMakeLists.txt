@@ -7,6 +7,11 @@ foreach(part config)
   endif()
 endforeach()
 
+# The command-line checks every binary shares (cli_checks.hpp: header only, on CLI11).
+add_library(divepilot_cli_checks INTERFACE)
+target_include_directories(divepilot_cli_checks INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(divepilot_cli_checks INTERFACE CLI11::CLI11)
+
 add_library(divepilot_app_support STATIC
   realtime.cpp
   shutdown_signal.cpp

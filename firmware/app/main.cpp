@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/app_settings.hpp"
+#include "app/cli_checks.hpp"
 #include "app/config/law_names.hpp"
 #include "app/core_config.hpp"
 #include "app/csv_log.hpp"
@@ -207,9 +208,10 @@ int main(int argc, char** argv) {
   cli.add_option("--log", opt.log_dir, "Write DIR/firmware.csv (one row per cycle, by a low-priority thread)")
       ->type_name("DIR");
   cli.add_option("--duration", opt.duration_s, "Stop after S seconds of flight-clock time (simulated in lockstep)")
-      ->check(CLI::PositiveNumber)
+      ->check(app::cli::finite_positive())
       ->type_name("S");
-  cli.add_option("--cycles", opt.cycles, "Stop after N cycles")->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62))->type_name("N");
+  cli.add_option("--cycles", opt.cycles, "Stop after N cycles")
+      ->check(app::cli::unsigned_range(1, std::uint64_t{1} << 62))->type_name("N");
   cli.add_flag("--quiet", opt.quiet,
                "No start-up, event (mode changes, faults, rejected requests) and summary lines on stderr "
                "(errors and warnings still go there)");

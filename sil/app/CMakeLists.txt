@@ -24,3 +24,10 @@ divepilot_warnings(divepilot_sim_app)
 add_executable(divepilot-sim main.cpp)
 target_link_libraries(divepilot-sim PRIVATE divepilot_sim_app)
 divepilot_warnings(divepilot-sim)
+divepilot_bad_input_tests(sim_cli divepilot-sim unit
+    "NaNDuration|--scenario;${CMAKE_SOURCE_DIR}/sil/scenarios/default.toml;--duration;nan"
+    "NegativeDuration|--scenario;${CMAKE_SOURCE_DIR}/sil/scenarios/default.toml;--duration;-1"
+    "NegativeSeed|--scenario;${CMAKE_SOURCE_DIR}/sil/scenarios/default.toml;--seed;-5"
+    "HexSeed|--scenario;${CMAKE_SOURCE_DIR}/sil/scenarios/default.toml;--seed;0x10"
+    "InfiniteCommandWait|--scenario;${CMAKE_SOURCE_DIR}/sil/scenarios/default.toml;--command-wait;inf"
+    "NaNPlane|--scenario;${CMAKE_SOURCE_DIR}/sil/scenarios/default.toml;--open-loop;--plane;nan")

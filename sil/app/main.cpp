@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/config/law_names.hpp"
+#include "app/cli_checks.hpp"
 #include "can_mode.hpp"
 #include "devices/emulated_devices.hpp"
 #include "memory_mode.hpp"
@@ -68,8 +69,9 @@ int main(int argc, char** argv) {
                  "output folder (created): truth.csv (one row per step) and sim.json (counters); with --bus memory "
                  "also firmware.csv; with --open-loop open_loop.csv");
   cli.add_option("--duration", o.duration_s, "run time in simulated seconds (default: the scenario's duration_s)")
-      ->check(CLI::Range(0.0, 1e6));
-  cli.add_option("--seed", o.seed, "random seed, overriding the scenario's [scenario] seed");
+      ->check(divepilot::app::cli::finite_range(0.0, 1e6));
+  cli.add_option("--seed", o.seed, "random seed, overriding the scenario's [scenario] seed")
+      ->check(divepilot::app::cli::kUnsignedDecimal);
   cli.add_option("--no-device", o.no_device,
                  std::string("leave this device node to someone else on the bus (repeatable): ") +
                      divepilot::sil::devices::device_names_list() + " (not the actuators)");
@@ -79,12 +81,12 @@ int main(int argc, char** argv) {
   cli.add_option("--command-wait", o.command_wait_s,
                  "lockstep: wall seconds to wait for each cycle's commands and the next SYNC before holding the last "
                  "command (counted) / giving up")
-      ->check(CLI::Range(0.001, 600.0))
+      ->check(divepilot::app::cli::finite_range(0.001, 600.0))
       ->capture_default_str();
   cli.add_option("--start-wait", o.start_wait_s,
                  "wall seconds to wait for the autopilot's first SYNC, from the moment the simulator is ready "
                  "(or from SIGUSR1 with --start-signal)")
-      ->check(CLI::Range(0.001, 3600.0))
+      ->check(divepilot::app::cli::finite_range(0.001, 3600.0))
       ->capture_default_str();
   cli.add_flag("--start-signal", o.start_on_signal,
                "under a harness: --start-wait counts from SIGUSR1, which the harness sends once every process on the "

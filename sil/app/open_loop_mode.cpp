@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "app/cli_checks.hpp"
 #include "physics/toml_reader.hpp"
 #include "physics/open_loop.hpp"
 #include "physics/scenario.hpp"
@@ -12,9 +13,9 @@ namespace divepilot::sil::app {
 
 void add_open_loop_options(CLI::App& cli, OpenLoopOptions& o) {
   cli.add_option("--plane", o.plane_rad, "open loop: stern-plane command (rad; +ve dives), clipped by the servo limit")
-      ->check(CLI::Range(-1.0, 1.0));
+      ->check(divepilot::app::cli::finite_range(-1.0, 1.0));
   cli.add_option("--rpm", o.rpm, "open loop: thruster command (rpm), clipped by the thruster limit")
-      ->check(CLI::Range(-1e5, 1e5));
+      ->check(divepilot::app::cli::finite_range(-1e5, 1e5));
 }
 
 int run_open_loop_mode(const std::string& scenario_file, const OpenLoopOptions& o) {

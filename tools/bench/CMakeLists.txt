@@ -17,7 +17,7 @@ add_test(NAME bench_cli.TinyRunPrintsEveryRow
     -DJSON=${CMAKE_CURRENT_BINARY_DIR}/bench_cli_tiny.json
     -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_every_row.cmake)
 set_tests_properties(bench_cli.TinyRunPrintsEveryRow PROPERTIES LABELS integration TIMEOUT 300)
-foreach(bad
+divepilot_bad_input_tests(bench_cli divepilot-bench integration
     "NegativeBatches|--batches;-5"
     "ZeroBatchSize|--batch-size;0"
     "BatchSizeAboveLogRing|--batch-size;4097"
@@ -28,11 +28,3 @@ foreach(bad
     "UnknownCase|--case;no_such_case"
     "RemovedStepsOption|--steps;1000000"
     "UnwritableJson|--json;/nonexistent-dir/bench.json")
-  string(REPLACE "|" ";" parts "${bad}")
-  list(GET parts 0 name)
-  list(SUBLIST parts 1 -1 args)
-  add_test(NAME bench_cli.BadInput${name}
-    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:divepilot-bench> "-DARGS=${args}"
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_2.cmake)
-  set_tests_properties(bench_cli.BadInput${name} PROPERTIES LABELS integration)
-endforeach()

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/cli_checks.hpp"
 #include "divepilot/hal/can/dbc_writer.hpp"
 
 int main(int argc, char** argv) {
@@ -18,9 +19,21 @@ int main(int argc, char** argv) {
   double cycle_hz = 50.0;
   app.add_option("--out", out_path, "Write the DBC to FILE")->option_text("FILE");
   app.add_option("--check", check_path, "Exit 1 if FILE differs from the export")->option_text("FILE");
-  app.add_option("--bitrate", bitrate, "Bus bit rate for the load figure [bit/s]")->check(CLI::PositiveNumber);
-  app.add_option("--cycle-hz", cycle_hz, "Autopilot cycle rate (SYNC rate) [Hz]")->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+  // Classic CAN runs 10 kbit/s .. 1 Mbit/s; the autopilot's cycle 1 .. 1000 Hz.
+  app.add_option("--bitrate", bitrate, "Bus bit rate for the load figure [bit/s], 10000 .. 1000000")
+      ->check(divepilot::app::cli::finite_range(10'000.0, 1'000'000.0));
+  app.add_option("--cycle-hz", cycle_hz, "Autopilot cycle rate (SYNC rate) [Hz], 1 .. 1000")
+      ->check(divepilot::app::cli::finite_range(1.0, 1000.0));
+  app.footer("Exit status: 0 done (--check: the file matches); 1 --check: the file differs; 2 bad usage or a file\n"
+             "that cannot be read or written.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {  // CLI11's own exit codes (109, ...) are usage errors: 2
+    std::fprintf(stderr, "divepilot-dbc: %s (see --help)\n", e.what());
+    return 2;
+  }
 
   const std::string dbc = divepilot::hal::can::dbc_text(cycle_hz);
   int status = 0;

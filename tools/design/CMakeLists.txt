@@ -40,7 +40,7 @@ add_test(NAME design_cli.VehicleEmitConfig
   COMMAND divepilot-design --vehicle ${CMAKE_SOURCE_DIR}/sil/vehicles/remus100.toml --speed 1.54 --emit-config)
 set_tests_properties(design_cli.VehicleEmitConfig PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "\\[vehicle\\.heave_pitch_model\\]\na = \\[\n.*b = \\[-?[0-9.e-]+, -1\\.68205[0-9]*, 0, 0\\]\nspeed_m_s = 1\\.54\n")
-foreach(bad
+divepilot_bad_input_tests(design_cli divepilot-design unit
     "EmitConfigWithoutVehicle|--emit-config"
     "EmitConfigWithPoles|--vehicle;${CMAKE_SOURCE_DIR}/sil/vehicles/remus100.toml;--speed;1.54;--emit-config;--poles;0,-0.4,-0.45"
     "NoZeroPole|--poles;-0.1,-0.25,-0.27"
@@ -57,11 +57,3 @@ foreach(bad
     "NegativeSpeed|--U0;-6"
     "VehicleWithoutSpeed|--vehicle;${CMAKE_SOURCE_DIR}/sil/vehicles/remus100.toml"
     "MissingVehicleFile|--vehicle;/nonexistent.toml;--speed;1.5")
-  string(REPLACE "|" ";" parts "${bad}")
-  list(GET parts 0 name)
-  list(SUBLIST parts 1 -1 args)
-  add_test(NAME design_cli.BadInput${name}
-    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:divepilot-design> "-DARGS=${args}"
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_2.cmake)
-  set_tests_properties(design_cli.BadInput${name} PROPERTIES LABELS unit)
-endforeach()

@@ -26,6 +26,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/cli_checks.hpp"
 #include <cstring>
 
 #include "divepilot/hal/drivers/autopilot_devices.hpp"
@@ -176,22 +177,23 @@ int main(int argc, char** argv) {
       "Exit status: 0 when all samples were taken, 1 otherwise, 2 for bad usage.",
       "divepilot-latency"};
   cli.add_option("--can", iface, "CAN interface (default vcan0)")->type_name("IFACE");
-  cli.add_option("--samples", samples, "Cycles to measure after the warm-up (default 1000)")->check(CLI::PositiveNumber);
-  cli.add_option("--warmup", warmup, "Cycles ignored first (default 50)");
+  cli.add_option("--samples", samples, "Cycles to measure after the warm-up (default 1000)")
+      ->check(divepilot::app::cli::unsigned_range(1, 100'000'000));
+  cli.add_option("--warmup", warmup, "Cycles ignored first (default 50)")->check(divepilot::app::cli::kUnsignedDecimal);
   cli.add_option("--timeout", timeout_s, "Give up after S seconds of wall time (default 120)")
       ->type_name("S")
-      ->check(CLI::Range(0.001, 1e6));
+      ->check(divepilot::app::cli::finite_range(0.001, 1e6));
   cli.add_option("--ready-timeout", ready_timeout_s,
                  "With a command: give up if it has not reported ready after S seconds (default 120)")
       ->type_name("S")
-      ->check(CLI::Range(0.001, 1e6));
+      ->check(divepilot::app::cli::finite_range(0.001, 1e6));
   cli.add_option("command", command, "divepilot command line to start (after --)");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return cli.exit(e);
   } catch (const CLI::ParseError& e) {
-    (void)cli.exit(e);
+    std::fprintf(stderr, "divepilot-latency: %s (see --help)\n", e.what());  // one line
     return 2;
   }
 

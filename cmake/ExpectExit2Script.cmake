@@ -1,5 +1,5 @@
 # Runs EXE with ARGS and fails unless it exits with status 2, prints nothing on stdout and exactly
-# one line on stderr (divepilot-bench's bad-input contract).
+# one line on stderr: the bad-input contract of every divepilot binary (cmake/BadInputTests.cmake).
 execute_process(COMMAND ${EXE} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 2)
   message(FATAL_ERROR "expected exit status 2, got ${rc}: ${err}")
