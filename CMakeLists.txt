@@ -16,6 +16,7 @@ include(Warnings)
 include(Sanitizers)
 include(CppUTestDiscover)
 include(BadInputTests)
+include(Version)
 
 enable_testing()
 

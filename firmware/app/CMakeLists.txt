@@ -10,7 +10,7 @@ endforeach()
 # The command-line checks every binary shares (cli_checks.hpp: header only, on CLI11).
 add_library(divepilot_cli_checks INTERFACE)
 target_include_directories(divepilot_cli_checks INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/..")
-target_link_libraries(divepilot_cli_checks INTERFACE CLI11::CLI11)
+target_link_libraries(divepilot_cli_checks INTERFACE CLI11::CLI11 divepilot_version)
 
 add_library(divepilot_app_support STATIC
   realtime.cpp
@@ -50,7 +50,8 @@ target_link_libraries(divepilot_app_settings PUBLIC divepilot_firmware divepilot
 divepilot_warnings(divepilot_app_settings)
 
 add_executable(divepilot main.cpp)
-target_link_libraries(divepilot PRIVATE
+target_link_libraries(divepilot PRIVATE divepilot_cli_checks
   divepilot_flight divepilot_app_settings divepilot_app_support
   divepilot_hal_socketcan divepilot_hal_posix divepilot_hal_memory CLI11::CLI11)
 divepilot_warnings(divepilot)
+divepilot_version_test(divepilot)

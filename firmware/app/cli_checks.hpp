@@ -11,7 +11,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "divepilot/version.hpp"
+
 namespace divepilot::app::cli {
+
+/// --version: "NAME 0.1.0 (git <describe>)" on stdout, exit 0 (CLI11 throws CallForVersion, a
+/// CLI::Success, which main() hands to app.exit).
+inline void add_version_flag(CLI::App& app, const char* name) {
+  app.set_version_flag("--version", version_line(name), "Print the version (project version and git describe) and exit");
+}
 
 /// A finite number within [lo, hi] (NaN and infinity refused, whatever the range).
 inline CLI::Validator finite_range(double lo, double hi) {

@@ -223,9 +223,10 @@ int main(int argc, char** argv) {
                "With --check: print the configuration as loaded instead, as JSON (every key the loader reads, "
                "with the file's value or the default; --law applied)")
       ->needs("--check");
+  app::cli::add_version_flag(cli, "divepilot");
   try {
     cli.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
+  } catch (const CLI::Success& e) {  // --help, --version
     return cli.exit(e);
   } catch (const CLI::ParseError& e) {
     return fail(kExitUsage, std::string(e.what()) + " (see --help)");  // one line

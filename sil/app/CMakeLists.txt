@@ -11,7 +11,7 @@ add_library(divepilot_sim_app STATIC
 target_include_directories(divepilot_sim_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(divepilot_sim_app PUBLIC
   divepilot_sim_physics divepilot_sim_devices divepilot_hal_socketcan divepilot_hal_posix divepilot_hal_memory
-  CLI11::CLI11)
+  divepilot_cli_checks CLI11::CLI11)
 if(TARGET divepilot_flight AND TARGET divepilot_app_settings)
   target_sources(divepilot_sim_app PRIVATE memory_mode.cpp)
   target_link_libraries(divepilot_sim_app PUBLIC divepilot_flight divepilot_app_settings)
@@ -31,3 +31,4 @@ divepilot_bad_input_tests(sim_cli divepilot-sim unit
     "HexSeed|--scenario;${CMAKE_SOURCE_DIR}/sil/scenarios/default.toml;--seed;0x10"
     "InfiniteCommandWait|--scenario;${CMAKE_SOURCE_DIR}/sil/scenarios/default.toml;--command-wait;inf"
     "NaNPlane|--scenario;${CMAKE_SOURCE_DIR}/sil/scenarios/default.toml;--open-loop;--plane;nan")
+divepilot_version_test(divepilot-sim)

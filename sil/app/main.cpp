@@ -99,10 +99,11 @@ int main(int argc, char** argv) {
   cli.footer(
       "Exit status: 0 completed; 1 CAN interface or output files refused; 2 bad input (the message names file:line,\n"
       "key, value and range); 3 the run could not complete (e.g. the autopilot stopped answering).");
+  divepilot::app::cli::add_version_flag(cli, "divepilot-sim");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return cli.exit(e);  // --help
+    if (e.get_exit_code() == 0) return cli.exit(e);  // --help, --version
     std::fprintf(stderr, "divepilot-sim: %s (see --help)\n", e.what());  // one line
     return sil_app::kExitBadInput;
   }

@@ -1,7 +1,7 @@
 # divepilot-bench: cycle-time benchmark of the control laws, the whole core (Autopilot::step) and
 # the whole cycle (FlightCycle on the memory bus); host only, run it from a Release build.
 add_executable(divepilot-bench divepilot_bench.cpp)
-target_link_libraries(divepilot-bench PRIVATE divepilot_flight divepilot_hal_memory divepilot_firmware CLI11::CLI11)
+target_link_libraries(divepilot-bench PRIVATE divepilot_flight divepilot_hal_memory divepilot_firmware divepilot_cli_checks CLI11::CLI11)
 divepilot_warnings(divepilot-bench)
 
 # Command-line checks (they run the program, never assert on a figure): a tiny run prints every
@@ -28,3 +28,4 @@ divepilot_bad_input_tests(bench_cli divepilot-bench integration
     "UnknownCase|--case;no_such_case"
     "RemovedStepsOption|--steps;1000000"
     "UnwritableJson|--json;/nonexistent-dir/bench.json")
+divepilot_version_test(divepilot-bench)

@@ -48,6 +48,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/cli_checks.hpp"
 #include "autopilot/autopilot.hpp"
 #include "autopilot/law_table.hpp"
 #include "bench_vehicle.hpp"
@@ -638,9 +639,10 @@ int run(int argc, char** argv) {
       ->type_name("NAME (see --list)");
   app.add_option("--json", json_path, "also write the figures to this file as one JSON object")->type_name("FILE");
   app.add_flag("--list", list, "print the case names (after a run, the legend says what each times), then exit");
+  divepilot::app::cli::add_version_flag(app, "divepilot-bench");
   try {
     app.parse(argc, argv);
-  } catch (const CLI::Success& e) {  // --help
+  } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {  // every other CLI11 error (its own exit codes) is exit 2
     for (int i = 1; i < argc; ++i) {

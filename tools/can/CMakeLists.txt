@@ -14,3 +14,4 @@ divepilot_bad_input_tests(dbc_cli divepilot-dbc unit
     "ZeroCycleRate|--cycle-hz;0"
     "TextCycleRate|--cycle-hz;fifty"
     "MissingValue|--out")
+divepilot_version_test(divepilot-dbc)

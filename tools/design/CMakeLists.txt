@@ -1,6 +1,6 @@
 # divepilot-design: gain-design calculator (host only; DIVEPILOT_HOST_TOOLS).
 add_executable(divepilot-design divepilot_design.cpp)
-target_link_libraries(divepilot-design PRIVATE divepilot_firmware divepilot_config divepilot_sim_physics CLI11::CLI11)
+target_link_libraries(divepilot-design PRIVATE divepilot_firmware divepilot_config divepilot_sim_physics divepilot_cli_checks CLI11::CLI11)
 divepilot_warnings(divepilot-design)
 
 # Command-line checks: the Cristi1990 sec. VI example and the documented bad inputs (exit status 2).
@@ -57,3 +57,4 @@ divepilot_bad_input_tests(design_cli divepilot-design unit
     "NegativeSpeed|--U0;-6"
     "VehicleWithoutSpeed|--vehicle;${CMAKE_SOURCE_DIR}/sil/vehicles/remus100.toml"
     "MissingVehicleFile|--vehicle;/nonexistent.toml;--speed;1.5")
+divepilot_version_test(divepilot-design)

@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/Eigenvalues>
 
+#include "app/cli_checks.hpp"
 #include "app/config/autopilot_config.hpp"
 #include "control/observer/luenberger_observer.hpp"
 #include "control/smc/sliding_mode_design.hpp"
@@ -195,9 +196,10 @@ int run(int argc, char** argv) {
   app.add_flag("--emit-config", emit_config,
                "with --vehicle: print the [vehicle.heave_pitch_model] table of an autopilot configuration "
                "(observer.model = \"4state\") for that linearisation, valid within +-15 % of --speed");
+  divepilot::app::cli::add_version_flag(app, "divepilot-design");
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
+  } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "divepilot-design: " << e.what() << " (see --help)\n";

@@ -10,3 +10,4 @@ divepilot_bad_input_tests(latency_cli divepilot-latency unit
     "NegativeWarmup|--warmup;-1"
     "NaNTimeout|--timeout;nan"
     "InfiniteReadyTimeout|--ready-timeout;inf")
+divepilot_version_test(divepilot-latency)

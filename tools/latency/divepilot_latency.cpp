@@ -188,9 +188,10 @@ int main(int argc, char** argv) {
       ->type_name("S")
       ->check(divepilot::app::cli::finite_range(0.001, 1e6));
   cli.add_option("command", command, "divepilot command line to start (after --)");
+  divepilot::app::cli::add_version_flag(cli, "divepilot-latency");
   try {
     cli.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
+  } catch (const CLI::Success& e) {  // --help, --version
     return cli.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "divepilot-latency: %s (see --help)\n", e.what());  // one line

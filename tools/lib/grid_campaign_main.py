@@ -43,6 +43,7 @@ sys.path.insert(0, os.path.join(ROOT, "tools", "lib"))
 
 from divepilot_tools import grid_campaign as gc  # noqa: E402
 from divepilot_tools.scenario_info import built  # noqa: E402
+from divepilot_tools.version import version_argument  # noqa: E402
 
 SIL = os.path.join(ROOT, "tools", "sil")
 CAMPAIGN = os.path.join(ROOT, "tools", "campaign")
@@ -169,6 +170,7 @@ def overlay_plots(jobs: list[gc.Job], out: str, seed: int) -> None:
 
 def main() -> int:
     ap = Parser(prog="tools/campaign", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--version", **version_argument("tools/campaign"))
     ap.add_argument("scenarios", nargs="*", metavar="SCENARIO|DIR",
                     help="scenario files or folders (default: sil/scenarios/suite)")
     ap.add_argument("--law", "--controller", dest="law",

@@ -25,6 +25,7 @@ import tomllib
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "tools", "lib"))
+from divepilot_tools.version import version_argument  # noqa: E402
 
 DEFAULT_SCENARIO = os.path.join(ROOT, "sil", "scenarios", "default.toml")
 BUILD = os.path.join(ROOT, "build", "release")
@@ -125,6 +126,7 @@ def ensure_built(quiet: bool) -> None:
 def main() -> int:
     ap = argparse.ArgumentParser(prog="tools/sil", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--version", **version_argument("tools/sil"))
     ap.add_argument("scenario", nargs="?", default=DEFAULT_SCENARIO, help="scenario file (default: %(default)s)")
     ap.add_argument("--law", "--controller", dest="law", metavar="NAME",
                     help="control law, overriding the scenario's (--list shows them; --controller is an alias)")
