@@ -21,4 +21,19 @@ inline model::HeavePitchModel remus100_jacobian_154() {
   return m;
 }
 
+// The table remus100-default.autopilot.toml flies: neutral ballast (B = W = 299 N) at 1500 rpm,
+// 1.5463 m/s (divepilot-design --emit-config, full precision).
+inline model::HeavePitchModel remus100_neutral_15463() {
+  model::HeavePitchModel m;
+  m.a << -1.1412230314064005, 0.60678798553019786, 0.013295953584097246, 0,  //
+      4.78319023777079, -0.50587220744376749, -0.7055897343684201, 0,          //
+      0, 1, 0, 0,                                                             //
+      0.99854980804836568, 0, -1.5485456886232818, 0;
+  m.b << -0.29973737214468593, -1.695849407632712, 0, 0;
+  m.speed_m_s = 1.5463;
+  m.min_speed_m_s = 1.3143549999999999;
+  m.max_speed_m_s = 1.7782449999999999;
+  return m;
+}
+
 }  // namespace divepilot::test

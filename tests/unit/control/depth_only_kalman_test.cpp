@@ -10,6 +10,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "control/observer/full_order_observer.hpp"
+#include "remus100_jacobian.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -23,20 +24,8 @@ namespace {
 constexpr double kPeriod = 0.02;
 constexpr double kOffsetPole = -0.3;
 
-// REMUS 100's 4-state model [w, q, theta, z] at 1500 rpm, 1.5463 m/s: the simulator's Jacobian
-// (divepilot-design --emit-config, as in sil/scenarios/remus100-default.autopilot.toml).
-model::HeavePitchModel remus_model() {
-  model::HeavePitchModel m;
-  m.a << -1.1412230314064005, 0.60678798553019786, 0.013295953584097246, 0,  //
-      4.78319023777079, -0.50587220744376749, -0.7055897343684201, 0,          //
-      0, 1, 0, 0,                                                             //
-      0.99854980804836568, 0, -1.5485456886232818, 0;
-  m.b << -0.29973737214468593, -1.695849407632712, 0, 0;
-  m.speed_m_s = 1.5463;
-  m.min_speed_m_s = 1.31;
-  m.max_speed_m_s = 1.78;
-  return m;
-}
+// REMUS 100's 4-state model [w, q, theta, z] at 1500 rpm, 1.5463 m/s, neutral ballast.
+model::HeavePitchModel remus_model() { return test::remus100_neutral_15463(); }
 
 control::DepthOnlyKalman remus_noise() {
   control::DepthOnlyKalman k;  // the defaults: REMUS's depth sensor held 5 cycles

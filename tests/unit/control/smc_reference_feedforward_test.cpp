@@ -8,6 +8,7 @@
 #include "control/smc/reference_state.hpp"
 #include "control/smc/sliding_mode_controller.hpp"
 #include "control/smc/sliding_mode_design.hpp"
+#include "remus100_jacobian.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -97,12 +98,7 @@ TEST(SmcReferenceFeedforward, WithItTheLawTracksAMovingReferenceWithoutItItLags)
 // holds w, q and theta still while the depth changes at exactly the rate asked; the 3-state
 // model's is k_theta = -1/U0, k_delta = -a2/(b U0).
 TEST(SmcReferenceFeedforward, TheFourStateTrimIsAnEquilibriumOfThatModel) {
-  model::HeavePitchModel m;
-  m.a << -1.1412230314064005, 0.60678798553019786, 0.013295953584097246, 0,  //
-      4.78319023777079, -0.50587220744376749, -0.7055897343684201, 0,          //
-      0, 1, 0, 0,                                                             //
-      0.99854980804836568, 0, -1.5485456886232818, 0;
-  m.b << -0.29973737214468593, -1.695849407632712, 0, 0;
+  const model::HeavePitchModel m = test::remus100_neutral_15463();
   DiveTrim trim;
   CHECK(dive_trim(m, trim));
   DOUBLES_EQUAL(-0.676, trim.theta_per_rate, 5e-4);
