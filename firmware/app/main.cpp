@@ -224,13 +224,8 @@ int main(int argc, char** argv) {
                "with the file's value or the default; --law applied)")
       ->needs("--check");
   app::cli::add_version_flag(cli, "divepilot");
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::Success& e) {  // --help, --version
-    return cli.exit(e);
-  } catch (const CLI::ParseError& e) {
-    return fail(kExitUsage, std::string(e.what()) + " (see --help)");  // one line
-  }
+  static_assert(kExitUsage == 2, "app::cli::parse exits 2 on a usage error");
+  if (const auto done = app::cli::parse(cli, argc, argv, "divepilot")) return *done;
   if (list_laws) {
     std::fputs(app::law_table_text().c_str(), stdout);
     return kExitOk;

@@ -2,6 +2,7 @@ target_sources(divepilot_firmware PRIVATE
   smc/sliding_mode_design.cpp
   smc/sliding_mode_controller.cpp
   smc/smc_law.cpp
+  smc/reference_state.cpp
   observer/luenberger_observer.cpp
   observer/full_order_observer.cpp
   adaptive_smc/adaptive_sliding_mode.cpp

@@ -36,7 +36,6 @@ namespace divepilot::safety {
 namespace {
 
 constexpr double kTimeTolerance_s = 1e-6;
-constexpr double kMaxBeamTilt_rad = 1.3962634015954636;  // 80 deg from the vertical
 constexpr std::uint8_t kNmtOperational = 5;
 
 constexpr std::size_t index(FaultId f) noexcept { return static_cast<std::size_t>(f); }
@@ -267,7 +266,7 @@ void HealthMonitor::update_altitude(const autopilot::Inputs& in, const CoreObser
     // The body beam (sin a, cos a) (x forward, z down) pitched by theta (nose up +) points down by
     // cos a cos theta - sin a sin theta = cos(a + theta), as sil/physics/echo_sounder.hpp tilts it.
     const double tilt = config_.echo_ahead_beam_angle_rad + in.attitude.pitch_rad;
-    if (std::fabs(tilt) < kMaxBeamTilt_rad) {
+    if (std::fabs(tilt) < kMaxEchoBeamTilt_rad) {
       report_.altitude_m = in.echo_ahead.range_m * std::cos(tilt);
       valid = true;
     }

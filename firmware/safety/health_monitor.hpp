@@ -96,6 +96,10 @@ struct LatchConfig {
   return l;
 }
 
+// The tilt from the vertical (beam angle + pitch) beyond which the sounder ahead's range gives no
+// altitude: 80 deg, the beam nearly level. Also the bound of its configured beam angle.
+inline constexpr double kMaxEchoBeamTilt_rad = 1.3962634015954636;
+
 struct HealthConfig {
   double period_s{0.02};
   double sensor_stale_s{0.1};           // 5 cycles at 50 Hz (every sensor answers every SYNC)

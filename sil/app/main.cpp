@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   cli.add_option("--duration", o.duration_s, "run time in simulated seconds (default: the scenario's duration_s)")
       ->check(divepilot::app::cli::finite_range(0.0, 1e6));
   cli.add_option("--seed", o.seed, "random seed, overriding the scenario's [scenario] seed")
-      ->check(divepilot::app::cli::kUnsignedDecimal);
+      ->check(divepilot::app::cli::unsigned_range());
   cli.add_option("--no-device", o.no_device,
                  std::string("leave this device node to someone else on the bus (repeatable): ") +
                      divepilot::sil::devices::device_names_list() + " (not the actuators)");

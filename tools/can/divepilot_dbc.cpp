@@ -27,14 +27,7 @@ int main(int argc, char** argv) {
   app.footer("Exit status: 0 done (--check: the file matches); 1 --check: the file differs; 2 bad usage or a file\n"
              "that cannot be read or written.");
   divepilot::app::cli::add_version_flag(app, "divepilot-dbc");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {  // --help, --version
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {  // CLI11's own exit codes (109, ...) are usage errors: 2
-    std::fprintf(stderr, "divepilot-dbc: %s (see --help)\n", e.what());
-    return 2;
-  }
+  if (const auto done = divepilot::app::cli::parse(app, argc, argv, "divepilot-dbc")) return *done;
 
   const std::string dbc = divepilot::hal::can::dbc_text(cycle_hz);
   int status = 0;

@@ -197,14 +197,7 @@ int run(int argc, char** argv) {
                "with --vehicle: print the [vehicle.heave_pitch_model] table of an autopilot configuration "
                "(observer.model = \"4state\") for that linearisation, valid within +-15 % of --speed");
   divepilot::app::cli::add_version_flag(app, "divepilot-design");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {  // --help, --version
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "divepilot-design: " << e.what() << " (see --help)\n";
-    return 2;
-  }
+  if (const auto done = divepilot::app::cli::parse(app, argc, argv, "divepilot-design")) return *done;
 
   app::config::AutopilotConfig cfg;
   if (!config_path.empty()) {

@@ -25,9 +25,9 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <cstring>
 
 #include "app/cli_checks.hpp"
-#include <cstring>
 
 #include "divepilot/hal/drivers/autopilot_devices.hpp"
 #include "divepilot/hal/posix/monotonic_clock.hpp"
@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
   cli.add_option("--can", iface, "CAN interface (default vcan0)")->type_name("IFACE");
   cli.add_option("--samples", samples, "Cycles to measure after the warm-up (default 1000)")
       ->check(divepilot::app::cli::unsigned_range(1, 100'000'000));
-  cli.add_option("--warmup", warmup, "Cycles ignored first (default 50)")->check(divepilot::app::cli::kUnsignedDecimal);
+  cli.add_option("--warmup", warmup, "Cycles ignored first (default 50)")->check(divepilot::app::cli::unsigned_range());
   cli.add_option("--timeout", timeout_s, "Give up after S seconds of wall time (default 120)")
       ->type_name("S")
       ->check(divepilot::app::cli::finite_range(0.001, 1e6));
@@ -189,14 +189,7 @@ int main(int argc, char** argv) {
       ->check(divepilot::app::cli::finite_range(0.001, 1e6));
   cli.add_option("command", command, "divepilot command line to start (after --)");
   divepilot::app::cli::add_version_flag(cli, "divepilot-latency");
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::Success& e) {  // --help, --version
-    return cli.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "divepilot-latency: %s (see --help)\n", e.what());  // one line
-    return 2;
-  }
+  if (const auto done = divepilot::app::cli::parse(cli, argc, argv, "divepilot-latency")) return *done;
 
   posix::MonotonicClock clock;
   RawCan port;

@@ -25,6 +25,8 @@ namespace divepilot::app::config {
 
 namespace {
 
+constexpr double kDegPerRad = 57.29577951308232;
+
 // The loader's view of the shared reader (app/config/toml_reader.hpp): dotted keys from the top of
 // the file, each value read over the default in the struct it goes to, every value used recorded
 // for --check --json. Failures throw config::ConfigError in the one message format.
@@ -80,7 +82,6 @@ struct Reader {
 
   // An angle given in degrees (the key ends in _deg), stored in radians.
   void degrees(std::string_view key, double& value_rad, double lo_deg, double hi_deg, std::string_view accepted) {
-    constexpr double kDegPerRad = 57.29577951308232;
     double deg = value_rad * kDegPerRad;
     const double before = deg;
     number(key, deg, lo_deg, hi_deg, accepted);
@@ -164,16 +165,14 @@ void read_envelope_and_safety(Reader& r, AutopilotConfig& c) {
 }
 
 // [sensors]: the mounting the health monitor needs. The sounder ahead's beam angle (forward of
-// body-down): its range alone gives the altitude range cos(angle + pitch); from 80 deg the beam is
-// nearly level and its range says little about the seabed below.
+// body-down): its range alone gives the altitude range cos(angle + pitch); at the monitor's tilt
+// limit (safety::kMaxEchoBeamTilt_rad, 80 deg) the beam is nearly level and says little of the seabed.
 void read_sensors(Reader& r, AutopilotConfig& c) {
   constexpr std::string_view kKey = "sensors.echo_ahead.beam_angle_deg";
   constexpr std::string_view kAccepted = "0 .. 80 deg, 80 excluded (forward of body-down)";
-  constexpr double kMaxDeg = 80.0;
-  constexpr double kDegPerRad = 57.29577951308232;
   double& angle = c.health.echo_ahead_beam_angle_rad;
-  r.degrees(kKey, angle, 0.0, kMaxDeg, kAccepted);
-  if (angle >= kMaxDeg / kDegPerRad) r.fail(kKey, "out of range", kAccepted);
+  r.degrees(kKey, angle, 0.0, safety::kMaxEchoBeamTilt_rad * kDegPerRad, kAccepted);
+  if (angle >= safety::kMaxEchoBeamTilt_rad) r.fail(kKey, "out of range", kAccepted);
 }
 
 // [failsafe]: one reaction per rule (safety/failsafe_policy.hpp), from that rule's accepted set.
@@ -208,7 +207,6 @@ void read_law_tables(Reader& r, AutopilotConfig& c) {
 }
 
 void read_abort_and_surface(Reader& r, AutopilotConfig& c) {
-  constexpr double kDegPerRad = 57.29577951308232;
   r.degrees("abort.rise_pitch_deg", c.abort.rise_pitch_rad, 1.0, 45.0, "1 .. 45 deg nose up, <= envelope.max_pitch_deg");
   if (c.abort.rise_pitch_rad > c.envelope.max_pitch_rad + 1e-12) {
     r.fail("abort.rise_pitch_deg", "above envelope.max_pitch_deg", "<= envelope.max_pitch_deg");

@@ -16,12 +16,10 @@ void SmcLaw::read(LawSection& s, Params& p) noexcept {
 core::DesignStatus SmcLaw::make(const LawContext& ctx, const Params& p, std::optional<Controller>& out) noexcept {
   SlidingModeDesign sd;
   if (auto st = design_sliding_mode(ctx.model, p.poles, sd); !st.ok()) return st;
-  // The 4-state model's trim where it is the model of the depth loop's speed (so in its units too).
+  // The 4-state model's trim where it is the model of the depth loop's speed (so in its units too;
+  // an absent table has an empty speed range).
   DiveTrim trim = dive_trim(sd);
-  if (ctx.heave_pitch.finite() && !ctx.heave_pitch.a.isZero() && ctx.heave_pitch.valid_at(ctx.model.u0)) {
-    DiveTrim four;
-    if (dive_trim(ctx.heave_pitch, four)) trim = four;
-  }
+  if (DiveTrim four; ctx.heave_pitch.valid_at(ctx.model.u0) && dive_trim(ctx.heave_pitch, four)) trim = four;
   out.emplace(sd, p.gains, trim);
   return core::DesignStatus::success();
 }
