@@ -117,8 +117,10 @@ TEST(DepthOnlyKalman, NoPlacedPoleSetHasALowerErrorVarianceOnItsNoise) {
 
 // The observer as it runs, on the linear model as the plant driven by exactly the noise of the
 // design (Gaussian, fixed seed): the sample covariance of its error over 2000 s matches the
-// design's posterior covariance P - m c P. About 2000 independent samples at the slowest error
-// time constant (~1 s): a variance within 15 % (5 standard errors).
+// design's posterior covariance P - m c P. The vehicle states' errors decay in 0.5 s or less
+// (thousands of independent samples: their variances within 5 %, measured 0.3 .. 2.4 %); the plane
+// offset's error in 42 s (some 50 samples, so its variance is known to about 20 % at one sd:
+// within 15 %, measured -9.6 %). The seed is fixed, so the run is the same every time.
 TEST(DepthOnlyKalman, TheRunningObserverHasTheDesignedCovariance) {
   const control::DepthOnlyKalman k = remus_noise();
   control::FullOrderDesign d;
@@ -157,7 +159,7 @@ TEST(DepthOnlyKalman, TheRunningObserverHasTheDesignedCovariance) {
   for (int i = 0; i < control::kObserverStates; ++i) {
     char msg[96];
     std::snprintf(msg, sizeof msg, "state %d: sample %.4g, designed %.4g", i, sample(i, i), posterior(i, i));
-    DOUBLES_EQUAL_TEXT(1.0, sample(i, i) / posterior(i, i), 0.15, msg);
+    DOUBLES_EQUAL_TEXT(1.0, sample(i, i) / posterior(i, i), i == control::kPlaneOffset ? 0.15 : 0.05, msg);
   }
 }
 
