@@ -297,8 +297,7 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
     }
     if (generator_primed_) {
       // Without a speed (the log lost, no rpm estimate) the configured limit, not the last one.
-      generator_.set_max_rate(speed.source != SpeedSource::none ? speed_depth_rate(speed.m_s)
-                                                                : config_.guidance.max_depth_rate_m_s);
+      generator_.set_max_rate(depth_rate_limit(speed, act.use_observer));
       depth_reference = generator_.step(tg.depth_m).z_m;
     }
   }
@@ -410,9 +409,13 @@ Outputs Autopilot::stopped() const noexcept {
 // U sin(theta_max) (U: speed_estimate.hpp); never below the configured max_depth_rate_m_s.
 // Pitching to theta_max at speed U sinks the vehicle at U sin(theta_max) less its heave, so the
 // reference asks for what the pitch limit allows.
-double Autopilot::speed_depth_rate(double speed_m_s) const noexcept {
-  return std::fmax(config_.guidance.max_depth_rate_m_s,
-                   std::fabs(speed_m_s) * std::sin(config_.depth_loop_max_pitch_rad()));
+double Autopilot::depth_rate_limit(const SpeedEstimate& speed, bool on_observer) const noexcept {
+  const double full = config_.depth_loop_max_pitch_rad();
+  const double pitch = on_observer ? config_.degraded_depth_loop_max_pitch_rad() : full;
+  const double floor = config_.guidance.max_depth_rate_m_s * (std::sin(pitch) / std::sin(full));
+  // Without a speed (the log lost, no rpm estimate) the floor, not the last limit.
+  if (speed.source == SpeedSource::none) return floor;
+  return std::fmax(floor, std::fabs(speed.m_s) * std::sin(pitch));
 }
 
 }  // namespace divepilot::autopilot

@@ -12,6 +12,7 @@
 #include "autopilot/control_law.hpp"
 #include "autopilot/mode_manager.hpp"
 #include "autopilot/observer_bank.hpp"
+#include "autopilot/speed_estimate.hpp"
 #include "control/observer/full_order_observer.hpp"
 #include "control/actuator_model/stern_plane_servo.hpp"
 #include "control/actuator_model/thruster_shaft.hpp"
@@ -50,7 +51,9 @@ class Autopilot {
 
   [[nodiscard]] double clip_depth(double target_m, bool& clipped) const noexcept;
   [[nodiscard]] double leg_error(const safety::HealthReport& h, double pitch_rad) const noexcept;
-  [[nodiscard]] double speed_depth_rate(double speed_m_s) const noexcept;
+  /// The command generator's depth-rate limit: U sin(max pitch) above the configured floor, both
+  /// at guidance.degraded_max_pitch_deg on the depth-only observer.
+  [[nodiscard]] double depth_rate_limit(const SpeedEstimate& speed, bool on_observer) const noexcept;
   [[nodiscard]] Targets targets(const Inputs& in, const safety::HealthReport& h,
                                 const safety::FailsafeActions& act) noexcept;
 

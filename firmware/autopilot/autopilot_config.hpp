@@ -84,6 +84,11 @@ struct GuidanceConfig {
   // The steepest pitch the depth loop may ask for (guidance.max_pitch_deg): the PID cascade's
   // pitch set point limit; never more than envelope.max_pitch_deg.
   double max_pitch_rad{0.3490658503988659};  // 20 deg
+  // guidance.degraded_max_pitch_deg: the steepest dive while the law flies on the depth-only
+  // observer (gyro lost, failsafe.attitude_lost = "degrade"), whose pitch estimate is poorer the
+  // steeper the dive; 0: max_pitch_rad. It lowers the depth-rate limit, U sin(this), and the
+  // fixed floor max_depth_rate_m_s with it in the same ratio.
+  double degraded_max_pitch_rad{0.0};
   // guidance.speed_per_rpm_m_s: the vehicle's speed through the water per shaft rpm at steady
   // speed (U = k n: the propeller's thrust Xprop n|n| balances the hull's drag Xu|u| u|u| at
   // steady speed, as in Prestero's REMUS 100 model the simulator flies: 1500 rpm gives 1.5463 m/s,
@@ -156,6 +161,13 @@ struct AutopilotConfig {
   // The steepest pitch the depth loop may ask for: guidance.max_pitch_deg within the envelope's.
   [[nodiscard]] double depth_loop_max_pitch_rad() const noexcept {
     return guidance.max_pitch_rad < envelope.max_pitch_rad ? guidance.max_pitch_rad : envelope.max_pitch_rad;
+  }
+  // ... and on the depth-only observer.
+  [[nodiscard]] double degraded_depth_loop_max_pitch_rad() const noexcept {
+    const double full = depth_loop_max_pitch_rad();
+    return guidance.degraded_max_pitch_rad > 0.0 && guidance.degraded_max_pitch_rad < full
+               ? guidance.degraded_max_pitch_rad
+               : full;
   }
 };
 

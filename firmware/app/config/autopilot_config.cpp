@@ -493,6 +493,8 @@ std::string read_autopilot_config(const toml::table& root, const std::string& so
   r.number("guidance.lambda_rad_s", c.guidance.lambda_rad_s, 1e-3, 10.0, "0.001 .. 10 rad/s");
   r.number("guidance.max_depth_rate_m_s", c.guidance.max_depth_rate_m_s, 0.0, 10.0, "0 .. 10 m/s (0: no rate limit)");
   r.degrees("guidance.max_pitch_deg", c.guidance.max_pitch_rad, 1.0, 89.0, "1 .. 89 deg, <= envelope.max_pitch_deg");
+  r.degrees("guidance.degraded_max_pitch_deg", c.guidance.degraded_max_pitch_rad, 1.0, 89.0,
+            "1 .. 89 deg, <= guidance.max_pitch_deg (absent: max_pitch_deg)");
   r.number("guidance.speed_per_rpm_m_s", c.guidance.speed_per_rpm_m_s, 0.0, 1.0,
            "0 .. 1 m/s per rpm (0: the fixed max_depth_rate_m_s alone)");
   r.number("timeouts.setpoint_stale_s", c.timeouts.setpoint_stale_s, 0.0, 3600.0, "0 .. 3600 s");
@@ -500,6 +502,10 @@ std::string read_autopilot_config(const toml::table& root, const std::string& so
   read_sensors(r, c);
   if (r.present("guidance.max_pitch_deg") && c.guidance.max_pitch_rad > c.envelope.max_pitch_rad + 1e-12) {
     r.fail("guidance.max_pitch_deg", "above envelope.max_pitch_deg", "<= envelope.max_pitch_deg");
+  }
+  if (r.present("guidance.degraded_max_pitch_deg") &&
+      c.guidance.degraded_max_pitch_rad > c.depth_loop_max_pitch_rad() + 1e-12) {
+    r.fail("guidance.degraded_max_pitch_deg", "above guidance.max_pitch_deg", "<= guidance.max_pitch_deg");
   }
   read_failsafe(r, c);
   // "mission" is not a mode: it is ARMED's start_mission done at boot.

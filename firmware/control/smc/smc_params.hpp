@@ -10,6 +10,9 @@ namespace divepilot::control {
 struct SmcParams {
   core::Poles<3> poles{0.0, -0.25, -0.27};  // one at zero (sliding_mode_design.hpp)
   SlidingModeGains gains{};
+  // 0: Cristi1990's surface. < 0: the surface is designed on the model augmented with the depth
+  // error's integral, with this fourth pole (design_sliding_mode_integral), 1/s.
+  double integral_pole_per_s{0.0};
 };
 
 }  // namespace divepilot::control

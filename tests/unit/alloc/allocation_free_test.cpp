@@ -105,7 +105,6 @@ TEST(AllocationFree, ObserverBasedSmc) {
   LONGS_EQUAL(0, disarm());
 }
 
-// The 4-state observer with its depth-only twin, switching between them (gyro lost and back).
 // With the reference feedforward: the law input's path, a moving reference every cycle.
 TEST(AllocationFree, SlidingModeControllerTrackingTheReference) {
   SlidingModeDesign d;
@@ -121,6 +120,32 @@ TEST(AllocationFree, SlidingModeControllerTrackingTheReference) {
     in.reference = {20.0 * std::sin(0.05 * t), std::cos(0.05 * t), -0.05 * std::sin(0.05 * t), -0.0025 * std::cos(0.05 * t)};
     in.error = p.x - model::StateVector(0.0, 0.0, in.reference.z_m);
     p.step(smc.step(in));
+  }
+  LONGS_EQUAL(0, disarm());
+  CHECK(p.x.allFinite());
+}
+
+// With the depth error's integral and the plane filter, through resets and PITCH-style spells
+// (where the integral is set afresh): the integral-augmented design is init-only.
+TEST(AllocationFree, SlidingModeControllerWithIntegralAndPlaneFilter) {
+  SlidingModeDesign d;
+  CHECK(design_sliding_mode_integral(kNominal, {0.0, -0.25, -0.27}, -0.1, d).ok());
+  SlidingModeGains g{4.0, 0.4, 0.4};
+  g.reference_feedforward = 1.0;
+  g.plane_filter_s = 0.2;
+  SlidingModeController smc(d, g);
+  Plant p = make_plant();
+  LawInput in;
+  in.dt_s = kPeriod;
+  arm();
+  for (int k = 0; k < kSteps; ++k) {
+    const double t = k * kPeriod;
+    in.depth_style = (k / 5000) % 4 != 3;
+    if (k % 20000 == 0) smc.reset(in, in.previous_plane_rad);
+    in.reference = {20.0 * std::sin(0.05 * t), std::cos(0.05 * t), -0.05 * std::sin(0.05 * t), -0.0025 * std::cos(0.05 * t)};
+    in.error = p.x - model::StateVector(0.0, 0.0, in.depth_style ? in.reference.z_m : p.x(2));
+    in.previous_plane_rad = smc.step(in);
+    p.step(in.previous_plane_rad);
   }
   LONGS_EQUAL(0, disarm());
   CHECK(p.x.allFinite());
@@ -144,6 +169,7 @@ TEST(AllocationFree, FullOrderObserverWithTheKalmanTwin) {
   CHECK(std::isfinite(sum));
 }
 
+// The 4-state observer with its depth-only twin, switching between them (gyro lost and back).
 TEST(AllocationFree, FullOrderObserverAndItsTwin) {
   model::HeavePitchModel m;  // a stable 4-state model: heave and pitch damped, z' = w - U theta
   m.a << -1.0, 0.5, 0.0, 0.0, 0.3, -0.7, -0.03, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, -1.5, 0.0;

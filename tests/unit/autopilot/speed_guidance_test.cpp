@@ -25,7 +25,8 @@ struct Flight {
   bool speed_invalid{false};
 };
 
-Flight fly_step(double speed_per_rpm, bool fitted_log, std::optional<double> log_m_s, double log_until_s = 1e9) {
+Flight fly_step(double speed_per_rpm, bool fitted_log, std::optional<double> log_m_s, double log_until_s = 1e9,
+                double gyro_until_s = 1e9, double degraded_max_pitch_deg = 0.0) {
   autopilot::AutopilotConfig c = test::cristi1990_config();
   c.model = model::DivePlaneModel{0.36975, 0.70353, -1.75094, 1.5463};  // REMUS 100 at 1500 rpm, metres
   c.params<control::SmcLaw>().poles = {0.0, -0.2, -0.22};
@@ -37,6 +38,7 @@ Flight fly_step(double speed_per_rpm, bool fitted_log, std::optional<double> log
   c.guidance.lambda_rad_s = 1.0;
   c.guidance.max_depth_rate_m_s = 0.3;
   c.guidance.speed_per_rpm_m_s = speed_per_rpm;
+  c.guidance.degraded_max_pitch_rad = degraded_max_pitch_deg * M_PI / 180.0;
   c.health.speed_log_fitted = fitted_log;
   autopilot::Autopilot ap;
   CHECK(ap.init(c).ok());
@@ -46,7 +48,8 @@ Flight fly_step(double speed_per_rpm, bool fitted_log, std::optional<double> log
   double peak = 0.0, previous = 10.0;
   Flight f;
   for (int k = 0; k < 6000; ++k) {  // 120 s
-    autopilot::Inputs in = test::sense(p, c, k * test::kPeriod, static_cast<std::uint32_t>(k), true, k > 0 ? &out : nullptr);
+    const double t = k * test::kPeriod;
+    autopilot::Inputs in = test::sense(p, c, t, static_cast<std::uint32_t>(k), t < gyro_until_s, k > 0 ? &out : nullptr);
     // 1 mm/s of dither: a log that repeats itself exactly for 10 s is stuck.
     if (log_m_s && in.time_s < log_until_s) in.speed_log = {*log_m_s + ((k & 1) != 0 ? 0.001 : 0.0), in.time_s};
     out = ap.step(in);
@@ -120,4 +123,23 @@ TEST(SpeedGuidance, ALogLostInFlightWithoutAnRpmEstimateGivesTheConfiguredLimitB
   DOUBLES_EQUAL(0.3, f.peak_rate_after_40s, 1e-3);
   CHECK(f.speed_invalid);
   CHECK(f.last_source == autopilot::SpeedSource::none);
+}
+
+TEST(SpeedGuidance, OnTheDepthOnlyObserverTheDiveIsAsSteepAsTheDegradedPitchLimit) {
+  // Gyro lost at 2 s (failsafe.attitude_lost = "degrade", the policy's default): from then on the
+  // reference dives at U sin(10 deg) = 1.5463 x 0.17365 = 0.2685 m/s, the floor scaled alike
+  // (0.3 sin 10 / sin 20 = 0.152 m/s) below it.
+  const Flight f = fly_step(1.5463 / 1500.0, false, std::nullopt, 1e9, 2.0, 10.0);
+  DOUBLES_EQUAL(1.5463 * std::sin(10.0 * M_PI / 180.0), f.peak_rate_after_40s, 1e-3);
+  // The key absent: the same flight dives at the full limit.
+  const Flight full = fly_step(1.5463 / 1500.0, false, std::nullopt, 1e9, 2.0, 0.0);
+  DOUBLES_EQUAL(1.5463 * std::sin(20.0 * M_PI / 180.0), full.peak_rate_after_40s, 1e-3);
+  // With the gyro the degraded limit does not apply.
+  DOUBLES_EQUAL(1.5463 * std::sin(20.0 * M_PI / 180.0),
+                fly_step(1.5463 / 1500.0, false, std::nullopt, 1e9, 1e9, 10.0).peak_rate_after_40s, 1e-3);
+}
+
+TEST(SpeedGuidance, WithoutASpeedOnTheObserverTheFloorIsScaledByThePitchLimits) {
+  const Flight f = fly_step(0.0, false, std::nullopt, 1e9, 2.0, 10.0);
+  DOUBLES_EQUAL(0.3 * std::sin(10.0 * M_PI / 180.0) / std::sin(20.0 * M_PI / 180.0), f.peak_rate_after_40s, 1e-3);
 }

@@ -92,7 +92,7 @@ TEST(AutopilotConfig, UnknownKeyIsAnErrorNamingItsLine) {
   AutopilotConfig c;
   const auto r = parse_autopilot_config("[smc]\nkn_rad = 4\nphi_typo = 0.3\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("inline:3: key 'smc.phi_typo' = 0.3: unknown key; accepted the keys of [smc]: kn_rad, phi, plane_limit_rad, poles_per_s, reference_feedforward, state_source", r.message.c_str());
+  STRCMP_CONTAINS("inline:3: key 'smc.phi_typo' = 0.3: unknown key; accepted the keys of [smc]: integral_pole_per_s, kn_rad, phi, plane_filter_s, plane_limit_rad, poles_per_s, reference_feedforward, state_source", r.message.c_str());
 }
 
 TEST(AutopilotConfig, ValueErrorsCarryTheLineOfTheKey) {
@@ -720,6 +720,52 @@ TEST(AutopilotConfig, TheSmcReferenceFeedforwardIsAFractionOfOne) {
     CHECK_FALSE_TEXT(r.ok, bad);
     STRCMP_CONTAINS("key 'smc.reference_feedforward'", r.message.c_str());
     STRCMP_CONTAINS("0 .. 1", r.message.c_str());
+    CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
+  }
+}
+
+// smc.integral_pole_per_s (-10 .. 0, 0 the published law) and smc.plane_filter_s (0 .. 10 s): each
+// bad value is the one line with the key and its range; a pole the design refuses cannot get in.
+TEST(AutopilotConfig, TheSmcIntegralPoleAndPlaneFilterAreRangeChecked) {
+  AutopilotConfig c;
+  DOUBLES_EQUAL(0.0, c.params<control::SmcLaw>().integral_pole_per_s, 0.0);
+  DOUBLES_EQUAL(0.0, c.params<control::SmcLaw>().gains.plane_filter_s, 0.0);
+  auto r = parse_autopilot_config("[smc]\nintegral_pole_per_s = -0.4\nplane_filter_s = 0.2\n", "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  DOUBLES_EQUAL(-0.4, c.params<control::SmcLaw>().integral_pole_per_s, 0.0);
+  DOUBLES_EQUAL(0.2, c.params<control::SmcLaw>().gains.plane_filter_s, 0.0);
+  struct Bad {
+    const char* key;
+    const char* value;
+    const char* range;
+  };
+  for (const Bad& b : {Bad{"integral_pole_per_s", "0.1", "-10 .. 0 1/s"}, Bad{"integral_pole_per_s", "-11", "-10 .. 0 1/s"},
+                       Bad{"integral_pole_per_s", "nan", "-10 .. 0 1/s"}, Bad{"integral_pole_per_s", "-inf", "-10 .. 0 1/s"},
+                       Bad{"integral_pole_per_s", "\"fast\"", "-10 .. 0 1/s"}, Bad{"integral_pole_per_s", "[-0.4]", "-10 .. 0 1/s"},
+                       Bad{"plane_filter_s", "-0.1", "0 .. 10 s"}, Bad{"plane_filter_s", "11", "0 .. 10 s"},
+                       Bad{"plane_filter_s", "inf", "0 .. 10 s"}, Bad{"plane_filter_s", "true", "0 .. 10 s"}}) {
+    AutopilotConfig e;
+    r = parse_autopilot_config(std::string("[smc]\n") + b.key + " = " + b.value + "\n", "inline", e);
+    CHECK_FALSE_TEXT(r.ok, b.value);
+    STRCMP_CONTAINS((std::string("key 'smc.") + b.key + "'").c_str(), r.message.c_str());
+    STRCMP_CONTAINS(b.range, r.message.c_str());
+    CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
+  }
+}
+
+// guidance.degraded_max_pitch_deg: 1 .. 89 deg and not above guidance.max_pitch_deg.
+TEST(AutopilotConfig, TheDegradedDivePitchIsNoSteeperThanTheDivePitch) {
+  AutopilotConfig c;
+  DOUBLES_EQUAL(c.depth_loop_max_pitch_rad(), c.degraded_depth_loop_max_pitch_rad(), 0.0);  // absent: the same
+  auto r = parse_autopilot_config("[guidance]\ndegraded_max_pitch_deg = 10\n", "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  DOUBLES_EQUAL(10.0 * M_PI / 180.0, c.degraded_depth_loop_max_pitch_rad(), 1e-15);
+  for (const char* bad : {"0", "90", "nan", "inf", "\"gentle\"", "25"}) {
+    AutopilotConfig e;
+    r = parse_autopilot_config(std::string("[guidance]\nmax_pitch_deg = 20\ndegraded_max_pitch_deg = ") + bad + "\n",
+                               "inline", e);
+    CHECK_FALSE_TEXT(r.ok, bad);
+    STRCMP_CONTAINS("key 'guidance.degraded_max_pitch_deg'", r.message.c_str());
     CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
   }
 }

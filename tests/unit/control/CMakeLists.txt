@@ -17,5 +17,6 @@ divepilot_add_cpputest(test_control
     redefined_output_law_test.cpp
     depth_only_kalman_test.cpp
     smc_reference_feedforward_test.cpp
+    smc_integral_test.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)
