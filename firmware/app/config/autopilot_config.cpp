@@ -245,8 +245,16 @@ void read_four_state_observer(Reader& r, AutopilotConfig& c) {
   r.poles<4>("observer.poles_4state_per_s", c.observer_poles_4, PoleHalfPlane::open_left);
   r.number("observer.plane_offset_pole_per_s", c.observer_offset_pole, -20.0, -0.01,
            "-20 .. -0.01 1/s (the 4-state observer's plane offset: its learning rate)");
-  r.choice("observer.depth_only_gain", c.observer_kalman.enabled,
-           std::array<std::pair<const char*, bool>, 2>{{{"poles", false}, {"kalman", true}}});
+  enum class DepthOnlyGain : std::uint8_t { poles, kalman, kalman_without_gyro };
+  DepthOnlyGain gain = !c.observer_kalman.enabled          ? DepthOnlyGain::poles
+                       : c.observer_kalman.gyro_lost_only ? DepthOnlyGain::kalman_without_gyro
+                                                          : DepthOnlyGain::kalman;
+  r.choice("observer.depth_only_gain", gain,
+           std::array<std::pair<const char*, DepthOnlyGain>, 3>{{{"poles", DepthOnlyGain::poles},
+                                                                 {"kalman", DepthOnlyGain::kalman},
+                                                                 {"kalman_without_gyro", DepthOnlyGain::kalman_without_gyro}}});
+  c.observer_kalman.enabled = gain != DepthOnlyGain::poles;
+  c.observer_kalman.gyro_lost_only = gain == DepthOnlyGain::kalman_without_gyro;
   control::DepthOnlyKalman& k = c.observer_kalman;
   r.number("observer.kalman.depth_sd_m", k.depth_sd_m, 1e-6, 10.0,
            "1e-6 .. 10 m (the depth's noise per observer cycle; a sample held k cycles: sd sqrt(k))");

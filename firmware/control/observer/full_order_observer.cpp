@@ -116,9 +116,12 @@ DesignStatus FullOrderObserver::init(const model::HeavePitchModel& model, const 
                                      const core::Poles<4>& continuous_poles, double offset_pole, double period_s,
                                      int max_coast_cycles, const DepthOnlyKalman& kalman) {
   if (max_coast_cycles < 0) return DesignStatus::failure(DesignError::bad_argument, "max_coast_cycles < 0");
-  const bool has_twin = channels.pitch_rate || channels.pitch;
+  const bool measures_attitude = channels.pitch_rate || channels.pitch;
+  // The twin runs while the attitude is invalid: on depth alone when the configured observer
+  // measures the attitude; with the Kalman gain when that gain is for the gyro's loss only.
+  const bool has_twin = measures_attitude || (kalman.enabled && kalman.gyro_lost_only);
   FullOrderDesign configured;
-  if (kalman.enabled && !has_twin) {
+  if (kalman.enabled && !measures_attitude && !kalman.gyro_lost_only) {
     if (!channels.depth) return DesignStatus::failure(DesignError::bad_argument, "observer needs a measured channel");
     if (const auto st = design_depth_only_kalman(model, kalman, period_s, configured); !st.ok()) return st;
   } else if (const auto st = design_full_order_observer(model, channels, continuous_poles, offset_pole, period_s, configured);

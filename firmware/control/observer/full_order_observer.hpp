@@ -63,7 +63,7 @@ struct FullOrderDesign {
 // The depth-only observer's gain from a steady-state Kalman filter instead of placed poles: with
 // depth alone, the pitch is a second derivative of a noisy, quantised signal, and poles fast
 // enough for the lag are too fast for the noise (faults/gyro-loss-120s.toml: no one pole set kept
-// every random seed within the band; remus100-gyro-degrade.autopilot.toml has the sweep). The
+// every random seed within the band; that scenario has the sweep). The
 // filter weighs the two from the noise the vehicle has: continuous white accelerations on w and q
 // (the forces and moments the linear model misses) and a random walk of the plane offset, against
 // the depth's noise per observer cycle. A depth sensor slower than the cycle, its sample held k
@@ -71,6 +71,10 @@ struct FullOrderDesign {
 // 50 Hz cycle, with its 1 cm quantum, sqrt((0.02^2 + 0.01^2/12) * 5) = 0.045 m).
 struct DepthOnlyKalman {
   bool enabled{false};
+  // Only while the attitude is invalid: a configured observer on depth alone keeps its placed
+  // poles while the gyro is valid (then only its heave and offset are flown) and switches to the
+  // Kalman gain without it (observer.depth_only_gain = "kalman_without_gyro").
+  bool gyro_lost_only{false};
   double depth_sd_m{0.045};             // the depth's noise, sd per observer cycle
   double heave_accel_m_s2{0.05};        // w' white noise, m/s^2 per sqrt(Hz)
   double pitch_accel_rad_s2{0.3};       // q' white noise, rad/s^2 per sqrt(Hz)
@@ -99,7 +103,9 @@ class FullOrderObserver {
  public:
   /// Designs the configured observer and, when it measures q or theta, its depth-only twin. With
   /// `kalman.enabled` the observer that runs on depth alone (the configured one when it measures
-  /// only z, else the twin) takes the Kalman gain; the poles design the others.
+  /// only z, else the twin) takes the Kalman gain; the poles design the others. With
+  /// `kalman.gyro_lost_only` too, a configured observer on depth alone keeps its poles and gets a
+  /// Kalman twin for the cycles without a valid attitude.
   [[nodiscard]] core::DesignStatus init(const model::HeavePitchModel& model, const FullOrderChannels& channels,
                                         const core::Poles<4>& continuous_poles, double offset_pole,
                                         double period_s, int max_coast_cycles, const DepthOnlyKalman& kalman = {});

@@ -170,7 +170,7 @@ TEST(SimFaults, EveryCampaignScenarioPassesTheCheck) {
     CHECK(r.out.find("scenario valid") != std::string::npos);
     ++n;
   }
-  LONGS_EQUAL(22, n);
+  LONGS_EQUAL(23, n);
 }
 
 TEST(SimFaults, AFaultOnADeviceLeftToAnotherNodeIsRefused) {

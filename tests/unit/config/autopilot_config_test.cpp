@@ -659,8 +659,8 @@ TEST(AutopilotConfig, UnstablePolesAreRefusedAtLoadNamingTheKey) {
   CHECK_TRUE_TEXT(r.ok, r.message.c_str());
 }
 
-// observer.depth_only_gain picks the depth-only observer's gain ("poles", the default, or
-// "kalman"), and [observer.kalman] its noise figures, each range-checked with its key named.
+// observer.depth_only_gain picks the depth-only observer's gain ("poles", the default, "kalman"
+// or "kalman_without_gyro"), and [observer.kalman] its noise figures, each range-checked with its key named.
 TEST(AutopilotConfig, TheDepthOnlyKalmanGainIsChosenAndItsNoiseRangeChecked) {
   AutopilotConfig c;
   CHECK_FALSE(c.observer_kalman.enabled);
@@ -675,16 +675,22 @@ TEST(AutopilotConfig, TheDepthOnlyKalmanGainIsChosenAndItsNoiseRangeChecked) {
   DOUBLES_EQUAL(0.5, c.observer_kalman.pitch_accel_rad_s2, 0.0);
   DOUBLES_EQUAL(0.002, c.observer_kalman.offset_drift_rad, 0.0);
   CHECK_TEXT(r.resolved_json.find("\"depth_only_gain\" : \"kalman\"") != std::string::npos, r.resolved_json.c_str());
+  CHECK_FALSE(c.observer_kalman.gyro_lost_only);
+  r = parse_autopilot_config("[observer]\ndepth_only_gain = \"kalman_without_gyro\"\n", "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  CHECK_TRUE(c.observer_kalman.enabled);
+  CHECK_TRUE(c.observer_kalman.gyro_lost_only);
   r = parse_autopilot_config("[observer]\ndepth_only_gain = \"poles\"\n", "inline", c);
   CHECK_TRUE_TEXT(r.ok, r.message.c_str());
   CHECK_FALSE(c.observer_kalman.enabled);
+  CHECK_FALSE(c.observer_kalman.gyro_lost_only);
 
   for (const char* bad : {"\"lqe\"", "\"\"", "1", "true"}) {
     AutopilotConfig e;
     r = parse_autopilot_config(std::string("[observer]\ndepth_only_gain = ") + bad + "\n", "inline", e);
     CHECK_FALSE_TEXT(r.ok, bad);
     STRCMP_CONTAINS("key 'observer.depth_only_gain'", r.message.c_str());
-    STRCMP_CONTAINS("\"poles\", \"kalman\"", r.message.c_str());
+    STRCMP_CONTAINS("\"poles\", \"kalman\", \"kalman_without_gyro\"", r.message.c_str());
     CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
   }
   const struct {

@@ -90,7 +90,7 @@ TEST(DepthOnlyKalman, GainsSolveTheFilterRiccatiEquationAndAreStable) {
 
 // The Kalman gain is the least-variance one for the noise it is designed for: every placed pole
 // set of the 4-state observer (the default -1 .. -1.6, the faster -3 .. -3.9 of
-// remus100-gyro-degrade before this gain) has a larger pitch, heave and depth error variance on
+// REMUS's gyro-loss configuration before this gain) has a larger pitch, heave and depth error variance on
 // that noise. Computed sd of the pitch error: Kalman 0.089 rad, -3 .. -3.9 0.097, -2 .. -2.5 0.119,
 // -1 .. -1.6 0.273 (the noise is a guess at what the linear model misses, so large).
 TEST(DepthOnlyKalman, NoPlacedPoleSetHasALowerErrorVarianceOnItsNoise) {
@@ -182,6 +182,34 @@ TEST(DepthOnlyKalman, WithTheGyroMeasuredOnlyTheTwinTakesTheKalmanGain) {
   control::FullOrderObserver without;  // kalman.enabled false: poles for both
   CHECK(without.init(remus_model(), gyro, poles, kOffsetPole, kPeriod, 50).ok());
   CHECK((without.depth_only_design().m - kalman.m).norm() > 1e-3);
+}
+
+// "kalman_without_gyro" on an observer of depth alone: its placed poles while the attitude is
+// valid, the Kalman gain while it is not; plain "kalman" gives it the Kalman gain throughout.
+TEST(DepthOnlyKalman, WithoutGyroOnlyTheDepthAloneObserverSwitchesToTheKalmanGain) {
+  control::DepthOnlyKalman k = remus_noise();
+  control::FullOrderDesign kalman;
+  CHECK(control::design_depth_only_kalman(remus_model(), k, kPeriod, kalman).ok());
+  const control::FullOrderChannels depth_alone;
+  const core::Poles<4> poles{-1.0, -1.2, -1.4, -1.6};
+  control::FullOrderDesign placed;
+  CHECK(control::design_full_order_observer(remus_model(), depth_alone, poles, kOffsetPole, kPeriod, placed).ok());
+  control::FullOrderObserver always;
+  CHECK(always.init(remus_model(), depth_alone, poles, kOffsetPole, kPeriod, 50, k).ok());
+  CHECK((always.design().m - kalman.m).norm() == 0.0);
+  k.gyro_lost_only = true;
+  control::FullOrderObserver obs;
+  CHECK(obs.init(remus_model(), depth_alone, poles, kOffsetPole, kPeriod, 50, k).ok());
+  CHECK((obs.design().m - placed.m).norm() == 0.0);
+  CHECK((obs.depth_only_design().m - kalman.m).norm() == 0.0);
+  CHECK((placed.m - kalman.m).norm() > 1e-3);
+  obs.update(NAN, NAN, 10.0, 0.0, true);
+  obs.update(NAN, NAN, 10.0, 0.0, true);
+  CHECK_FALSE(obs.on_depth_only());
+  obs.update(NAN, NAN, 10.0, 0.0, false);
+  CHECK_TRUE(obs.on_depth_only());
+  obs.update(NAN, NAN, 10.0, 0.0, true);
+  CHECK_FALSE(obs.on_depth_only());
 }
 
 // Noise figures the filter cannot use: a depth sd or offset drift of zero (R singular; the offset

@@ -193,16 +193,16 @@ TEST(FaultLoader, EveryFaultCampaignFileLoads) {
     const std::string stem = entry.path().stem().string();
     CHECK_TEXT(s.faults.size() >= 1 || stem.rfind("max-depth", 0) == 0 || stem == "min-altitude", path.c_str());
     // The REMUS campaign flies the default configuration; the gyro loss on Cristi1990's linear
-    // vehicle (where the depth-only observer holds, unlike on REMUS) flies that paper's Fig. 3, and
-    // the 120 s gyro loss on REMUS the configuration that flies on through it.
+    // vehicle flies that paper's Fig. 3, and the gyro loss that aborts the configuration that keeps
+    // that option.
     const bool linear = stem == "gyro-dropout-linear";
     const bool long_loss = stem == "gyro-loss-120s";
-    const char* config = linear      ? "scenarios/cristi1990-fig3.autopilot.toml"
-                         : long_loss ? "scenarios/remus100-gyro-degrade.autopilot.toml"
-                                     : "scenarios/remus100-default.autopilot.toml";
+    const char* config = linear                        ? "scenarios/cristi1990-fig3.autopilot.toml"
+                         : stem == "gyro-dropout-abort" ? "scenarios/remus100-gyro-abort.autopilot.toml"
+                                                        : "scenarios/remus100-default.autopilot.toml";
     CHECK_TEXT(s.autopilot_config == std::filesystem::path(sil_path(config)).lexically_normal().string(), path.c_str());
     CHECK_TEXT(s.duration_s >= 90.0 && s.duration_s <= (linear ? 260.0 : long_loss ? 300.0 : 180.0), path.c_str());
     for (const FaultSpec& f : s.faults) CHECK_TEXT(f.start_s >= 60.0, path.c_str());  // after the first leg settled
   }
-  LONGS_EQUAL(22, files);
+  LONGS_EQUAL(23, files);
 }
