@@ -103,6 +103,12 @@ inline autopilot::AutopilotConfig vehicle_config(autopilot::Law law) {
   c.law = law;
   if (!autopilot::law_entry(law).needs_heave_pitch_state) c.model = model::DivePlaneModel{0.7, 0.03, -0.035, 6.0 * kFoot};
   c.params<control::SmcLaw>() = {{0.0, -0.25, -0.27}, control::SlidingModeGains{4.0, 0.4, 0.4}};
+  // The smc law with the three options REMUS flies it with (sil/scenarios/remus100-default): the
+  // reference feedforward, the depth integral on the surface (a pole below the surface's) and the
+  // plane filter; the per-step cost of the published law is no more than this.
+  c.params<control::SmcLaw>().gains.reference_feedforward = 1.0;
+  c.params<control::SmcLaw>().gains.plane_filter_s = 0.2;
+  c.params<control::SmcLaw>().integral_pole_per_s = -0.1;
   // PID cascade on this model (metres): inner pitch loop at 0.3 rad/s ((0.3^2 - a2) / |b|), the
   // depth loop 5x slower (2 * 0.06 / U0, 0.06^2 / U0); only for timing, not a tuned design.
   c.params<control::PidCascadeLaw>().depth = {0.0656, 0.00197, 0.0};
