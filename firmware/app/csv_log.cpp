@@ -103,6 +103,7 @@ constexpr std::array kColumns{
     Column{"speed_source", [](std::FILE* f, const CycleRecord& r) {
              std::fputs(autopilot::to_string(static_cast<autopilot::SpeedSource>(r.speed_source)), f);
            }},
+    Column{"speed_setpoint_m_s", [](std::FILE* f, const CycleRecord& r) { real(f, r.speed_setpoint_m_s); }},
 };
 
 }  // namespace

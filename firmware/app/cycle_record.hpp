@@ -50,6 +50,7 @@ struct CycleRecord {
   double altitude_m{0.0};
   double speed_m_s{0.0};
   std::uint8_t speed_source{0};  // autopilot::SpeedSource by value
+  double speed_setpoint_m_s{0.0};
   double depth_setpoint_m{0.0};
   double depth_reference_m{0.0};
   double plane_cmd_rad{0.0};

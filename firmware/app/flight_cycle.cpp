@@ -213,6 +213,7 @@ void FlightCycle::fill_record(bool overrun) noexcept {
   r.altitude_m = out.altitude_m;
   r.speed_m_s = out.speed_m_s;
   r.speed_source = static_cast<std::uint8_t>(out.speed_source);
+  r.speed_setpoint_m_s = out.speed_setpoint_m_s;
   r.depth_setpoint_m = out.depth_setpoint_m;
   r.depth_reference_m = out.depth_reference_m;
   r.plane_cmd_rad = out.plane_cmd_rad;

@@ -78,6 +78,14 @@ core::DesignStatus Autopilot::init(const AutopilotConfig& config) noexcept {
   generator_primed_ = false;
   servo_model_.emplace(config.stern_plane, period);
   thruster_model_.emplace(config.thruster, period);
+  speed_loop_on_ = false;
+  speed_setpoint_m_s_ = config.guidance.speed_per_rpm_m_s * config.start.cruise_rpm;
+  if (config.speed.pi &&
+      !speed_loop_.init({config.speed.kp_rpm_s_per_m, config.speed.ki_rpm_per_m, config.speed.setpoint_weight,
+                         config.guidance.speed_per_rpm_m_s, config.thruster.rpm_min, config.thruster.rpm_max})) {
+    return core::DesignStatus::failure(core::DesignError::bad_argument,
+                                       "speed loop: needs guidance.speed_per_rpm_m_s > 0, gains >= 0, rpm_min < rpm_max");
+  }
   monitor_.init(config_.health, config.water.density_kg_m3, config.water.surface_pressure_pa, config.water.gravity_m_s2);
 
   ModeManagerConfig mc;
@@ -152,6 +160,10 @@ Autopilot::Targets Autopilot::targets(const Inputs& in, const safety::HealthRepo
     depth_setpoint_m_ = in.setpoint.depth_m;
     altitude_setpoint_m_ = in.setpoint.altitude_m;
     altitude_setpoint_known_ = true;
+    // A speed of 0 (or nonsense) is no speed asked: the cruise speed.
+    const double cruise_m_s = config_.guidance.speed_per_rpm_m_s * config_.start.cruise_rpm;
+    speed_setpoint_m_s_ = std::isfinite(in.setpoint.speed_m_s) && in.setpoint.speed_m_s > 0.0 ? in.setpoint.speed_m_s
+                                                                                               : cruise_m_s;
   }
   if (in.mode_request.stamp_s >= 0.0 && in.mode_request.request == ModeRequest::pitch) {
     pitch_request_rad_ = in.mode_request.pitch_rad;
@@ -168,6 +180,7 @@ Autopilot::Targets Autopilot::targets(const Inputs& in, const safety::HealthRepo
 
   const double cruise = config_.start.cruise_rpm;
   t.rpm = leg != nullptr && !leg->cruise ? leg->rpm : cruise;
+  t.cruise = leg == nullptr || leg->cruise;
   switch (mode) {
     case Mode::depth:
       t.depth_m = clip_depth(leg != nullptr ? leg->target : depth_setpoint_m_, t.clipped);
@@ -192,6 +205,7 @@ Autopilot::Targets Autopilot::targets(const Inputs& in, const safety::HealthRepo
       break;
     case Mode::abort:
       t.depth_style = false;
+      t.cruise = false;
       t.pitch_rad = config_.abort.rise_pitch_rad;
       if (act.thrust == safety::AbortThrust::none ||
           (act.thrust == safety::AbortThrust::jammed && abort_thrust_ == safety::AbortThrust::rise)) {
@@ -205,6 +219,7 @@ Autopilot::Targets Autopilot::targets(const Inputs& in, const safety::HealthRepo
     case Mode::idle:
     case Mode::armed:
       t.rpm = 0.0;
+      t.cruise = false;
       break;
   }
   // Min altitude: PITCH gives way to a climb to the ceiling.
@@ -348,6 +363,17 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
       plane = flying.step(li);
     }
   }
+  // The speed loop instead of the cruise rpm, started from the rpm the shaft turns at.
+  if (config_.speed.pi) {
+    const bool on = law_runs(mode) && tg.cruise;
+    const double u = speed.source != SpeedSource::none ? speed.m_s : std::numeric_limits<double>::quiet_NaN();
+    if (on && !speed_loop_on_) speed_loop_.reset(speed_setpoint_m_s_, u, thruster_model_->rpm());
+    speed_loop_on_ = on;
+    if (on) {
+      const double r = speed_loop_.step(speed_setpoint_m_s_, u, config_.cycle_period_s);
+      if (std::isfinite(r)) rpm = r;
+    }
+  }
   // A non-finite command (a law fed a NaN it did not catch) must not become a hard-over: the
   // saturation maps NaN to a limit, so it is caught before.
   if (!std::isfinite(plane)) {
@@ -386,6 +412,7 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   out.altitude_m = h.altitude_valid ? h.altitude_m : 0.0;
   out.speed_m_s = speed.m_s;
   out.speed_source = speed.source;
+  out.speed_setpoint_m_s = config_.speed.pi ? speed_setpoint_m_s_ : 0.0;
   out.depth_setpoint_m = tg.depth_style ? tg.depth_m : (depth_ok ? depth : x_hat(model::kDepth));
   out.depth_reference_m = tg.depth_style ? depth_reference : out.depth_setpoint_m;
   out.est_pitch_rate_rad_s = x_hat(model::kPitchRate);

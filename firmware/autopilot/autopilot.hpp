@@ -16,6 +16,7 @@
 #include "control/observer/full_order_observer.hpp"
 #include "control/actuator_model/stern_plane_servo.hpp"
 #include "control/actuator_model/thruster_shaft.hpp"
+#include "control/speed/speed_loop.hpp"
 #include "core/design_status.hpp"
 #include "guidance/command_generator.hpp"
 #include "safety/failsafe_policy.hpp"
@@ -46,6 +47,7 @@ class Autopilot {
     double depth_m{0.0};        // after the envelope
     double pitch_rad{0.0};
     double rpm{0.0};
+    bool cruise{false};         // rpm is start.cruise_rpm in a flying mode: the speed loop may fly instead
     bool clipped{false};
   };
 
@@ -68,6 +70,9 @@ class Autopilot {
   bool on_fallback_{false};
   std::optional<control::SternPlaneServo> servo_model_;
   std::optional<control::ThrusterShaft> thruster_model_;
+  control::SpeedLoop speed_loop_;
+  bool speed_loop_on_{false};
+  double speed_setpoint_m_s_{0.0};
   guidance::CommandGenerator generator_;
   bool generator_primed_{false};  // restarted from the present depth on entering depth control
 

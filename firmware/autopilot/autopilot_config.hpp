@@ -99,6 +99,18 @@ struct GuidanceConfig {
   double speed_per_rpm_m_s{0.0};
 };
 
+// [speed]: how the thruster is commanded in the flying modes (ABORT keeps its own thrust, a
+// mission leg its own rpm). "rpm": start.cruise_rpm, fixed (the default). "pi": the speed loop
+// (control/speed/speed_loop.hpp) on the mission computer's speed set point (its SETPOINT frame's
+// speed, while fresh and > 0; before the first, and at 0, k x start.cruise_rpm), fed back by
+// the speed through the water (the speed log's, else the rpm estimate: then the feedforward).
+struct SpeedConfig {
+  bool pi{false};
+  double kp_rpm_s_per_m{0.0};
+  double ki_rpm_per_m{0.0};
+  double setpoint_weight{1.0};  // b of kp (b u_d - u)
+};
+
 struct MissionStartConfig {
   Mode mode{Mode::idle};             // mode after BOOT: idle, armed, depth or pitch (SIL: armed)
   bool fly_mission{false};           // after BOOT: fly the configured mission (start.mode = "mission")
@@ -140,6 +152,7 @@ struct AutopilotConfig {
   WaterConfig water{};
   EnvelopeConfig envelope{};
   GuidanceConfig guidance{};
+  SpeedConfig speed{};
   TimeoutConfig timeouts{};
   MissionStartConfig start{};
   safety::HealthConfig health{};     // period_s, max_depth_m, min_altitude_m follow cycle/envelope

@@ -29,4 +29,5 @@ target_sources(divepilot_firmware PRIVATE
   nmp/redefined_output_config.cpp
   nmp/inverse_servo_law.cpp
   nmp/integral_smc_law.cpp
+  speed/speed_loop.cpp
 )

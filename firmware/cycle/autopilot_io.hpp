@@ -140,6 +140,7 @@ struct Outputs {
   double altitude_m{0.0};         // the health monitor's altitude (down beam first) while valid, else 0
   double speed_m_s{0.0};          // speed through the water guidance used (0 with source none)
   SpeedSource speed_source{SpeedSource::none};
+  double speed_setpoint_m_s{0.0};  // what the speed loop flies ([speed] control = "pi"), else 0
   // Estimates and internals, for the log.
   double depth_setpoint_m{0.0};   // the set point in force (after envelope clipping)
   double max_depth_limit_m{0.0};  // the configured envelope limit (for the log and the metrics)

@@ -198,6 +198,18 @@ void read_failsafe(Reader& r, AutopilotConfig& c) {
 }
 
 // Each law's own table, read by the law (its descriptor's read(), control/law_context.hpp).
+// [speed]: the thruster on a speed loop needs the steady speed per rpm (its feedforward).
+void read_speed(Reader& r, AutopilotConfig& c) {
+  r.choice("speed.control", c.speed.pi, std::array<std::pair<const char*, bool>, 2>{{{"rpm", false}, {"pi", true}}});
+  r.number("speed.kp_rpm_s_per_m", c.speed.kp_rpm_s_per_m, 0.0, 1e5, "0 .. 1e5 rpm per m/s");
+  r.number("speed.ki_rpm_per_m", c.speed.ki_rpm_per_m, 0.0, 1e5, "0 .. 1e5 rpm per m");
+  r.number("speed.setpoint_weight", c.speed.setpoint_weight, 0.0, 1.0, "0 .. 1 (b of kp (b u_d - u))");
+  if (c.speed.pi && !(c.guidance.speed_per_rpm_m_s > 0.0)) {
+    r.fail("speed.control", "\"pi\" needs guidance.speed_per_rpm_m_s > 0 (the feedforward u / k)",
+           "\"rpm\", or \"pi\" with guidance.speed_per_rpm_m_s > 0");
+  }
+}
+
 void read_law_tables(Reader& r, AutopilotConfig& c) {
   for (const autopilot::LawEntry& e : autopilot::kLaws) {
     LawSectionReader section(r.top, e.config_section);
@@ -537,6 +549,7 @@ std::string read_autopilot_config(const toml::table& root, const std::string& so
                                            : autopilot::Mode::idle;
   r.number("start.depth_setpoint_m", c.start.depth_setpoint_m, 0.0, 11000.0, "0 .. 11000 m");
   r.number("start.cruise_rpm", c.start.cruise_rpm, -1e5, 1e5, "-1e5 .. 1e5 rpm");
+  read_speed(r, c);
   read_abort_and_surface(r, c);
   read_mission(r, c);
   if (c.start.fly_mission && c.mission.empty()) {

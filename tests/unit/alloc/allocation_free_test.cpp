@@ -17,6 +17,7 @@
 #include "control/observer/luenberger_observer.hpp"
 #include "control/self_tuning/self_tuning_smc.hpp"
 #include "control/smc/sliding_mode_controller.hpp"
+#include "control/speed/speed_loop.hpp"
 #include "core/low_pass.hpp"
 #include "core/rate_limiter.hpp"
 #include "core/rls.hpp"
@@ -149,6 +150,23 @@ TEST(AllocationFree, SlidingModeControllerWithIntegralAndPlaneFilter) {
   }
   LONGS_EQUAL(0, disarm());
   CHECK(p.x.allFinite());
+}
+
+// The speed loop through resets, both rpm limits and a lost speed (NaN).
+TEST(AllocationFree, SpeedLoop) {
+  SpeedLoop loop;
+  CHECK(loop.init({2448.0, 379.0, 0.5, 0.0010309, 0.0, 2000.0}));
+  double u = 1.0, sum = 0.0;
+  arm();
+  for (int k = 0; k < kSteps; ++k) {
+    if (k % 10000 == 0) loop.reset(1.5, u, 1455.0);
+    const double target = (k / 3000) % 2 == 0 ? 2.0 : 1.0;
+    const double rpm = loop.step(target, (k % 997) == 0 ? NAN : u, kPeriod);
+    u += kPeriod * (0.0010309 * rpm - u) / 6.46;
+    sum += rpm;
+  }
+  LONGS_EQUAL(0, disarm());
+  CHECK(std::isfinite(sum));
 }
 
 // The Kalman gain on the twin (designed at init: the Riccati solver allocates there, not here).

@@ -106,7 +106,7 @@ TEST(CsvLog, SafetyColumnsAreAppendedAndWrittenAsNames) {
   const std::vector<std::string> h = split(app::csv_header());
   const std::vector<std::string> appended{"degraded", "previous_mode", "cause", "cause_fault", "rejected", "rejected_request",
                                           "mission_leg", "max_depth_limit_m", "depth_rate_m_s",
-                                          "speed_log_m_s", "speed_m_s", "speed_source"};
+                                          "speed_log_m_s", "speed_m_s", "speed_source", "speed_setpoint_m_s"};
   CHECK(h.size() >= appended.size());
   const std::size_t first = h.size() - appended.size();
   STRCMP_EQUAL("busy_us", h[first - 1].c_str());  // the last column before the safety columns
@@ -123,6 +123,7 @@ TEST(CsvLog, SafetyColumnsAreAppendedAndWrittenAsNames) {
   r.mission_leg = 3;
   r.max_depth_limit_m = 80.0;
   r.depth_rate_m_s = 0.375;
+  r.speed_setpoint_m_s = 1.75;
   const std::string row = row_of(r);
   const std::vector<std::string> v = split(row.substr(0, row.size() - 1));
   auto text = [&](const char* name) { return v.at(static_cast<std::size_t>(index_of(h, name))); };
@@ -134,6 +135,7 @@ TEST(CsvLog, SafetyColumnsAreAppendedAndWrittenAsNames) {
   STRCMP_EQUAL("3", text("mission_leg").c_str());
   STRCMP_EQUAL("80", text("max_depth_limit_m").c_str());
   STRCMP_EQUAL("0.375", text("depth_rate_m_s").c_str());
+  STRCMP_EQUAL("1.75", text("speed_setpoint_m_s").c_str());
   STRCMP_EQUAL("ABORT", text("mode").c_str());
   STRCMP_EQUAL("DEPTH", text("previous_mode").c_str());
 }

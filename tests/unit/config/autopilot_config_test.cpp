@@ -759,6 +759,42 @@ TEST(AutopilotConfig, TheSmcIntegralPoleAndPlaneFilterAreRangeChecked) {
   }
 }
 
+// [speed]: control "rpm" (the default, the cruise rpm) or "pi", whose feedforward needs
+// guidance.speed_per_rpm_m_s > 0; the gains and the set-point weight range-checked.
+TEST(AutopilotConfig, TheSpeedLoopIsChosenAndItsGainsRangeChecked) {
+  AutopilotConfig c;
+  CHECK_FALSE(c.speed.pi);
+  auto r = parse_autopilot_config(
+      "[guidance]\nspeed_per_rpm_m_s = 0.001\n[speed]\ncontrol = \"pi\"\nkp_rpm_s_per_m = 2448\nki_rpm_per_m = 379\n"
+      "setpoint_weight = 0.5\n",
+      "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  CHECK_TRUE(c.speed.pi);
+  DOUBLES_EQUAL(2448.0, c.speed.kp_rpm_s_per_m, 0.0);
+  DOUBLES_EQUAL(379.0, c.speed.ki_rpm_per_m, 0.0);
+  DOUBLES_EQUAL(0.5, c.speed.setpoint_weight, 0.0);
+  AutopilotConfig no_k;
+  r = parse_autopilot_config("[speed]\ncontrol = \"pi\"\n", "inline", no_k);
+  CHECK_FALSE(r.ok);
+  STRCMP_CONTAINS("key 'speed.control'", r.message.c_str());
+  STRCMP_CONTAINS("guidance.speed_per_rpm_m_s", r.message.c_str());
+  struct Bad {
+    const char* text;
+    const char* key;
+  };
+  for (const Bad& b : {Bad{"control = \"fast\"", "speed.control"}, Bad{"control = 1", "speed.control"},
+                       Bad{"kp_rpm_s_per_m = -1", "speed.kp_rpm_s_per_m"}, Bad{"kp_rpm_s_per_m = nan", "speed.kp_rpm_s_per_m"},
+                       Bad{"ki_rpm_per_m = inf", "speed.ki_rpm_per_m"}, Bad{"ki_rpm_per_m = \"10\"", "speed.ki_rpm_per_m"},
+                       Bad{"setpoint_weight = 1.5", "speed.setpoint_weight"}, Bad{"setpoint_weight = -0.1", "speed.setpoint_weight"},
+                       Bad{"gain = 3", "speed.gain"}}) {
+    AutopilotConfig e;
+    r = parse_autopilot_config(std::string("[speed]\n") + b.text + "\n", "inline", e);
+    CHECK_FALSE_TEXT(r.ok, b.text);
+    STRCMP_CONTAINS((std::string("key '") + b.key + "'").c_str(), r.message.c_str());
+    CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
+  }
+}
+
 // guidance.degraded_max_pitch_deg: 1 .. 89 deg and not above guidance.max_pitch_deg.
 TEST(AutopilotConfig, TheDegradedDivePitchIsNoSteeperThanTheDivePitch) {
   AutopilotConfig c;

@@ -18,5 +18,6 @@ divepilot_add_cpputest(test_control
     depth_only_kalman_test.cpp
     smc_reference_feedforward_test.cpp
     smc_integral_test.cpp
+    speed_loop_test.cpp
   LIBRARIES divepilot_firmware
   LABELS unit)
