@@ -101,6 +101,10 @@ core::DesignStatus Autopilot::init(const AutopilotConfig& config) noexcept {
   altitude_setpoint_known_ = false;
   pitch_request_rad_ = 0.0;
   ceiling_known_ = false;
+  seabed_rise_ = core::LowPass(1.0, period, 0.0);
+  ceiling_rate_ = core::LowPass(1.0, period, 0.0);
+  ceiling_was_known_ = false;
+  last_ceiling_m_ = 0.0;
   mission_silent_ = false;
   abort_thrust_ = safety::AbortThrust::rise;
   previous_plane_rad_ = 0.0;
@@ -171,8 +175,28 @@ Autopilot::Targets Autopilot::targets(const Inputs& in, const safety::HealthRepo
   // The min-altitude ceiling z + altitude - min_altitude - margin (z + altitude is the seabed's
   // depth, so this is a depth target, not a function of where the vehicle is). Held while the
   // echo is lost only if the min_altitude fault is in force.
-  if (env.min_altitude_m > 0.0 && h.altitude_valid && h.depth_valid) {
-    ceiling_m_ = h.depth_m + h.altitude_m - env.min_altitude_m - env.min_altitude_margin_m;
+  // With envelope.min_altitude_preview_s the seabed ahead counts too (Jia2012's preview from the
+  // sounders): the point the beam ahead sees, and the slope between it and the point under the
+  // vehicle extrapolated over U x preview, so the climb starts before a rising seabed is under it.
+  const double keep_off = env.min_altitude_m + env.min_altitude_margin_m;
+  const bool under = h.altitude_valid && h.depth_valid;
+  const bool ahead = env.min_altitude_preview_s > 0.0 && h.ahead_seabed_valid;
+  if (env.min_altitude_m > 0.0 && (under || ahead)) {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    const double seabed_under = under ? h.depth_m + h.altitude_m : kInf;
+    double ceiling = seabed_under - keep_off;
+    if (ahead) {
+      ceiling = std::fmin(ceiling, h.ahead_seabed_depth_m - keep_off);
+      // Rise per metre along track, low-passed: positive where the seabed comes up ahead. Only
+      // with both points and the one ahead far enough for a slope (0.5 m).
+      if (under && h.ahead_seabed_distance_m > 0.5) {
+        seabed_rise_.step((seabed_under - h.ahead_seabed_depth_m) / h.ahead_seabed_distance_m);
+        const double speed = std::isfinite(last_.speed_m_s) ? std::fabs(last_.speed_m_s) : 0.0;
+        const double rise = std::fmax(seabed_rise_.value(), 0.0);
+        ceiling = std::fmin(ceiling, seabed_under - rise * speed * env.min_altitude_preview_s - keep_off);
+      }
+    }
+    ceiling_m_ = ceiling;
     ceiling_known_ = true;
   } else if (!act.min_altitude_climb) {
     ceiling_known_ = false;
@@ -320,7 +344,15 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   // vehicle moves the ceiling as fast as the slope allows, and the generator's dive-rate limit
   // and 9/lambda settling would let the altitude fall well under the minimum first (measured:
   // 1.96 m for a 3 m minimum in faults/min-altitude.toml before this).
-  if (tg.depth_style && ceiling_known_ && depth_reference > ceiling_m_) depth_reference = ceiling_m_;
+  const bool capped = tg.depth_style && ceiling_known_ && depth_reference > ceiling_m_;
+  if (capped) depth_reference = ceiling_m_;
+  // The ceiling's own rate (low-passed): while it caps the reference, the reference's derivatives
+  // are the ceiling's, not the generator's, for the laws that track them (inverse_servo, ismc and
+  // the SMC's feedforward invert the reference; a capped z with the generator's derivatives
+  // pitched inverse_servo to 31 deg and then 39 deg nose down in faults/min-altitude.toml).
+  ceiling_rate_.step(ceiling_known_ && ceiling_was_known_ ? (ceiling_m_ - last_ceiling_m_) / config_.cycle_period_s : 0.0);
+  last_ceiling_m_ = ceiling_m_;
+  ceiling_was_known_ = ceiling_known_;
 
   control::LawInput li;
   li.error = x;
@@ -336,6 +368,7 @@ Outputs Autopilot::step(const Inputs& in) noexcept {
   if (config_.guidance.enabled && generator_primed_) {
     const guidance::DepthReference& r = generator_.reference();
     li.reference = {depth_reference, r.rate_m_s, r.accel_m_s2, r.jerk_m_s3};  // z after the ceiling
+    if (capped) li.reference = {depth_reference, ceiling_rate_.value(), 0.0, 0.0};
   }
   li.pitch_target_rad = tg.pitch_rad;
   li.depth_style = tg.depth_style;

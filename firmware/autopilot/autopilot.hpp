@@ -18,6 +18,7 @@
 #include "control/actuator_model/thruster_shaft.hpp"
 #include "control/speed/speed_loop.hpp"
 #include "core/design_status.hpp"
+#include "core/low_pass.hpp"
 #include "guidance/command_generator.hpp"
 #include "safety/failsafe_policy.hpp"
 #include "safety/health_monitor.hpp"
@@ -81,6 +82,10 @@ class Autopilot {
   bool altitude_setpoint_known_{false};
   double pitch_request_rad_{0.0};      // MISSION_MODE's pitch set point
   double ceiling_m_{0.0};              // min-altitude depth ceiling (held while the echo is lost)
+  core::LowPass seabed_rise_{1.0, 0.02};  // the seabed's rise per metre ahead (re-made at init)
+  core::LowPass ceiling_rate_{1.0, 0.02};  // d(ceiling)/dt, m/s (re-made at init)
+  double last_ceiling_m_{0.0};
+  bool ceiling_was_known_{false};
   bool ceiling_known_{false};
   double mission_silent_since_s_{0.0};
   bool mission_silent_{false};

@@ -45,6 +45,12 @@ struct EnvelopeConfig {
   double max_pitch_rad{0.5235987755982988};  // 30 deg: pitch set points are limited to +-this
   double min_altitude_m{3.0};        // over the seabed while an echo sounder has lock; <= 0: off
   double min_altitude_margin_m{0.5}; // the depth target stays above z + altitude - min_altitude - margin
+  // envelope.min_altitude_preview_s: > 0, the depth target also stays above the seabed the beam
+  // ahead sees (HealthReport::ahead_seabed_*) and above the seabed extrapolated this long ahead at
+  // the speed through the water along the slope between the two beams' points (rising only), each
+  // minus the same: the climb starts before a rising seabed is under the vehicle. 0: the seabed
+  // under the vehicle alone.
+  double min_altitude_preview_s{5.0};
 };
 
 // Only the mission computer's set-point age is left here (the flight binary resynchronises its

@@ -272,6 +272,15 @@ void HealthMonitor::update_altitude(const autopilot::Inputs& in, const CoreObser
     }
   }
   report_.altitude_valid = valid;
+  report_.ahead_seabed_valid = false;
+  if (echo_usable(in.echo_ahead, now, stale_s) && report_.attitude_valid && report_.depth_valid) {
+    const double tilt = config_.echo_ahead_beam_angle_rad + in.attitude.pitch_rad;
+    if (std::fabs(tilt) < kMaxEchoBeamTilt_rad) {
+      report_.ahead_seabed_depth_m = report_.depth_m + in.echo_ahead.range_m * std::cos(tilt);
+      report_.ahead_seabed_distance_m = in.echo_ahead.range_m * std::sin(tilt);
+      report_.ahead_seabed_valid = true;
+    }
+  }
   judge(FaultId::altitude_invalid, obs.altitude_needed && !valid, now);
 
   bool too_low = false;

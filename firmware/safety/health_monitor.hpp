@@ -182,6 +182,12 @@ struct HealthReport {
   // with |beam angle + pitch| < 80 deg; else invalid (altitude_m holds).
   bool altitude_valid{false};
   double altitude_m{0.0};
+  // The seabed where the beam ahead meets it, while that beam is usable and the attitude and depth
+  // valid with |beam angle + pitch| < 80 deg: depth z + r cos(angle + pitch), r sin(angle + pitch)
+  // ahead of the vehicle (the min-altitude guard's preview). Invalid otherwise, nothing held.
+  bool ahead_seabed_valid{false};
+  double ahead_seabed_depth_m{0.0};
+  double ahead_seabed_distance_m{0.0};
   bool speed_valid{false};             // a fitted speed log, fresh, plausible, speed_invalid not active
   double speed_m_s{0.0};               // held while invalid, 0 before the first
 };

@@ -104,6 +104,8 @@ void read_envelope_and_safety(Reader& r, AutopilotConfig& c) {
   r.degrees("envelope.max_pitch_deg", c.envelope.max_pitch_rad, 1.0, 89.0, "1 .. 89 deg");
   r.number("envelope.min_altitude_m", c.envelope.min_altitude_m, 0.0, 1000.0, "0 .. 1000 m (0: not checked)");
   r.number("envelope.min_altitude_margin_m", c.envelope.min_altitude_margin_m, 0.0, 100.0, "0 .. 100 m");
+  r.number("envelope.min_altitude_preview_s", c.envelope.min_altitude_preview_s, 0.0, 60.0,
+           "0 .. 60 s (0: the seabed under the vehicle alone)");
   safety::HealthConfig& h = c.health;
   // timeouts.sensor_stale_s is the key's former name; both at once would be two answers.
   if (r.present("timeouts.sensor_stale_s") && r.present("safety.sensor_stale_s")) {

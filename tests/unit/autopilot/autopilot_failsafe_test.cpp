@@ -311,6 +311,31 @@ TEST(AutopilotFailsafe, MinAltitudeCeilingKeepsTheVehicleOffTheSeabed) {
   CHECK(peak < 29.0);
 }
 
+// The same guard's preview: the seabed under the vehicle at 32 m, the beam ahead on a shelf at 24 m
+// (a sounder's range r with z + r cos(30 deg + theta) = 24). The ceiling is 24 - 3.5 = 20.5 m
+// before the shelf is under the vehicle (without a speed there is no extrapolation along the
+// slope); with envelope.min_altitude_preview_s = 0 only the seabed under it counts: 28.5 m.
+TEST(AutopilotFailsafe, TheMinAltitudeCeilingLooksAheadWithTheBeamAhead) {
+  for (const double preview : {5.0, 0.0}) {
+    Autopilot ap;
+    AutopilotConfig c = cristi1990_config();
+    c.envelope.min_altitude_preview_s = preview;
+    CHECK(ap.init(c).ok());
+    LinearPlant p{c.model};
+    p.x(2) = 10.0;
+    const Outputs out = fly(
+        ap, p, c, 300 * 50,
+        [&](int k, Inputs& in) {
+          in.setpoint = {31.0, 0.0, 1.8, k * kPeriod};
+          in.echo_down = {32.0 - p.x(2), 90.0, k * kPeriod};
+          in.echo_ahead = {(24.0 - p.x(2)) / std::cos(c.health.echo_ahead_beam_angle_rad + p.x(1)), 90.0, k * kPeriod};
+        },
+        [&](int, const Outputs&, const LinearPlant&) {});
+    DOUBLES_EQUAL(preview > 0.0 ? 20.5 : 28.5, out.depth_setpoint_m, 1e-6);
+    DOUBLES_EQUAL(preview > 0.0 ? 20.5 : 28.5, p.x(2), 0.3);
+  }
+}
+
 // A configured mission through the core: 10 m until settled (0.2 m for 5 s), then 15 m for 30 s,
 // then SURFACE (mission_end), and at the surface (0.5 m) for 5 s: IDLE (surfaced).
 TEST(AutopilotFailsafe, AConfiguredMissionFliesItsLegsThenSurfacesAndDisarms) {

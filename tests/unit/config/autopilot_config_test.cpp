@@ -795,6 +795,23 @@ TEST(AutopilotConfig, TheSpeedLoopIsChosenAndItsGainsRangeChecked) {
   }
 }
 
+// envelope.min_altitude_preview_s: 0 (the seabed under the vehicle only) .. 60 s, 5 s by default.
+TEST(AutopilotConfig, TheMinAltitudePreviewIsRangeChecked) {
+  AutopilotConfig c;
+  DOUBLES_EQUAL(5.0, c.envelope.min_altitude_preview_s, 0.0);
+  auto r = parse_autopilot_config("[envelope]\nmin_altitude_preview_s = 0\n", "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
+  DOUBLES_EQUAL(0.0, c.envelope.min_altitude_preview_s, 0.0);
+  for (const char* bad : {"-1", "61", "nan", "inf", "\"5 s\"", "true"}) {
+    AutopilotConfig e;
+    r = parse_autopilot_config(std::string("[envelope]\nmin_altitude_preview_s = ") + bad + "\n", "inline", e);
+    CHECK_FALSE_TEXT(r.ok, bad);
+    STRCMP_CONTAINS("key 'envelope.min_altitude_preview_s'", r.message.c_str());
+    STRCMP_CONTAINS("0 .. 60 s", r.message.c_str());
+    CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
+  }
+}
+
 // guidance.degraded_max_pitch_deg: 1 .. 89 deg and not above guidance.max_pitch_deg.
 TEST(AutopilotConfig, TheDegradedDivePitchIsNoSteeperThanTheDivePitch) {
   AutopilotConfig c;

@@ -193,6 +193,45 @@ TEST(HealthMonitorAltitude, TheBeamAheadAloneIsRangeTimesCosOfBeamAngleAndPitch)
   }
 }
 
+// The seabed point the beam ahead sees (the min-altitude guard's preview): depth z + r cos(a + theta),
+// r sin(a + theta) ahead. At 10 m, pitch 10 deg nose up, the 30 deg beam's 8 m lands 6.128 m
+// deeper and 5.142 m ahead; nose down 10 deg: 7.518 m deeper, 2.736 m ahead. It needs the depth and
+// the pitch valid; the down beam's altitude is unaffected by it.
+TEST(HealthMonitorAltitude, TheBeamAheadGivesTheSeabedPointAhead) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  for (const double pitch_deg : {10.0, -10.0}) {
+    Bench b;
+    b.dither = false;
+    b.pitch_rad = pitch_deg * kDeg;
+    b.range_ahead_m = 8.0;
+    b.start();
+    b.run_to(10);
+    const double tilt = (30.0 + pitch_deg) * kDeg;
+    CHECK_TRUE(b.report().ahead_seabed_valid);
+    DOUBLES_EQUAL(10.0 + 8.0 * std::cos(tilt), b.report().ahead_seabed_depth_m, 1e-9);
+    DOUBLES_EQUAL(8.0 * std::sin(tilt), b.report().ahead_seabed_distance_m, 1e-9);
+    DOUBLES_EQUAL(20.0, b.report().altitude_m, 1e-9);  // the down beam's, as before
+  }
+  DOUBLES_EQUAL(16.128, 10.0 + 8.0 * std::cos(40.0 * kDeg), 1e-3);  // the figures above
+  DOUBLES_EQUAL(5.142, 8.0 * std::sin(40.0 * kDeg), 1e-3);
+  Bench b;
+  b.dither = false;
+  b.range_ahead_m = 8.0;
+  b.start();
+  b.run_to(10);
+  CHECK_TRUE(b.report().ahead_seabed_valid);
+  b.pitch_rad = std::numeric_limits<double>::quiet_NaN();  // no valid pitch: no point
+  b.step();
+  CHECK_FALSE(b.report().ahead_seabed_valid);
+  Bench level;
+  level.dither = false;
+  level.pitch_rad = 55.0 * kDeg;  // 85 deg off the vertical: no point
+  level.range_ahead_m = 8.0;
+  level.start();
+  level.run_to(10);
+  CHECK_FALSE(level.report().ahead_seabed_valid);
+}
+
 // Without a valid pitch that cycle the beam ahead gives no altitude (the last one holds, and
 // altitude_invalid counts when ALTITUDE needs it): cos(30 deg) alone would be 22 % high at 15 deg
 // nose up. Likewise with the beam within 10 deg of level (30 + 55 deg), where the range says
