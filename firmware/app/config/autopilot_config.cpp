@@ -369,7 +369,10 @@ void read_mission(Reader& r, AutopilotConfig& c) {
     }
     if (t.contains("depth_m")) {
       l.kind = guidance::LegKind::depth;
-      r.number(path + ".depth_m", l.target, 0.0, 11000.0, "0 .. 11000 m");
+      // A leg deeper than the envelope allows would only ever be clipped in flight.
+      const double deepest = c.envelope.max_depth_m - c.envelope.setpoint_margin_m;
+      r.number(path + ".depth_m", l.target, 0.0, deepest,
+               "0 .. envelope.max_depth_m - setpoint_margin_m (" + TomlReader::number_text(deepest) + " m)");
     } else if (t.contains("altitude_m")) {
       l.kind = guidance::LegKind::altitude;
       r.number(path + ".altitude_m", l.target, 0.0, 1000.0, "0 .. 1000 m");
@@ -521,6 +524,12 @@ std::string read_autopilot_config(const toml::table& root, const std::string& so
            "0 .. 1 m/s per rpm (0: the fixed max_depth_rate_m_s alone)");
   r.number("timeouts.setpoint_stale_s", c.timeouts.setpoint_stale_s, 0.0, 3600.0, "0 .. 3600 s");
   read_envelope_and_safety(r, c);
+  // A limit deeper than the pressure sensor can measure cannot be watched.
+  if (c.envelope.max_depth_m > c.health.depth_max_m) {
+    r.fail("envelope.max_depth_m", "beyond the pressure sensor's rating safety.depth.max_m (" +
+                                       TomlReader::number_text(c.health.depth_max_m) + " m)",
+           "<= safety.depth.max_m");
+  }
   read_sensors(r, c);
   if (r.present("guidance.max_pitch_deg") && c.guidance.max_pitch_rad > c.envelope.max_pitch_rad + 1e-12) {
     r.fail("guidance.max_pitch_deg", "above envelope.max_pitch_deg", "<= envelope.max_pitch_deg");
@@ -550,7 +559,13 @@ std::string read_autopilot_config(const toml::table& root, const std::string& so
                  : start == Start::mission ? autopilot::Mode::armed
                                            : autopilot::Mode::idle;
   r.number("start.depth_setpoint_m", c.start.depth_setpoint_m, 0.0, 11000.0, "0 .. 11000 m");
-  r.number("start.cruise_rpm", c.start.cruise_rpm, -1e5, 1e5, "-1e5 .. 1e5 rpm");
+  // The cruise rpm within the thruster's limits: outside them it would be clamped at run time
+  // (-1500 became 0: the vehicle stalled).
+  {
+    const std::string range = "actuators.thruster.rpm_min .. rpm_max (" + TomlReader::number_text(c.thruster.rpm_min) +
+                              " .. " + TomlReader::number_text(c.thruster.rpm_max) + " rpm)";
+    r.number("start.cruise_rpm", c.start.cruise_rpm, c.thruster.rpm_min, c.thruster.rpm_max, range);
+  }
   read_speed(r, c);
   read_abort_and_surface(r, c);
   read_mission(r, c);

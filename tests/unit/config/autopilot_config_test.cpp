@@ -540,7 +540,7 @@ TEST(AutopilotConfig, BadMissionLegsNameTheLegAndTheKey) {
   STRCMP_CONTAINS("inline:1: key 'mission.leg[0]': needs either duration_s or an until-settled end", r.message.c_str());
   r = parse_autopilot_config("[[mission.leg]]\n\ndepth_m = -3\nduration_s = 5\n", "inline", c);
   CHECK(!r.ok);
-  STRCMP_CONTAINS("inline:3: key 'mission.leg[0].depth_m' = -3: out of range; accepted 0 .. 11000 m", r.message.c_str());
+  STRCMP_CONTAINS("inline:3: key 'mission.leg[0].depth_m' = -3: out of range; accepted 0 .. envelope.max_depth_m - setpoint_margin_m (98 m)", r.message.c_str());
   std::string many;
   for (int i = 0; i < 33; ++i) many += "[[mission.leg]]\ndepth_m = 5\nduration_s = 1\n";
   r = parse_autopilot_config(many, "inline", c);
@@ -810,6 +810,39 @@ TEST(AutopilotConfig, TheMinAltitudePreviewIsRangeChecked) {
     STRCMP_CONTAINS("0 .. 60 s", r.message.c_str());
     CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
   }
+}
+
+// Related keys cross-checked at load (issue 17): the cruise rpm within the thruster's limits (a
+// negative one was clamped to 0 in flight), the depth limit within the pressure sensor's rating,
+// and mission legs within the envelope (they were only clipped in flight). One line each, naming
+// the key and the bound it broke.
+TEST(AutopilotConfig, RelatedKeysAreCrossCheckedAtLoad) {
+  struct Case {
+    const char* text;
+    const char* key;
+    const char* accepted;
+  };
+  for (const Case& k : {Case{"[start]\ncruise_rpm = -1500\n", "start.cruise_rpm", "rpm_min .. rpm_max (0 .. 1500 rpm)"},
+                        Case{"[actuators.thruster]\nrpm_max = 1200\n[start]\ncruise_rpm = 1500\n", "start.cruise_rpm",
+                             "(0 .. 1200 rpm)"},
+                        Case{"[envelope]\nmax_depth_m = 5000\n", "envelope.max_depth_m", "safety.depth.max_m (1000 m)"},
+                        Case{"[envelope]\nmax_depth_m = 300\n[safety.depth]\nmax_m = 200\n", "envelope.max_depth_m",
+                             "safety.depth.max_m (200 m)"},
+                        Case{"[envelope]\nmax_depth_m = 100\n[[mission.leg]]\ndepth_m = 150\nduration_s = 10\n",
+                             "mission.leg[0].depth_m", "setpoint_margin_m (98 m)"}}) {
+    AutopilotConfig e;
+    const auto r = parse_autopilot_config(k.text, "inline", e);
+    CHECK_FALSE_TEXT(r.ok, k.text);
+    STRCMP_CONTAINS((std::string("key '") + k.key + "'").c_str(), r.message.c_str());
+    STRCMP_CONTAINS(k.accepted, r.message.c_str());
+    CHECK_TEXT(r.message.find('\n') == std::string::npos, r.message.c_str());
+  }
+  // At the bounds themselves: accepted.
+  AutopilotConfig c;
+  const auto r = parse_autopilot_config(
+      "[start]\ncruise_rpm = 1500\n[envelope]\nmax_depth_m = 1000\n[[mission.leg]]\ndepth_m = 998\nduration_s = 10\n",
+      "inline", c);
+  CHECK_TRUE_TEXT(r.ok, r.message.c_str());
 }
 
 // guidance.degraded_max_pitch_deg: 1 .. 89 deg and not above guidance.max_pitch_deg.
