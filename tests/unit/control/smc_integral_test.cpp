@@ -110,14 +110,15 @@ TEST(SmcIntegral, InsideTheLayerTheClosedLoopHasTheSurfacePolesAndTheReachingPol
   DOUBLES_EQUAL(-0.27, eig[1], 1e-9);
   DOUBLES_EQUAL(-0.25, eig[2], 1e-9);
   DOUBLES_EQUAL(-0.1, eig[3], 1e-9);
-  // And the controller computes exactly that law: one step from zeta = 0 set by a reset at 0.
+  // And the controller computes exactly that law: its first step sets zeta so that it flies the
+  // plane flown (0 here), then integrates this step's depth error.
   SlidingModeController smc(d, {4.0, 0.4, 10.0});
   const model::StateVector x(0.001, -0.002, 0.3);
   LawInput in;
   in.error = x;
   in.dt_s = kPeriod;
   in.previous_plane_rad = 0.0;
-  smc.step(in);  // zeta is set so that this first step flies the plane flown, 0
+  DOUBLES_EQUAL(0.0, smc.step(in), 1e-12);
   const double zeta = smc.depth_integral() - 0.3 * kPeriod;
   const double sigma = d.s.dot(x) + d.s_integral * zeta;
   DOUBLES_EQUAL(0.0, -d.k.dot(x) - direction * 4.0 * sigma / 0.4, 1e-12);
