@@ -199,7 +199,6 @@ void read_failsafe(Reader& r, AutopilotConfig& c) {
            "0 .. 86400 s");
 }
 
-// Each law's own table, read by the law (its descriptor's read(), control/law_context.hpp).
 // [speed]: the thruster on a speed loop needs the steady speed per rpm (its feedforward).
 void read_speed(Reader& r, AutopilotConfig& c) {
   r.choice("speed.control", c.speed.pi, std::array<std::pair<const char*, bool>, 2>{{{"rpm", false}, {"pi", true}}});
@@ -212,6 +211,7 @@ void read_speed(Reader& r, AutopilotConfig& c) {
   }
 }
 
+// Each law's own table, read by the law (its descriptor's read(), control/law_context.hpp).
 void read_law_tables(Reader& r, AutopilotConfig& c) {
   for (const autopilot::LawEntry& e : autopilot::kLaws) {
     LawSectionReader section(r.top, e.config_section);

@@ -32,7 +32,8 @@ class SpeedLoop {
   [[nodiscard]] bool init(const SpeedLoopParams& p) noexcept;
 
   /// The rpm command for the speed set point `target_m_s` with `speed_m_s` measured (NaN: the
-  /// feedforward alone, the integral held), within [rpm_min, rpm_max].
+  /// feedforward and the integral's term as it stands, no proportional, the integral held),
+  /// within [rpm_min, rpm_max].
   double step(double target_m_s, double speed_m_s, double dt_s) noexcept;
 
   /// Start afresh flying `rpm_now`: the integral is set so that the next step at this error
